@@ -1,0 +1,45 @@
+"""nolds-sc: nonlinear time-series analysis with honest uncertainty.
+
+Main entry points
+-----------------
+read_series        read a CSV / whitespace text / .npy record (nolds_sc.io)
+delay_embed        delay-coordinate embedding (nolds_sc.embed)
+embed_multivariate several channels side by side (nolds_sc.embed)
+nearest_neighbors  exact nearest neighbours with a Theiler window (nolds_sc.neighbors)
+lyap_rosenstein    largest Lyapunov exponent, Rosenstein et al. 1993 (nolds_sc.rosenstein)
+default_theiler    Theiler window from the data (nolds_sc.theiler)
+datasets           seeded Hénon, logistic, Lorenz, Rössler and AR(1) generators
+"""
+from . import datasets
+from .embed import delay_embed, embed_multivariate
+from .neighbors import nearest_neighbors
+from .results import EstimateWarning, LyapunovResult, NoScalingRegionWarning
+from .rosenstein import lyap_rosenstein, refit_rosenstein, rosenstein_min_length
+from .theiler import default_theiler
+
+__version__ = "0.1.0"
+
+
+def __getattr__(name):  # lazy: io imports pandas, which is slow to import
+    if name in ("read_series", "TimeSeries"):
+        from . import io
+
+        return getattr(io, name)
+    raise AttributeError(f"module 'nolds_sc' has no attribute {name!r}")
+
+
+__all__ = [
+    "read_series",
+    "TimeSeries",
+    "delay_embed",
+    "embed_multivariate",
+    "nearest_neighbors",
+    "lyap_rosenstein",
+    "refit_rosenstein",
+    "rosenstein_min_length",
+    "default_theiler",
+    "datasets",
+    "LyapunovResult",
+    "EstimateWarning",
+    "NoScalingRegionWarning",
+]

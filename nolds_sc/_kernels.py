@@ -1,0 +1,274 @@
+"""numba kernels (private; callers validate and pass float64 C-contiguous arrays).
+
+kdtree_build            balanced kd-tree (median splits, bounding boxes per node)
+kdtree_nearest_theiler  exact nearest neighbour of every point, excluding |i - j| <= theiler
+divergence_blocks       per-block sums of ln d(k) along neighbour pairs (Rosenstein)
+
+Metric codes: 0 = Euclidean (squared distances internally), 1 = Chebyshev (maximum norm).
+Ties are broken towards the smaller index, so results equal a brute-force argmin exactly.
+Parallel loops run over independent chunks of reference points and write disjoint outputs,
+so results are identical for any number of threads.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit, prange
+
+EUCLIDEAN = 0
+CHEBYSHEV = 1
+
+
+@njit(cache=True)
+def _select(points, perm, dim, left, right, k):
+    """Reorder perm[left..right] (inclusive) so perm[k] holds the k-th smallest points[:, dim]."""
+    while right > left:
+        mid = (left + right) >> 1
+        a = points[perm[left], dim]
+        b = points[perm[mid], dim]
+        c = points[perm[right], dim]
+        if a < b:
+            if b < c:
+                pivot = b
+            elif a < c:
+                pivot = c
+            else:
+                pivot = a
+        else:
+            if a < c:
+                pivot = a
+            elif b < c:
+                pivot = c
+            else:
+                pivot = b
+        i = left
+        j = right
+        while i <= j:
+            while points[perm[i], dim] < pivot:
+                i += 1
+            while points[perm[j], dim] > pivot:
+                j -= 1
+            if i <= j:
+                t = perm[i]
+                perm[i] = perm[j]
+                perm[j] = t
+                i += 1
+                j -= 1
+        if k <= j:
+            right = j
+        elif k >= i:
+            left = i
+        else:
+            return
+
+
+@njit(cache=True)
+def kdtree_build(points, leaf_size):
+    """Build a kd-tree over the rows of `points` (n, d).
+
+    Returns (perm, start, end, left, right, lo, hi, pp): the permutation of the rows, per node
+    the slice [start, end) of perm it owns, its children (-1 for a leaf), its bounding box, and
+    pp = points[perm] (rows in tree order, for cache-friendly leaf scans).
+    """
+    n, d = points.shape
+    perm = np.arange(n)
+    half = max(1, (leaf_size + 1) // 2)
+    max_nodes = 2 * (n // half) + 3
+    start = np.empty(max_nodes, np.int64)
+    end = np.empty(max_nodes, np.int64)
+    left = np.full(max_nodes, -1, np.int64)
+    right = np.full(max_nodes, -1, np.int64)
+    lo = np.empty((max_nodes, d))
+    hi = np.empty((max_nodes, d))
+    stack = np.empty(256, np.int64)
+    start[0] = 0
+    end[0] = n
+    n_nodes = 1
+    top = 0
+    stack[0] = 0
+    while top >= 0:
+        node = stack[top]
+        top -= 1
+        s = start[node]
+        e = end[node]
+        for k in range(d):
+            lo[node, k] = np.inf
+            hi[node, k] = -np.inf
+        for p in range(s, e):
+            row = perm[p]
+            for k in range(d):
+                v = points[row, k]
+                if v < lo[node, k]:
+                    lo[node, k] = v
+                if v > hi[node, k]:
+                    hi[node, k] = v
+        if e - s <= leaf_size:
+            continue
+        split = 0
+        width = -1.0
+        for k in range(d):
+            w = hi[node, k] - lo[node, k]
+            if w > width:
+                width = w
+                split = k
+        if width <= 0.0:
+            continue  # all points identical: keep as one (large) leaf
+        mid = (s + e) >> 1
+        _select(points, perm, split, s, e - 1, mid)
+        lc = n_nodes
+        rc = n_nodes + 1
+        n_nodes += 2
+        start[lc] = s
+        end[lc] = mid
+        start[rc] = mid
+        end[rc] = e
+        left[node] = lc
+        right[node] = rc
+        stack[top + 1] = rc
+        stack[top + 2] = lc
+        top += 2
+    pp = np.empty((n, d))
+    for p in range(n):
+        for k in range(d):
+            pp[p, k] = points[perm[p], k]
+    return (perm, start[:n_nodes].copy(), end[:n_nodes].copy(), left[:n_nodes].copy(),
+            right[:n_nodes].copy(), lo[:n_nodes].copy(), hi[:n_nodes].copy(), pp)
+
+
+@njit(cache=True)
+def _box_distance(q, lo, hi, node, metric):
+    acc = 0.0
+    for k in range(q.shape[0]):
+        v = q[k]
+        t = 0.0
+        if v < lo[node, k]:
+            t = lo[node, k] - v
+        elif v > hi[node, k]:
+            t = v - hi[node, k]
+        if metric == EUCLIDEAN:
+            acc += t * t
+        elif t > acc:
+            acc = t
+    return acc
+
+
+@njit(cache=True)
+def _point_distance(q, pts, row, bound, metric):
+    """Distance (squared for Euclidean) from q to pts[row]; stops early once above `bound`."""
+    acc = 0.0
+    for k in range(q.shape[0]):
+        t = pts[row, k] - q[k]
+        if metric == EUCLIDEAN:
+            acc += t * t
+        else:
+            t = abs(t)
+            if t > acc:
+                acc = t
+        if acc > bound:
+            return acc
+    return acc
+
+
+@njit(parallel=True, cache=True)
+def kdtree_nearest_theiler(points, perm, start, end, left, right, lo, hi, pp, theiler, metric,
+                           n_chunks):
+    """Exact nearest neighbour j != i of every row i of `points` with |i - j| > theiler.
+
+    Returns (nn, dist): index of the neighbour (-1 if none exists) and its distance (the true
+    distance, not squared). Ties go to the smallest j.
+    """
+    n, d = points.shape
+    nn = np.full(n, -1, np.int64)
+    dist = np.full(n, np.inf)
+    chunk = (n + n_chunks - 1) // n_chunks
+    for c in prange(n_chunks):
+        stack = np.empty(256, np.int64)
+        bounds = np.empty(256)
+        q = np.empty(d)
+        i0 = c * chunk
+        i1 = min(n, i0 + chunk)
+        for i in range(i0, i1):
+            for k in range(d):
+                q[k] = points[i, k]
+            best = np.inf
+            bestj = -1
+            # warm start: the successor of the previous point's neighbour is usually close
+            if i > i0 and nn[i - 1] >= 0:
+                j0 = nn[i - 1] + 1
+                if j0 < n and abs(j0 - i) > theiler:
+                    best = _point_distance(q, points, j0, np.inf, metric)
+                    bestj = j0
+            top = 0
+            stack[0] = 0
+            bounds[0] = 0.0
+            while top >= 0:
+                node = stack[top]
+                bnd = bounds[top]
+                top -= 1
+                if bnd > best:
+                    continue
+                if left[node] < 0:
+                    for p in range(start[node], end[node]):
+                        j = perm[p]
+                        if abs(j - i) <= theiler:
+                            continue
+                        dd = _point_distance(q, pp, p, best, metric)
+                        if dd < best or (dd == best and j < bestj):
+                            best = dd
+                            bestj = j
+                else:
+                    lc = left[node]
+                    rc = right[node]
+                    bl = _box_distance(q, lo, hi, lc, metric)
+                    br = _box_distance(q, lo, hi, rc, metric)
+                    if bl <= br:
+                        stack[top + 1] = rc
+                        bounds[top + 1] = br
+                        stack[top + 2] = lc
+                        bounds[top + 2] = bl
+                    else:
+                        stack[top + 1] = lc
+                        bounds[top + 1] = bl
+                        stack[top + 2] = rc
+                        bounds[top + 2] = br
+                    top += 2
+            nn[i] = bestj
+            if bestj >= 0:
+                dist[i] = math.sqrt(best) if metric == EUCLIDEAN else best
+    return nn, dist
+
+
+@njit(parallel=True, cache=True)
+def divergence_blocks(points, nn, n_ref, max_steps, metric, block_edges):
+    """Per-block sums of ln d(k) for reference points 0..n_ref-1 and their neighbours.
+
+    Block b holds references block_edges[b] <= i < block_edges[b+1]. Pairs with d(k) = 0 are
+    skipped at that k and not counted. Returns (sums, counts), each (n_blocks, max_steps + 1).
+    """
+    n_blocks = block_edges.shape[0] - 1
+    d = points.shape[1]
+    sums = np.zeros((n_blocks, max_steps + 1))
+    counts = np.zeros((n_blocks, max_steps + 1), np.int64)
+    for b in prange(n_blocks):
+        for i in range(block_edges[b], block_edges[b + 1]):
+            j = nn[i]
+            if j < 0:
+                continue
+            for k in range(max_steps + 1):
+                acc = 0.0
+                for c in range(d):
+                    t = points[i + k, c] - points[j + k, c]
+                    if metric == EUCLIDEAN:
+                        acc += t * t
+                    else:
+                        t = abs(t)
+                        if t > acc:
+                            acc = t
+                if acc > 0.0:
+                    if metric == EUCLIDEAN:
+                        sums[b, k] += 0.5 * math.log(acc)
+                    else:
+                        sums[b, k] += math.log(acc)
+                    counts[b, k] += 1
+    return sums, counts

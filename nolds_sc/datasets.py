@@ -1,0 +1,159 @@
+"""Seeded reference systems with published Lyapunov exponents (for tests, docs and benchmarks).
+
+henon      Hénon map (a=1.4, b=0.3): exponents 0.41922, -1.62319 per iteration
+logistic   logistic map x -> r x (1 - x), r = 4: exponent ln 2 per iteration
+lorenz     Lorenz flow (10, 28, 8/3): exponents 0.9056, 0, -14.5723 per time unit
+rossler    Rössler flow (0.2, 0.2, 5.7): exponents 0.0714, 0, -5.3943 per time unit
+ar1        AR(1) red noise x[t] = phi x[t-1] + e[t] (a negative control: no exponent)
+
+Every generator takes ``random_state`` (None, int or numpy Generator) for the initial condition
+(and the noise), discards a transient, and returns float64 arrays: maps (n, dim), flows
+(n, 3) sampled every `dt` time units, noise (n,). Values from Sprott, *Chaos and Time-Series
+Analysis* (2003); see ../shared/reference-values.md in the project.
+"""
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from ._validation import as_rng, check_int, check_positive
+
+__all__ = ["henon", "logistic", "lorenz", "rossler", "ar1", "REFERENCE_EXPONENTS"]
+
+#: Published largest exponents (nats per iteration or per time unit), Sprott (2003).
+REFERENCE_EXPONENTS = {
+    "henon": 0.41922,
+    "logistic": float(np.log(2.0)),
+    "lorenz": 0.9056,
+    "rossler": 0.0714,
+}
+
+
+@njit(cache=True)
+def _henon(n, a, b, x, y, discard):
+    out = np.empty((n, 2))
+    for i in range(discard + n):
+        x, y = 1.0 - a * x * x + y, b * x
+        if i >= discard:
+            out[i - discard, 0] = x
+            out[i - discard, 1] = y
+    return out
+
+
+@njit(cache=True)
+def _logistic(n, r, x, discard):
+    out = np.empty(n)
+    for i in range(discard + n):
+        x = r * x * (1.0 - x)
+        if i >= discard:
+            out[i - discard] = x
+    return out
+
+
+@njit(cache=True)
+def _flow_rhs(kind, s, p0, p1, p2, out):
+    x, y, z = s[0], s[1], s[2]
+    if kind == 0:  # Lorenz
+        out[0] = p0 * (y - x)
+        out[1] = x * (p1 - z) - y
+        out[2] = x * y - p2 * z
+    else:  # Rössler
+        out[0] = -y - z
+        out[1] = x + p0 * y
+        out[2] = p1 + z * (x - p2)
+
+
+@njit(cache=True)
+def _rk4_flow(kind, n, dt, substeps, s0, p0, p1, p2, discard):
+    h = dt / substeps
+    s = s0.copy()
+    k1 = np.empty(3)
+    k2 = np.empty(3)
+    k3 = np.empty(3)
+    k4 = np.empty(3)
+    tmp = np.empty(3)
+    out = np.empty((n, 3))
+    for i in range(discard + n):
+        for _ in range(substeps):
+            _flow_rhs(kind, s, p0, p1, p2, k1)
+            for c in range(3):
+                tmp[c] = s[c] + 0.5 * h * k1[c]
+            _flow_rhs(kind, tmp, p0, p1, p2, k2)
+            for c in range(3):
+                tmp[c] = s[c] + 0.5 * h * k2[c]
+            _flow_rhs(kind, tmp, p0, p1, p2, k3)
+            for c in range(3):
+                tmp[c] = s[c] + h * k3[c]
+            _flow_rhs(kind, tmp, p0, p1, p2, k4)
+            for c in range(3):
+                s[c] += h / 6.0 * (k1[c] + 2.0 * k2[c] + 2.0 * k3[c] + k4[c])
+        if i >= discard:
+            for c in range(3):
+                out[i - discard, c] = s[c]
+    return out
+
+
+def henon(n: int, *, a: float = 1.4, b: float = 0.3, discard: int = 1000, random_state=None):
+    """Hénon map orbit, shape (n, 2), columns x and y.
+
+    The initial condition is drawn near the origin from `random_state`, inside the basin.
+    """
+    n = check_int(n, "n", minimum=1)
+    rng = as_rng(random_state)
+    x0, y0 = rng.uniform(-0.1, 0.1, size=2)
+    return _henon(n, float(a), float(b), float(x0), float(y0), check_int(discard, "discard", minimum=0))
+
+
+def logistic(n: int, *, r: float = 4.0, discard: int = 1000, random_state=None):
+    """Logistic map orbit x[i+1] = r x[i] (1 - x[i]), shape (n,).
+
+    For r = 4 the exponent is ln 2 exactly (the map is conjugate to the tent map). In floating
+    point the orbit stays chaotic for far longer than any n used here.
+    """
+    n = check_int(n, "n", minimum=1)
+    rng = as_rng(random_state)
+    x0 = rng.uniform(0.05, 0.95)
+    return _logistic(n, float(r), float(x0), check_int(discard, "discard", minimum=0))
+
+
+def _flow(kind, n, dt, params, discard_time, substeps, rng, center, spread):
+    n = check_int(n, "n", minimum=1)
+    dt = check_positive(dt, "dt")
+    substeps = check_int(substeps, "substeps", minimum=1)
+    s0 = np.asarray(center) + rng.uniform(-spread, spread, size=3)
+    discard = int(round(check_positive(discard_time, "discard_time") / dt))
+    return _rk4_flow(kind, n, dt, substeps, s0.astype(np.float64), *map(float, params), discard)
+
+
+def lorenz(n: int, *, dt: float = 0.01, sigma: float = 10.0, rho: float = 28.0,
+           beta: float = 8.0 / 3.0, discard_time: float = 50.0, substeps: int = 10,
+           random_state=None):
+    """Lorenz flow sampled every `dt` time units, shape (n, 3), columns x, y, z.
+
+    Integrated with classical RK4 at step dt/substeps (1e-3 by default; the local error is far
+    below the attractor's own divergence over a sample). The first `discard_time` time units are
+    dropped.
+    """
+    rng = as_rng(random_state)
+    return _flow(0, n, dt, (sigma, rho, beta), discard_time, substeps, rng, (1.0, 1.0, 20.0), 5.0)
+
+
+def rossler(n: int, *, dt: float = 0.1, a: float = 0.2, b: float = 0.2, c: float = 5.7,
+            discard_time: float = 500.0, substeps: int = 20, random_state=None):
+    """Rössler flow sampled every `dt` time units, shape (n, 3), columns x, y, z (RK4)."""
+    rng = as_rng(random_state)
+    return _flow(1, n, dt, (a, b, c), discard_time, substeps, rng, (1.0, 1.0, 0.0), 1.0)
+
+
+def ar1(n: int, *, phi: float = 0.9, sigma: float = 1.0, random_state=None):
+    """AR(1) red noise x[t] = phi x[t-1] + sigma e[t], started from its stationary law."""
+    n = check_int(n, "n", minimum=1)
+    if not -1.0 < phi < 1.0:
+        raise ValueError(f"phi must lie in (-1, 1) for a stationary AR(1), got {phi}")
+    rng = as_rng(random_state)
+    e = rng.normal(0.0, sigma, size=n)
+    x = np.empty(n)
+    x[0] = e[0] / np.sqrt(1.0 - phi * phi)
+    for i in range(1, n):
+        x[i] = phi * x[i - 1] + e[i]
+    return x

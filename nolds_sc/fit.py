@@ -1,0 +1,191 @@
+"""Scaling-region fit shared by every exponent estimator.
+
+linear_fit              least-squares line with r^2
+window_stats            slope, rise, RMS residual and slope drift of one window of a curve
+find_scaling_region     the longest window over which a curve grows linearly (or None)
+window_sensitivity      slopes over the window with both ends moved by about 10 %
+bootstrap_block_slopes  slopes over the window for block-bootstrap resamples of the references
+combine_interval        95 % interval from the bootstrap and window spreads
+
+The detector. A divergence curve y(k) = <ln d(k)> of a chaotic record has three parts: a short
+transient while neighbour separations turn into the unstable direction (often steeper), a
+straight part of slope lambda (the scaling region), and saturation at the attractor size. Fitting
+the whole curve, or a fixed range, mixes the three; that is the -5 % to -20 % bias of the
+existing tools on flows. Here every window [a, b] on a grid of the curve is tested:
+
+1. it rises by at least `min_rise` nats (default 1: growth by a factor e; noise, bounded and
+   diffusive curves fail this, see below);
+2. it is straight: the local slope, from a quadratic fit, changes by at most `max_drift`
+   (default 0.25, i.e. 25 %) of the mean slope from one end to the other, and the RMS residual
+   of the line is at most `max_residual` (default 3 %) of the rise;
+3. it contains at least `min_points` curve points (default 4).
+
+The longest admissible window wins (ties: the straighter one). Diffusive growth (red noise,
+ln d ~ 0.5 ln k) and linear drift (quasi-periodic motion, ln d ~ ln(d0 + c k)) bend too much
+to rise by a factor e with less than 25 % change of slope, so they have no scaling region;
+nor do curves that jump to saturation in one step (white noise) or stay flat (periodic motion).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = [
+    "linear_fit",
+    "window_stats",
+    "find_scaling_region",
+    "window_sensitivity",
+    "bootstrap_block_slopes",
+    "combine_interval",
+    "DETECTOR_DEFAULTS",
+]
+
+DETECTOR_DEFAULTS = {"min_rise": 1.0, "max_drift": 0.2, "max_residual": 0.03, "min_points": 4}
+
+
+def linear_fit(k, y):
+    """Least-squares line through (k, y): returns (slope, intercept, r2)."""
+    k = np.asarray(k, float)
+    y = np.asarray(y, float)
+    km = k.mean()
+    ym = y.mean()
+    dk = k - km
+    sxx = float(dk @ dk)
+    if sxx == 0.0:
+        return float("nan"), float(ym), float("nan")
+    slope = float(dk @ (y - ym)) / sxx
+    intercept = float(ym - slope * km)
+    resid = y - (intercept + slope * k)
+    syy = float(((y - ym) ** 2).sum())
+    r2 = 1.0 - float(resid @ resid) / syy if syy > 0 else float("nan")
+    return slope, intercept, r2
+
+
+def window_stats(y, a: int, b: int):
+    """Diagnostics of the window y[a..b] (inclusive) of a curve sampled at k = 0, 1, ...
+
+    Returns (slope, intercept, r2, rise, residual, drift): `rise` = slope * (b - a) in the units
+    of y, `residual` = RMS residual / |rise|, `drift` = |change of local slope from a to b| /
+    |mean slope| from a quadratic fit. NaN entries in the window make every value NaN.
+    """
+    seg = np.asarray(y[a : b + 1], float)
+    k = np.arange(a, b + 1, dtype=float)
+    nan = float("nan")
+    if seg.size < 3 or not np.all(np.isfinite(seg)):
+        return nan, nan, nan, nan, nan, nan
+    slope, intercept, r2 = linear_fit(k, seg)
+    rise = slope * (b - a)
+    resid = seg - (intercept + slope * k)
+    rms = float(np.sqrt(np.mean(resid**2)))
+    residual = rms / abs(rise) if rise != 0 else np.inf
+    # straightness: slopes of the window's quarters (halves if short) must agree
+    parts = 4 if seg.size >= 12 else 2
+    edges = np.linspace(0, seg.size - 1, parts + 1).round().astype(int)
+    sub = [linear_fit(k[e0 : e1 + 1], seg[e0 : e1 + 1])[0] for e0, e1 in zip(edges[:-1], edges[1:])]
+    drift = (max(sub) - min(sub)) / abs(slope) if slope != 0 else np.inf
+    return slope, intercept, r2, rise, residual, float(drift)
+
+
+def _grid(n: int, max_grid: int = 120) -> np.ndarray:
+    if n <= max_grid:
+        return np.arange(n)
+    return np.unique(np.round(np.linspace(0, n - 1, max_grid)).astype(int))
+
+
+def find_scaling_region(y, *, min_rise: float | None = None, max_drift: float | None = None,
+                        max_residual: float | None = None, min_points: int | None = None):
+    """Longest window of `y` that is a scaling region (see the module notes).
+
+    Parameters
+    ----------
+    y : array_like
+        Curve sampled at k = 0, 1, ..., K (NaN allowed; windows containing NaN are skipped).
+    min_rise, max_drift, max_residual, min_points
+        Detector thresholds; None takes ``DETECTOR_DEFAULTS``.
+
+    Returns
+    -------
+    (a, b) or None
+        Inclusive step range of the chosen window, or None if no window qualifies.
+    """
+    cfg = dict(DETECTOR_DEFAULTS)
+    for key, val in (("min_rise", min_rise), ("max_drift", max_drift),
+                     ("max_residual", max_residual), ("min_points", min_points)):
+        if val is not None:
+            cfg[key] = val
+    y = np.asarray(y, float)
+    grid = _grid(y.size)
+    best = None
+    best_key = None
+    for ia, a in enumerate(grid):
+        for b in grid[ia + 1 :]:
+            if b - a + 1 < cfg["min_points"]:
+                continue
+            slope, _, _, rise, residual, drift = window_stats(y, int(a), int(b))
+            if not np.isfinite(slope) or slope <= 0 or rise < cfg["min_rise"]:
+                continue
+            if drift > cfg["max_drift"] or residual > cfg["max_residual"]:
+                continue
+            key = ((b - a) * (1.0 - drift / cfg["max_drift"]), -drift)
+            if best_key is None or key > best_key:
+                best_key = key
+                best = (int(a), int(b))
+    return best
+
+
+def window_sensitivity(y, a: int, b: int, *, fraction: float = 0.1):
+    """Slopes of y over [a +- s, b +- s] with s = max(1, round(fraction * (b - a))).
+
+    Windows that leave the curve or have fewer than 3 points are skipped. Returns an array.
+    """
+    y = np.asarray(y, float)
+    s = max(1, int(round(fraction * (b - a))))
+    slopes = []
+    for da in (-s, 0, s):
+        for db in (-s, 0, s):
+            a2, b2 = a + da, b + db
+            if a2 < 0 or b2 >= y.size or b2 - a2 < 2:
+                continue
+            seg = y[a2 : b2 + 1]
+            if not np.all(np.isfinite(seg)):
+                continue
+            slopes.append(linear_fit(np.arange(a2, b2 + 1), seg)[0])
+    return np.asarray(slopes, float)
+
+
+def bootstrap_block_slopes(block_sums, block_counts, a: int, b: int, *, n_boot: int = 200,
+                           rng: np.random.Generator):
+    """Slopes over [a, b] of mean curves rebuilt from resampled blocks of reference points.
+
+    `block_sums[i, k]` and `block_counts[i, k]` are the sum and number of ln d(k) values of the
+    references in block i (contiguous in time, so that the resampling respects their correlation).
+    """
+    n_blocks = block_sums.shape[0]
+    k = np.arange(a, b + 1)
+    s = block_sums[:, a : b + 1]
+    c = block_counts[:, a : b + 1]
+    slopes = np.empty(n_boot)
+    for r in range(n_boot):
+        pick = rng.integers(0, n_blocks, size=n_blocks)
+        cs = c[pick].sum(axis=0)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            curve = s[pick].sum(axis=0) / cs
+        ok = np.isfinite(curve)
+        slopes[r] = linear_fit(k[ok], curve[ok])[0] if ok.sum() >= 2 else np.nan
+    return slopes[np.isfinite(slopes)]
+
+
+def combine_interval(slope: float, boot, window) -> tuple[float, float]:
+    """95 % interval around `slope` (same units as the inputs).
+
+    The half-width on each side is the quadrature sum of the bootstrap half-width (2.5 / 97.5 %
+    percentiles) and the window half-width (the range of the sensitivity slopes).
+    """
+    boot = np.asarray(boot, float)
+    window = np.asarray(window, float)
+    if not np.isfinite(slope):
+        return float("nan"), float("nan")
+    b_lo, b_hi = (np.percentile(boot, [2.5, 97.5]) if boot.size >= 10 else (slope, slope))
+    w_lo, w_hi = (window.min(), window.max()) if window.size else (slope, slope)
+    lo = slope - np.hypot(max(slope - b_lo, 0.0), max(slope - w_lo, 0.0))
+    hi = slope + np.hypot(max(b_hi - slope, 0.0), max(w_hi - slope, 0.0))
+    return float(lo), float(hi)

@@ -1,0 +1,350 @@
+"""Reading records (the only module that imports pandas).
+
+read_series    read one or several columns of a CSV, whitespace text (.txt/.dat) or .npy file
+TimeSeries     what read_series returns: the values, their column names and the sampling interval
+TIME_COLUMN_NAMES  names recognised as a time column when none is given
+
+Formats. ``.npy``: a 1-D or 2-D array (columns are named "0", "1", ...). ``.csv``: comma- or
+semicolon-separated (a semicolon file may use decimal commas), with or without a header row.
+Anything else (``.txt``, ``.dat``, ``.tsv``, TISEAN output): whitespace-separated, lines starting
+with ``#`` are comments, header optional. Without a header the columns are named "0", "1", ...
+
+Every error names the file, the column and the data row (1-based, counting data rows after
+the header) and, where it can, the line of the file, and says how to fix it.
+"""
+from __future__ import annotations
+
+import math
+import os
+import re
+from dataclasses import dataclass, field
+
+import numpy as np
+
+__all__ = ["read_series", "TimeSeries", "TIME_COLUMN_NAMES"]
+
+#: Column names (case-insensitive, units in brackets ignored) taken as the time column.
+TIME_COLUMN_NAMES = ("t", "time", "time_s", "t_s")
+#: Relative tolerance on the time step (allows for rounding of printed times).
+TIME_STEP_RTOL = 1e-3
+
+
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
+class TimeSeries:
+    """A record read from a file.
+
+    Attributes
+    ----------
+    data : ndarray, shape (n,) for one column or (n, c) for several
+        float64 values, read-only.
+    columns : tuple of str
+        Names of the returned columns, in order.
+    dt : float
+        Sampling interval in time units (1.0 when neither a time column nor `dt` was given).
+    dt_source : str
+        Where `dt` came from: ``"time column 't'"``, ``"given"`` or ``"default (no time column)"``.
+    time_column : str or None
+        The time column used, if any.
+    t0 : float
+        First time stamp (0.0 without a time column).
+    path : str
+        The file that was read.
+    notes : tuple of str
+        Choices made on the user's behalf (for example which column was taken).
+    """
+
+    data: np.ndarray
+    columns: tuple[str, ...]
+    dt: float
+    dt_source: str
+    time_column: str | None
+    t0: float
+    path: str
+    notes: tuple[str, ...] = field(default=())
+
+    def __post_init__(self):
+        arr = np.array(self.data, dtype=np.float64, copy=True)
+        arr.setflags(write=False)
+        object.__setattr__(self, "data", arr)
+
+    def __len__(self) -> int:
+        return int(self.data.shape[0])
+
+    @property
+    def time(self) -> np.ndarray:
+        """Time stamps t0 + i * dt."""
+        return self.t0 + self.dt * np.arange(len(self))
+
+
+def _norm(name: str) -> str:
+    name = re.sub(r"[\[(].*?[\])]", "", str(name)).strip().lower()
+    return name
+
+
+def _parses_as_float(token: str) -> bool:
+    try:
+        float(token.replace(",", "."))
+        return True
+    except ValueError:
+        return False
+
+
+def _first_data_lines(path: str, n: int = 5):
+    """First `n` non-empty, non-comment lines with their 1-based line numbers."""
+    out = []
+    with open(path, "r", encoding="utf-8", errors="replace") as fh:
+        for lineno, line in enumerate(fh, 1):
+            s = line.strip()
+            if not s or s.startswith("#"):
+                continue
+            out.append((lineno, s))
+            if len(out) >= n:
+                break
+    return out
+
+
+def _file_line_of_row(path: str, header: bool, row: int) -> int | None:
+    """File line (1-based) of data row `row` (1-based), skipping comments, blanks and the header."""
+    seen = -1 if header else 0
+    with open(path, "r", encoding="utf-8", errors="replace") as fh:
+        for lineno, line in enumerate(fh, 1):
+            s = line.strip()
+            if not s or s.startswith("#"):
+                continue
+            seen += 1
+            if seen == row:
+                return lineno
+    return None
+
+
+def _read_table(path: str):
+    """Return (DataFrame, has_header) for a text file; the frame's columns are strings."""
+    import pandas as pd
+
+    lines = _first_data_lines(path)
+    if not lines:
+        raise ValueError(f"{path}: the file is empty (no data rows); check that it is the right file")
+    first = lines[0][1]
+    ext = os.path.splitext(path)[1].lower()
+    if ext == ".csv" or "," in first or ";" in first:
+        sep = ";" if first.count(";") > first.count(",") else ","
+    else:
+        sep = r"\s+"
+    tokens = re.split(sep, first) if sep != r"\s+" else first.split()
+    tokens = [t.strip().strip('"').strip("'") for t in tokens]
+    header = not all(_parses_as_float(t) for t in tokens if t != "")
+    decimal = "."
+    if sep == ";":
+        probe = lines[1][1] if header and len(lines) > 1 else first
+        if "," in probe and "." not in probe:
+            decimal = ","
+    try:
+        df = pd.read_csv(
+            path, sep=sep, header=0 if header else None, comment="#", decimal=decimal,
+            skipinitialspace=True, engine="c",
+            skip_blank_lines=True,
+        )
+    except pd.errors.EmptyDataError:
+        raise ValueError(f"{path}: the file is empty (no data rows)") from None
+    except pd.errors.ParserError as exc:
+        raise ValueError(f"{path}: could not parse the file as a table ({exc}); check the separator "
+                         "and that every row has the same number of fields") from None
+    if len(df) == 0:
+        raise ValueError(f"{path}: the file has a header but no data rows")
+    df.columns = [str(c).strip() for c in df.columns]
+    return df, header
+
+
+def _resolve(spec, names: list[str], what: str, path: str) -> int:
+    """Index of column `spec` (name, case-insensitive name, or 0-based index)."""
+    avail = ", ".join(repr(n) for n in names)
+    if isinstance(spec, (int, np.integer)) and not isinstance(spec, bool):
+        if 0 <= spec < len(names):
+            return int(spec)
+        raise ValueError(f"{path}: {what} index {spec} is out of range: the file has {len(names)} "
+                         f"column(s) ({avail}); indices are 0-based")
+    spec = str(spec)
+    if spec in names:
+        return names.index(spec)
+    lowered = [n.lower() for n in names]
+    if spec.lower() in lowered:
+        return lowered.index(spec.lower())
+    if spec.isdigit() and int(spec) < len(names):
+        return int(spec)
+    raise ValueError(f"{path}: unknown {what} {spec!r}; available columns: {avail}")
+
+
+def _numeric_column(df, idx: int, name: str, path: str, header: bool) -> np.ndarray:
+    import pandas as pd
+
+    col = df.iloc[:, idx]
+    if not pd.api.types.is_numeric_dtype(col):
+        conv = pd.to_numeric(col, errors="coerce")
+        bad = conv.isna() & col.notna()
+        if bad.any():
+            row = int(np.flatnonzero(bad.to_numpy())[0]) + 1
+            line = _file_line_of_row(path, header, row)
+            where = f"data row {row}" + (f" (line {line} of the file)" if line else "")
+            raise ValueError(
+                f"{path}: column {name!r}, {where}: {str(col.iloc[row - 1])!r} is not a number; "
+                "fix or remove that row (only numeric values are allowed)"
+            )
+        col = conv
+    values = col.to_numpy(dtype=np.float64, na_value=np.nan)
+    _check_finite(values, name, path, header)
+    return values
+
+
+def _check_finite(values: np.ndarray, name: str, path: str, header: bool | None) -> None:
+    bad = ~np.isfinite(values)
+    if bad.any():
+        row = int(np.flatnonzero(bad)[0]) + 1
+        line = _file_line_of_row(path, header, row) if header is not None else None
+        where = f"data row {row}" + (f" (line {line} of the file)" if line else "")
+        raise ValueError(
+            f"{path}: column {name!r} has {int(bad.sum()):,} missing, NaN or infinite value(s), "
+            f"the first at {where}; remove or interpolate them before the analysis"
+        )
+
+
+def _time_step(t: np.ndarray, name: str, path: str) -> float:
+    if t.size < 2:
+        raise ValueError(f"{path}: time column {name!r} has fewer than 2 samples; cannot derive dt")
+    steps = np.diff(t)
+    if np.any(steps <= 0):
+        row = int(np.flatnonzero(steps <= 0)[0]) + 2
+        raise ValueError(
+            f"{path}: time column {name!r} is not strictly increasing (at data row {row}); "
+            "sort the record and remove duplicate time stamps"
+        )
+    dt = (t[-1] - t[0]) / (t.size - 1)
+    dev = np.abs(steps - dt)
+    tol = TIME_STEP_RTOL * dt
+    if np.any(dev > tol):
+        k = int(np.argmax(dev > tol))
+        raise ValueError(
+            f"{path}: time column {name!r} is not uniformly sampled: the step from data row {k + 1} "
+            f"to {k + 2} is {steps[k]:.6g}, the mean step is {dt:.6g} (tolerance {TIME_STEP_RTOL:.1%}); "
+            "resample the record onto a uniform grid first (for example numpy.interp or "
+            "pandas' resample/interpolate)"
+        )
+    return float(dt)
+
+
+def read_series(path, column=None, time_column=None, dt=None) -> TimeSeries:
+    """Read one or several numeric columns of a record.
+
+    Parameters
+    ----------
+    path : str or path-like
+        A ``.csv``, whitespace-separated text (``.txt``, ``.dat``, ...) or ``.npy`` file.
+    column : str, int, sequence of those, or None
+        Column name (exact, else case-insensitive) or 0-based index; a list gives an (n, c)
+        array for multivariate work. None takes the first column that is not the time column.
+    time_column : str, int or None
+        Column holding the time stamps. None looks for a column named t, time, time_s or t_s
+        (case-insensitive, units in brackets ignored). It must be uniformly sampled; it gives dt.
+    dt : float or None
+        Sampling interval in time units; overrides the time column. Default 1.0 (per sample)
+        when neither is available.
+
+    Returns
+    -------
+    TimeSeries
+
+    Raises
+    ------
+    FileNotFoundError
+        The file does not exist.
+    ValueError
+        Empty file, unknown column, text in a numeric column, NaN or inf, non-uniform or
+        non-increasing time column, or a non-positive dt. The message names the file, the
+        column and the row.
+    """
+    path = os.fspath(path)
+    if not os.path.exists(path):
+        raise FileNotFoundError(f"{path}: no such file")
+    if os.path.isdir(path):
+        raise ValueError(f"{path}: is a directory, not a data file")
+    if os.path.getsize(path) == 0:
+        raise ValueError(f"{path}: the file is empty (0 bytes)")
+    if dt is not None:
+        if not (isinstance(dt, (int, float)) and math.isfinite(dt) and dt > 0):
+            raise ValueError(f"dt must be a positive number of time units, got {dt!r}")
+        dt = float(dt)
+    notes = []
+    if path.lower().endswith(".npy"):
+        try:
+            arr = np.load(path, allow_pickle=False)
+        except Exception as exc:
+            raise ValueError(f"{path}: not a readable .npy file ({exc})") from None
+        if arr.ndim == 1:
+            arr = arr.reshape(-1, 1)
+        if arr.ndim != 2 or arr.shape[0] == 0:
+            raise ValueError(f"{path}: expected a non-empty 1-D or 2-D array, got shape {arr.shape}")
+        if not np.issubdtype(arr.dtype, np.number):
+            raise ValueError(f"{path}: array dtype {arr.dtype} is not numeric")
+        names = [str(i) for i in range(arr.shape[1])]
+
+        def getcol(i):
+            v = arr[:, i].astype(np.float64)
+            _check_finite(v, names[i], path, None)
+            return v
+
+        header = False
+    else:
+        df, header = _read_table(path)
+        names = list(df.columns) if header else [str(i) for i in range(df.shape[1])]
+        df.columns = names
+
+        def getcol(i):
+            return _numeric_column(df, i, names[i], path, header)
+
+    t_idx = None
+    if time_column is not None:
+        t_idx = _resolve(time_column, names, "time column", path)
+    else:
+        for i, n in enumerate(names):
+            if _norm(n) in TIME_COLUMN_NAMES:
+                t_idx = i
+                break
+    if column is None:
+        candidates = [i for i in range(len(names)) if i != t_idx]
+        if not candidates:
+            raise ValueError(f"{path}: the only column is the time column {names[t_idx]!r}; "
+                             "there is no data column to analyse")
+        idxs = [candidates[0]]
+        if len(candidates) > 1:
+            notes.append(f"no column given: using {names[idxs[0]]!r} "
+                         f"(columns: {', '.join(names)}); choose one with column=/--column")
+        single = True
+    elif isinstance(column, (list, tuple)):
+        if not column:
+            raise ValueError("column list is empty; name at least one column")
+        idxs = [_resolve(c, names, "column", path) for c in column]
+        single = False
+    else:
+        idxs = [_resolve(column, names, "column", path)]
+        single = True
+    cols = [getcol(i) for i in idxs]
+    t0 = 0.0
+    if t_idx is not None and t_idx not in idxs:
+        t = getcol(t_idx)
+        step = _time_step(t, names[t_idx], path)
+        t0 = float(t[0])
+        if dt is None:
+            dt, source = step, f"time column {names[t_idx]!r}"
+        else:
+            source = "given"
+            if abs(step - dt) > TIME_STEP_RTOL * dt:
+                notes.append(f"dt={dt:g} was given but time column {names[t_idx]!r} has step {step:.6g}; using the given dt")
+        tname = names[t_idx]
+    else:
+        tname = None
+        if dt is None:
+            dt, source = 1.0, "default (no time column)"
+        else:
+            source = "given"
+    data = cols[0] if single else np.column_stack(cols)
+    return TimeSeries(data=data, columns=tuple(names[i] for i in idxs), dt=float(dt),
+                      dt_source=source, time_column=tname, t0=t0, path=path, notes=tuple(notes))

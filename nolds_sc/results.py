@@ -1,0 +1,254 @@
+"""Result containers returned by the estimators (no numerics here).
+
+EstimateWarning        base class of every warning the estimators emit (and record)
+NoScalingRegionWarning the divergence curve has no linear region to fit
+FitInfo                the straight-line fit of a divergence curve and its diagnostics
+DivergenceCurve        mean log-divergence against the number of steps
+LyapunovResult         a largest-Lyapunov-exponent estimate with its evidence
+
+All dataclasses are frozen; their arrays are made read-only. ``to_dict()`` gives plain Python
+types (lists, floats, None for NaN) ready for ``json.dumps``; ``from_dict`` rebuilds the object.
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+__all__ = [
+    "EstimateWarning",
+    "NoScalingRegionWarning",
+    "FitInfo",
+    "DivergenceCurve",
+    "LyapunovResult",
+]
+
+LN2 = math.log(2.0)
+
+
+class EstimateWarning(UserWarning):
+    """An estimate was produced, but something about it needs the user's attention."""
+
+
+class NoScalingRegionWarning(EstimateWarning):
+    """The divergence curve has no region of exponential growth: no exponent can be read off it."""
+
+
+def _readonly(arr, dtype=float) -> np.ndarray:
+    a = np.array(arr, dtype=dtype, copy=True)
+    a.setflags(write=False)
+    return a
+
+
+def _plain(value: Any) -> Any:
+    """Convert numpy scalars/arrays and NaN to JSON-friendly Python values."""
+    if isinstance(value, np.ndarray):
+        return [_plain(v) for v in value.tolist()]
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    if isinstance(value, dict):
+        return {str(k): _plain(v) for k, v in value.items()}
+    if isinstance(value, (np.floating, float)):
+        v = float(value)
+        return v if math.isfinite(v) else None
+    if isinstance(value, (np.integer,)):
+        return int(value)
+    if isinstance(value, np.bool_):
+        return bool(value)
+    if dataclasses.is_dataclass(value):
+        return value.to_dict()
+    return value
+
+
+def _nan(v):
+    return float("nan") if v is None else v
+
+
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
+class FitInfo:
+    """Straight-line fit of a divergence curve.
+
+    Attributes
+    ----------
+    range : (int, int)
+        First and last step k of the fitted points (inclusive), in samples.
+    slope : float
+        Fitted slope in nats per sample (NaN when nothing could be fitted).
+    intercept : float
+        Fitted value at k = 0, in nats.
+    r2 : float
+        Coefficient of determination of the fit over `range`.
+    chosen : str
+        ``"auto"`` (scaling-region detector), ``"user"`` (fit_range given) or ``"none"``.
+    scaling_region : bool
+        True when `range` satisfies the detector's criteria of a scaling region.
+    drift : float
+        Relative change of the local slope across the range (from a quadratic fit): 0 for a
+        straight line.
+    rise : float
+        Increase of the fitted line across the range, in nats.
+    residual : float
+        RMS residual of the linear fit divided by `rise`.
+    window_slopes : ndarray
+        Slopes (nats per sample) of the fits over the range with both ends moved by about 10 %:
+        the sensitivity to the fit window.
+    bootstrap_slopes : ndarray
+        Slopes (nats per sample) over `range` of block-bootstrap resamples of the reference points.
+    """
+
+    range: tuple[int, int] | None
+    slope: float
+    intercept: float
+    r2: float
+    chosen: str
+    scaling_region: bool
+    drift: float
+    rise: float
+    residual: float
+    window_slopes: np.ndarray = field(default_factory=lambda: _readonly([]))
+    bootstrap_slopes: np.ndarray = field(default_factory=lambda: _readonly([]))
+
+    def __post_init__(self):
+        object.__setattr__(self, "window_slopes", _readonly(self.window_slopes))
+        object.__setattr__(self, "bootstrap_slopes", _readonly(self.bootstrap_slopes))
+        if self.range is not None:
+            object.__setattr__(self, "range", (int(self.range[0]), int(self.range[1])))
+
+    def to_dict(self) -> dict:
+        return {f.name: _plain(getattr(self, f.name)) for f in dataclasses.fields(self)}
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "FitInfo":
+        d = dict(d)
+        for key in ("slope", "intercept", "r2", "drift", "rise", "residual"):
+            d[key] = _nan(d[key])
+        d["range"] = None if d["range"] is None else tuple(d["range"])
+        return cls(**d)
+
+
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
+class DivergenceCurve:
+    """Mean logarithmic divergence of neighbouring trajectories.
+
+    Attributes
+    ----------
+    steps : ndarray of int
+        k = 0, 1, ..., max_steps (samples).
+    time : ndarray
+        k * dt (time units).
+    mean_log_divergence : ndarray
+        <ln d(k)> over reference points, in nats (NaN where every distance was zero).
+    counts : ndarray of int
+        Number of pairs with nonzero distance that entered each mean.
+    saturation_level : float
+        Mean ln distance between random pairs of points: the level the curve saturates at.
+    """
+
+    steps: np.ndarray
+    time: np.ndarray
+    mean_log_divergence: np.ndarray
+    counts: np.ndarray
+    saturation_level: float
+
+    def __post_init__(self):
+        object.__setattr__(self, "steps", _readonly(self.steps, int))
+        object.__setattr__(self, "time", _readonly(self.time))
+        object.__setattr__(self, "mean_log_divergence", _readonly(self.mean_log_divergence))
+        object.__setattr__(self, "counts", _readonly(self.counts, int))
+
+    def to_dict(self) -> dict:
+        return {f.name: _plain(getattr(self, f.name)) for f in dataclasses.fields(self)}
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "DivergenceCurve":
+        d = dict(d)
+        d["mean_log_divergence"] = [_nan(v) for v in d["mean_log_divergence"]]
+        d["saturation_level"] = _nan(d["saturation_level"])
+        return cls(**d)
+
+
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
+class LyapunovResult:
+    """Largest Lyapunov exponent estimated from a divergence curve.
+
+    Attributes
+    ----------
+    exponent : float
+        Largest exponent in nats per time unit (slope / dt). NaN when the curve shows no
+        exponential divergence that could be measured (see `divergence` and `warnings`).
+    exponent_per_sample : float
+        The same in nats per sample.
+    exponent_bits : float
+        The same in bits per time unit (nats / ln 2), the unit of Wolf et al. (1985).
+    ci95 : (float, float)
+        95 % interval in nats per time unit, combining the spread over reference points (block
+        bootstrap) and the sensitivity to the fit window.
+    method : str
+        ``"rosenstein"``.
+    divergence : str
+        What the curve shows: ``"exponential"`` (a scaling region was found), ``"bounded"`` (the
+        distances stay small: periodic motion, exponent <= 0), ``"immediate"`` (neighbours separate
+        to the attractor size within one step: noise or undersampling), ``"non-exponential"``
+        (growth that is not exponential: red noise, quasi-periodic drift) or ``"user-range"``.
+    curve : DivergenceCurve
+        The diagnostic curve the exponent was read from.
+    fit : FitInfo
+        The fit, its range, quality and sensitivity.
+    params : dict
+        Parameters actually used (dim, tau, theiler, dt, max_steps, metric, ...) and ``auto``,
+        the list of those chosen automatically.
+    n_points : int
+        Number of reference points (delay vectors whose neighbours were followed).
+    n_samples : int
+        Length of the input series.
+    half_exponents : (float, float)
+        The exponent (nats per time unit) over the same fit range from the first and from the
+        second half of the record alone (NaN when not computed).
+    warnings : tuple of str
+        Everything the user should know before trusting the number.
+    """
+
+    exponent: float
+    exponent_per_sample: float
+    exponent_bits: float
+    ci95: tuple[float, float]
+    method: str
+    divergence: str
+    curve: DivergenceCurve
+    fit: FitInfo
+    params: dict
+    n_points: int
+    n_samples: int
+    half_exponents: tuple[float, float] = (float("nan"), float("nan"))
+    warnings: tuple[str, ...] = ()
+
+    def __post_init__(self):
+        object.__setattr__(self, "ci95", (float(self.ci95[0]), float(self.ci95[1])))
+        object.__setattr__(self, "half_exponents",
+                           (float(self.half_exponents[0]), float(self.half_exponents[1])))
+        object.__setattr__(self, "warnings", tuple(self.warnings))
+        object.__setattr__(self, "params", dict(self.params))
+
+    @property
+    def ci95_per_sample(self) -> tuple[float, float]:
+        dt = self.params["dt"]
+        return (self.ci95[0] * dt, self.ci95[1] * dt)
+
+    def to_dict(self) -> dict:
+        out = {f.name: _plain(getattr(self, f.name)) for f in dataclasses.fields(self)}
+        return out
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "LyapunovResult":
+        d = dict(d)
+        for key in ("exponent", "exponent_per_sample", "exponent_bits"):
+            d[key] = _nan(d[key])
+        d["ci95"] = tuple(_nan(v) for v in d["ci95"])
+        d["half_exponents"] = tuple(_nan(v) for v in d["half_exponents"])
+        d["curve"] = DivergenceCurve.from_dict(d["curve"])
+        d["fit"] = FitInfo.from_dict(d["fit"])
+        d["warnings"] = tuple(d["warnings"])
+        return cls(**d)

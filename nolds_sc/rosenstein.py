@@ -1,0 +1,405 @@
+"""Largest Lyapunov exponent by the method of Rosenstein, Collins & De Luca (1993).
+
+lyap_rosenstein           exponent, divergence curve, automatic fit range, interval, warnings
+rosenstein_min_length     the shortest series lyap_rosenstein accepts for given parameters
+refit_rosenstein          a new result from the same curve with another fit range
+
+Algorithm. Delay-embed the series; for every reference vector i find its nearest neighbour j
+with |i - j| > theiler (both among the first M - max_steps vectors, so that every pair can be
+followed for max_steps steps); follow both for k = 0..max_steps steps and average ln ||X[i+k] -
+X[j+k]|| over the pairs. The curve rises with slope lambda (nats per sample) in its scaling
+region, which `nolds_sc.fit.find_scaling_region` locates. The interval combines a block
+bootstrap over the reference points (contiguous blocks, so correlated references are resampled
+together) and the sensitivity of the slope to moving the ends of the fit window.
+
+When the curve has no scaling region the exponent is NaN, never a slope of something else; the
+`divergence` field says what the curve shows instead (bounded, immediate, non-exponential).
+"""
+from __future__ import annotations
+
+import math
+import warnings as _warnings
+
+import numpy as np
+
+from . import _kernels
+from ._validation import as_points, as_rng, as_series, check_int, check_min_length, check_positive
+from .embed import delay_embed, embed_multivariate
+from .fit import (
+    DETECTOR_DEFAULTS,
+    bootstrap_block_slopes,
+    combine_interval,
+    find_scaling_region,
+    linear_fit,
+    window_sensitivity,
+    window_stats,
+)
+from .neighbors import metric_code
+from .results import (
+    LN2,
+    DivergenceCurve,
+    EstimateWarning,
+    FitInfo,
+    LyapunovResult,
+    NoScalingRegionWarning,
+)
+from .theiler import default_theiler
+
+__all__ = ["lyap_rosenstein", "rosenstein_min_length", "refit_rosenstein", "MIN_REFERENCES"]
+
+#: Reference points needed beyond the 2 * (theiler + 1) that a Theiler window removes.
+MIN_REFERENCES = 20
+#: Upper limit of the automatic max_steps search.
+MAX_AUTO_STEPS = 20_000
+_LEAF = 16
+
+
+def rosenstein_min_length(*, dim: int, tau: int, theiler: int, max_steps: int) -> int:
+    """Shortest series `lyap_rosenstein` accepts: (dim-1)*tau + max_steps + 2*(theiler+1) + MIN_REFERENCES."""
+    return (dim - 1) * tau + max_steps + 2 * (theiler + 1) + MIN_REFERENCES
+
+
+def _embed(x, dim, tau):
+    arr = np.asarray(x) if not hasattr(x, "to_numpy") else x.to_numpy()
+    if arr.ndim == 2 and arr.shape[1] > 1:
+        pts = as_points(arr, name="x")
+        return pts, embed_multivariate(pts, dim, tau), pts[:, 0]
+    xs = as_series(x)
+    return xs, np.ascontiguousarray(delay_embed(xs, dim, tau)), xs
+
+
+def _saturation_level(points, theiler, metric, rng, n_pairs=4000):
+    """Mean ln distance between random pairs of points more than `theiler` apart."""
+    m = points.shape[0]
+    i = rng.integers(0, m, size=n_pairs)
+    j = rng.integers(0, m, size=n_pairs)
+    ok = np.abs(i - j) > theiler
+    diff = points[i[ok]] - points[j[ok]]
+    d = np.sqrt((diff**2).sum(axis=1)) if metric == _kernels.EUCLIDEAN else np.abs(diff).max(axis=1)
+    d = d[d > 0]
+    return float(np.mean(np.log(d))) if d.size else float("nan")
+
+
+def _divergence(points, theiler, max_steps, metric, n_blocks_max=64):
+    """Neighbour search and per-block divergence sums for a given max_steps."""
+    m = points.shape[0]
+    n_ref = m - max_steps
+    ref = points[:n_ref]
+    tree = _kernels.kdtree_build(ref, _LEAF)
+    nn, _ = _kernels.kdtree_nearest_theiler(ref, *tree, theiler, metric, int(min(n_ref, 256)))
+    n_blocks = int(np.clip(n_ref // (10 * (theiler + 1)), 4, n_blocks_max))
+    n_blocks = min(n_blocks, n_ref)
+    edges = np.linspace(0, n_ref, n_blocks + 1).round().astype(np.int64)
+    sums, counts = _kernels.divergence_blocks(points, nn, n_ref, max_steps, metric, edges)
+    return n_ref, sums, counts
+
+
+def _mean_curve(sums, counts):
+    c = counts.sum(axis=0)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        y = sums.sum(axis=0) / c
+    y[c == 0] = np.nan
+    return y, c
+
+
+def _is_saturated(y, sat_level):
+    """True once the curve has reached (or flattened near) its saturation level."""
+    finite = y[np.isfinite(y)]
+    if finite.size < 8:
+        return False
+    tail = finite[-max(4, finite.size // 5):]
+    if np.isfinite(sat_level) and tail.mean() >= sat_level - 1.0:
+        return True
+    rise_total = np.nanmax(finite) - finite[0]
+    tail_slope = linear_fit(np.arange(tail.size), tail)[0]
+    return rise_total > 0 and tail_slope * finite.size < 0.05 * rise_total
+
+
+def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int | None = None,
+                    max_steps: int | None = None, fit_range: tuple[int, int] | None = None,
+                    metric: str = "euclidean", n_boot: int = 200, random_state=0,
+                    detector: dict | None = None, check_halves: bool = True) -> LyapunovResult:
+    """Largest Lyapunov exponent of a time series (Rosenstein et al. 1993).
+
+    Parameters
+    ----------
+    x : array_like, shape (n,) or (n, c)
+        The series, sampled every `dt`. With c > 1 columns every channel is delay-embedded with
+        `dim` and `tau` and the delay vectors are put side by side.
+    dim : int
+        Embedding dimension (per channel).
+    tau : int
+        Delay in samples.
+    dt : float
+        Sampling interval in time units; the exponent is reported per time unit (slope / dt).
+    theiler : int or None
+        Theiler window in samples; None uses `nolds_sc.theiler.default_theiler` (the larger of
+        the mean period and the 1/e autocorrelation time), which is safe for flows.
+    max_steps : int or None
+        Number of steps k the neighbours are followed. None doubles from max(20, 5 * theiler)
+        until the curve saturates (at most 20,000 steps or what the data allow).
+    fit_range : (int, int) or None
+        Inclusive range of k to fit. None lets the scaling-region detector choose.
+    metric : {"euclidean", "chebyshev"}
+    n_boot : int
+        Block-bootstrap resamples for the interval.
+    random_state : None, int or numpy Generator
+        Seeds the bootstrap and the saturation-level sample (the exponent itself is exact).
+    detector : dict or None
+        Overrides of ``nolds_sc.fit.DETECTOR_DEFAULTS`` (min_rise, max_drift, max_residual,
+        min_points).
+    check_halves : bool
+        Repeat the estimate, over the same fit range, on the first and on the second half of
+        the record. The two halves' exponents are reported in `half_exponents`; their
+        difference from the full-record value (the dependence on record length: Rosenstein
+        estimates on flows converge slowly, from below) widens the interval on that side, and
+        a large disagreement between the halves (non-stationarity) is warned about.
+
+    Returns
+    -------
+    LyapunovResult
+        `exponent` in nats per time unit (NaN when no scaling region exists), `ci95`, the
+        `curve`, the `fit`, `params` (with ``auto``: the parameters chosen automatically),
+        `divergence` and `warnings`.
+
+    Raises
+    ------
+    ValueError
+        Series too short (below `rosenstein_min_length`), NaN/inf in the data, bad parameters.
+
+    Notes
+    -----
+    The curve of a flow is often steeper over its first time unit or so (the separation turns
+    into the unstable direction) and always flattens at the attractor size; the detector keeps
+    to the straight part. Noise gives a curve that jumps to saturation in one step: the existing
+    tools fit that jump and report 0.14-0.18 per sample; here it is classified "immediate" and
+    the exponent is NaN. A flow sampled finely needs a Theiler window of about a mean period.
+
+    References
+    ----------
+    M. T. Rosenstein, J. J. Collins, C. J. De Luca, "A practical method for calculating largest
+    Lyapunov exponents from small data sets", Physica D 65 (1993) 117-134.
+    J. Theiler, "Spurious dimension from correlation algorithms applied to limited time-series
+    data", Phys. Rev. A 34 (1986) 2427.
+
+    Examples
+    --------
+    >>> from nolds_sc import datasets, lyap_rosenstein
+    >>> x = datasets.henon(10_000, random_state=0)[:, 0]
+    >>> res = lyap_rosenstein(x, dim=2, tau=1)
+    >>> round(res.exponent, 2)
+    0.42
+    """
+    dim = check_int(dim, "dim", minimum=1)
+    tau = check_int(tau, "tau", minimum=1)
+    dt = check_positive(dt, "dt")
+    code = metric_code(metric)
+    n_boot = check_int(n_boot, "n_boot", minimum=0)
+    rng = as_rng(random_state)
+    raw, points, first = _embed(x, dim, tau)
+    n = raw.shape[0]
+    auto = []
+    if theiler is None:
+        theiler = default_theiler(first)
+        auto.append("theiler")
+    theiler = check_int(theiler, "theiler", minimum=0)
+    if max_steps is None:
+        auto.append("max_steps")
+        steps = max(20, 5 * theiler)
+    else:
+        steps = check_int(max_steps, "max_steps", minimum=2)
+    what = f"dim={dim}, tau={tau}, max_steps={steps}, theiler={theiler}"
+    check_min_length(n, rosenstein_min_length(dim=dim, tau=tau, theiler=theiler, max_steps=steps),
+                     what, "use a longer record or lower dim, tau, max_steps or theiler")
+    if fit_range is not None:
+        k0, k1 = (check_int(v, "fit_range", minimum=0) for v in fit_range)
+        if not k0 < k1:
+            raise ValueError(f"fit_range must be (k0, k1) with k0 < k1, got {fit_range!r}")
+        if max_steps is not None and k1 > steps:
+            raise ValueError(f"fit_range ends at k={k1} beyond max_steps={steps}; raise max_steps")
+        steps = max(steps, k1)
+    sat = _saturation_level(points, theiler, code, rng)
+    m = points.shape[0]
+    # largest max_steps that leaves enough reference points
+    cap = m - 2 * (theiler + 1) - MIN_REFERENCES
+    while True:
+        n_ref, sums, counts = _divergence(points, theiler, steps, code)
+        y, cnt = _mean_curve(sums, counts)
+        if "max_steps" not in auto or _is_saturated(y, sat):
+            break
+        new = min(2 * steps, cap, MAX_AUTO_STEPS)
+        if new <= steps:
+            break
+        steps = new
+    notes = []
+    halves = _half_curves(points, theiler, steps, code) if check_halves else None
+    if check_halves and halves is None:
+        notes.append("the record is too short to repeat the estimate on each half; the interval "
+                     "does not include the dependence on the record length")
+    if not _is_saturated(y, sat):
+        notes.append(
+            f"the divergence curve has not saturated by max_steps={steps}: the scaling region may "
+            "extend further; raise max_steps"
+        )
+    result = _assemble(
+        y, cnt, sat, dt=dt, fit_range=fit_range, n_boot=n_boot, rng=rng, detector=detector,
+        params=dict(dim=dim, tau=tau, theiler=theiler, dt=dt, max_steps=steps, metric=metric,
+                    n_blocks=int(sums.shape[0]), auto=auto),
+        n_points=n_ref, n_samples=n, notes=notes, blocks=(sums, counts), halves=halves,
+    )
+    return result
+
+
+def _half_curves(points, theiler, steps, code):
+    """Mean divergence curves of the first and the second half of the delay vectors (or None)."""
+    m = points.shape[0]
+    h = m // 2
+    if h - steps < 2 * (theiler + 1) + MIN_REFERENCES:
+        return None
+    out = []
+    for part in (points[:h], points[h:]):
+        _, s, c = _divergence(np.ascontiguousarray(part), theiler, steps, code)
+        out.append(_mean_curve(s, c)[0])
+    return out
+
+
+def _classify(y, sat, window):
+    """What a curve without a scaling region shows: bounded, immediate or non-exponential.
+
+    "immediate": once the embedding window (`window` = (dim-1)*tau + 1 steps, after which two
+    delay vectors share no sample of their own past) has passed, the curve stays within half of
+    its way to the saturation level: neighbours forget each other as fast as noise does.
+    """
+    finite = np.isfinite(y)
+    if finite.sum() < 2:
+        return "bounded"
+    yk = y[finite]
+    start = yk[0]
+    later = yk[min(window, yk.size - 1):]
+    span = (sat - start) if np.isfinite(sat) else np.nan
+    if np.isfinite(span) and span > 0 and (later.min() - start) > 0.5 * span:
+        return "immediate"
+    if np.nanmax(later) - start < DETECTOR_DEFAULTS["min_rise"]:
+        return "bounded"
+    return "non-exponential"
+
+
+_NO_REGION_MESSAGES = {
+    "bounded": (
+        "no exponential divergence: the neighbour distances stay bounded (the exponent shown is "
+        "the overall slope over k = 1..max_steps); consistent with periodic motion, largest "
+        "exponent about 0 or negative"
+    ),
+    "immediate": (
+        "no scaling region: neighbours separate to the attractor size as soon as their delay "
+        "vectors stop sharing samples, as for noise or a badly undersampled record; no exponent "
+        "can be estimated (NaN)"
+    ),
+    "non-exponential": (
+        "no scaling region: the divergence grows, but not exponentially (the local slope keeps "
+        "changing), as for red noise or quasi-periodic drift; no exponent can be estimated (NaN). "
+        "Check the embedding, or give a fit range to force a fit"
+    ),
+}
+
+
+def _half_slopes(halves, a, b):
+    if halves is None:
+        return (float("nan"), float("nan"))
+    k = np.arange(a, b + 1)
+    return tuple(linear_fit(k, h[a : b + 1])[0] if np.all(np.isfinite(h[a : b + 1]))
+                 else float("nan") for h in halves)
+
+
+def _assemble(y, cnt, sat, *, dt, fit_range, n_boot, rng, detector, params, n_points,
+              n_samples, notes, blocks, halves=None):
+    """Choose the fit range, fit, build the interval and the warnings, and return the result."""
+    cfg = dict(DETECTOR_DEFAULTS)
+    cfg.update(detector or {})
+    warn = list(notes)
+    # 1. the fit range
+    if fit_range is not None:
+        a, b = int(fit_range[0]), int(fit_range[1])
+        chosen, divergence = "user", "user-range"
+    else:
+        found = find_scaling_region(y, **cfg)
+        if found is not None:
+            (a, b), chosen, divergence = found, "auto", "exponential"
+        else:
+            divergence = _classify(y, sat, (params["dim"] - 1) * params["tau"] + 1)
+            chosen = "none"
+            a, b = (1, y.size - 1) if divergence == "bounded" else (None, None)
+            warn.append(_NO_REGION_MESSAGES[divergence])
+            _warnings.warn(warn[-1], NoScalingRegionWarning, stacklevel=3)
+    # 2. the fit, its sensitivity and the interval
+    nan = float("nan")
+    slope = intercept = r2 = rise = residual = drift = lo = hi = nan
+    wslopes = bslopes = np.array([])
+    half = (nan, nan)
+    region = False
+    if a is not None:
+        slope, intercept, r2, rise, residual, drift = window_stats(y, a, b)
+        region = bool(np.isfinite(slope) and slope > 0 and rise >= cfg["min_rise"]
+                      and drift <= cfg["max_drift"] and residual <= cfg["max_residual"])
+        wslopes = window_sensitivity(y, a, b)
+        if n_boot and blocks is not None:
+            bslopes = bootstrap_block_slopes(*blocks, a, b, n_boot=n_boot, rng=rng)
+        lo, hi = combine_interval(slope, bslopes, wslopes)
+        half = _half_slopes(halves, a, b)
+        if all(np.isfinite(half)):
+            trend = slope - 0.5 * (half[0] + half[1])  # dependence on record length
+            if trend > 0:
+                hi += trend
+            else:
+                lo += trend
+            if abs(half[0] - half[1]) > (hi - lo):
+                warn.append(
+                    f"the two halves of the record give different exponents ({half[0] / dt:.4g} "
+                    f"and {half[1] / dt:.4g} per time unit, further apart than the interval is "
+                    "wide): the record may be non-stationary"
+                )
+    # 3. warnings about the quality of what was fitted
+    if chosen == "user" and not region:
+        warn.append(
+            f"the given fit range {a}:{b} is not a scaling region (rise {rise:.2f} nats, "
+            f"slope drift {drift:.0%}, residual {residual:.1%}); the slope may not be an exponent"
+        )
+    if region and r2 < 0.98:
+        warn.append(f"fit quality is low (r2 = {r2:.3f}) over the scaling region")
+    if region and np.isfinite(lo) and (hi - lo) > abs(slope):
+        warn.append("the 95 % interval is wider than the estimate: the exponent is poorly determined")
+    for msg in warn[len(notes):]:
+        if "no scaling region" not in msg and "no exponential divergence" not in msg:
+            _warnings.warn(msg, EstimateWarning, stacklevel=3)
+    for msg in notes:
+        _warnings.warn(msg, EstimateWarning, stacklevel=3)
+    steps = np.arange(y.size)
+    curve = DivergenceCurve(steps=steps, time=steps * dt, mean_log_divergence=y, counts=cnt,
+                            saturation_level=sat)
+    fit = FitInfo(range=None if a is None else (a, b), slope=slope, intercept=intercept, r2=r2,
+                  chosen=chosen, scaling_region=region, drift=drift, rise=rise,
+                  residual=residual, window_slopes=wslopes, bootstrap_slopes=bslopes)
+    return LyapunovResult(
+        exponent=slope / dt, exponent_per_sample=slope, exponent_bits=slope / dt / LN2,
+        ci95=(lo / dt, hi / dt), method="rosenstein", divergence=divergence, curve=curve,
+        fit=fit, params=params, n_points=int(n_points), n_samples=int(n_samples),
+        half_exponents=(half[0] / dt, half[1] / dt), warnings=tuple(warn),
+    )
+
+
+def refit_rosenstein(result: LyapunovResult, fit_range: tuple[int, int]) -> LyapunovResult:
+    """Return a new result with the exponent refitted over `fit_range` of the same curve.
+
+    The per-block sums are not kept in a result, so the new interval reflects only the
+    sensitivity to the fit window.
+    """
+    y = np.array(result.curve.mean_log_divergence)
+    a, b = (check_int(v, "fit_range", minimum=0) for v in fit_range)
+    if not a < b < y.size:
+        raise ValueError(f"fit_range must satisfy 0 <= k0 < k1 <= {y.size - 1}, got {fit_range!r}")
+    return _assemble(
+        y, np.array(result.curve.counts), result.curve.saturation_level, dt=result.params["dt"],
+        fit_range=(a, b), n_boot=0, rng=np.random.default_rng(0), detector=None,
+        params=result.params, n_points=result.n_points, n_samples=result.n_samples, notes=[],
+        blocks=None,
+    )
