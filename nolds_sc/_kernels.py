@@ -272,3 +272,82 @@ def divergence_blocks(points, nn, n_ref, max_steps, metric, block_edges):
                         sums[b, k] += math.log(acc)
                     counts[b, k] += 1
     return sums, counts
+
+
+@njit(cache=True)
+def _line_fit(y, a, b):
+    """Least-squares line through (k, y[k]) for k = a..b: (slope, intercept, sse)."""
+    n = b - a + 1
+    km = 0.5 * (a + b)
+    ym = 0.0
+    for k in range(a, b + 1):
+        ym += y[k]
+    ym /= n
+    sxx = 0.0
+    sxy = 0.0
+    for k in range(a, b + 1):
+        dk = k - km
+        sxx += dk * dk
+        sxy += dk * (y[k] - ym)
+    slope = sxy / sxx
+    intercept = ym - slope * km
+    sse = 0.0
+    for k in range(a, b + 1):
+        r = y[k] - (intercept + slope * k)
+        sse += r * r
+    return slope, intercept, sse
+
+
+@njit(cache=True)
+def window_scan(y, grid, min_points):
+    """Straight-line diagnostics of every window [grid[i], grid[j]], i < j (see fit.window_stats).
+
+    Returns (a, b, slope, rise, residual, drift) arrays over windows with at least `min_points`
+    points and only finite values.
+    """
+    g = grid.shape[0]
+    cap = g * (g - 1) // 2
+    A = np.empty(cap, np.int64)
+    B = np.empty(cap, np.int64)
+    S = np.empty(cap)
+    R = np.empty(cap)
+    RES = np.empty(cap)
+    D = np.empty(cap)
+    finite_upto = np.empty(y.shape[0], np.int64)  # index of the next non-finite value
+    nxt = y.shape[0]
+    for k in range(y.shape[0] - 1, -1, -1):
+        if not np.isfinite(y[k]):
+            nxt = k
+        finite_upto[k] = nxt
+    sub = np.empty(4)
+    m = 0
+    for i in range(g):
+        a = grid[i]
+        for j in range(i + 1, g):
+            b = grid[j]
+            n = b - a + 1
+            if n < min_points or n < 3 or finite_upto[a] <= b:
+                continue
+            slope, intercept, sse = _line_fit(y, a, b)
+            rise = slope * (b - a)
+            rms = math.sqrt(sse / n)
+            residual = rms / abs(rise) if rise != 0.0 else np.inf
+            parts = 4 if n >= 12 else 2
+            for p in range(parts):
+                e0 = a + int(np.round(p * (n - 1) / parts))
+                e1 = a + int(np.round((p + 1) * (n - 1) / parts))
+                sub[p] = _line_fit(y, e0, e1)[0]
+            lo = sub[0]
+            hi = sub[0]
+            for p in range(1, parts):
+                lo = min(lo, sub[p])
+                hi = max(hi, sub[p])
+            drift = (hi - lo) / abs(slope) if slope != 0.0 else np.inf
+            A[m] = a
+            B[m] = b
+            S[m] = slope
+            R[m] = rise
+            RES[m] = residual
+            D[m] = drift
+            m += 1
+    return A[:m], B[:m], S[:m], R[:m], RES[:m], D[:m]

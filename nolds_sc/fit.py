@@ -29,6 +29,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import _kernels
+
 __all__ = [
     "linear_fit",
     "window_stats",
@@ -79,7 +81,7 @@ def window_stats(y, a: int, b: int):
     residual = rms / abs(rise) if rise != 0 else np.inf
     # straightness: slopes of the window's quarters (halves if short) must agree
     parts = 4 if seg.size >= 12 else 2
-    edges = np.linspace(0, seg.size - 1, parts + 1).round().astype(int)
+    edges = np.round(np.arange(parts + 1) * (seg.size - 1) / parts).astype(int)
     sub = [linear_fit(k[e0 : e1 + 1], seg[e0 : e1 + 1])[0] for e0, e1 in zip(edges[:-1], edges[1:])]
     drift = (max(sub) - min(sub)) / abs(slope) if slope != 0 else np.inf
     return slope, intercept, r2, rise, residual, float(drift)
@@ -112,24 +114,19 @@ def find_scaling_region(y, *, min_rise: float | None = None, max_drift: float | 
                      ("max_residual", max_residual), ("min_points", min_points)):
         if val is not None:
             cfg[key] = val
-    y = np.asarray(y, float)
-    grid = _grid(y.size)
-    best = None
-    best_key = None
-    for ia, a in enumerate(grid):
-        for b in grid[ia + 1 :]:
-            if b - a + 1 < cfg["min_points"]:
-                continue
-            slope, _, _, rise, residual, drift = window_stats(y, int(a), int(b))
-            if not np.isfinite(slope) or slope <= 0 or rise < cfg["min_rise"]:
-                continue
-            if drift > cfg["max_drift"] or residual > cfg["max_residual"]:
-                continue
-            key = ((b - a) * (1.0 - drift / cfg["max_drift"]), -drift)
-            if best_key is None or key > best_key:
-                best_key = key
-                best = (int(a), int(b))
-    return best
+    y = np.ascontiguousarray(y, dtype=float)
+    if y.size < 3:
+        return None
+    grid = _grid(y.size).astype(np.int64)
+    a, b, slope, rise, residual, drift = _kernels.window_scan(y, grid, int(cfg["min_points"]))
+    ok = ((slope > 0) & (rise >= cfg["min_rise"]) & (drift <= cfg["max_drift"])
+          & (residual <= cfg["max_residual"]))
+    if not ok.any():
+        return None
+    a, b, drift = a[ok], b[ok], drift[ok]
+    score = (b - a) * (1.0 - drift / cfg["max_drift"])
+    best = np.lexsort((drift, -score))[0]  # highest score, then the straighter window
+    return int(a[best]), int(b[best])
 
 
 def window_sensitivity(y, a: int, b: int, *, fraction: float = 0.1):
@@ -160,18 +157,20 @@ def bootstrap_block_slopes(block_sums, block_counts, a: int, b: int, *, n_boot: 
     references in block i (contiguous in time, so that the resampling respects their correlation).
     """
     n_blocks = block_sums.shape[0]
-    k = np.arange(a, b + 1)
+    k = np.arange(a, b + 1, dtype=float)
     s = block_sums[:, a : b + 1]
     c = block_counts[:, a : b + 1]
-    slopes = np.empty(n_boot)
-    for r in range(n_boot):
-        pick = rng.integers(0, n_blocks, size=n_blocks)
-        cs = c[pick].sum(axis=0)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            curve = s[pick].sum(axis=0) / cs
-        ok = np.isfinite(curve)
-        slopes[r] = linear_fit(k[ok], curve[ok])[0] if ok.sum() >= 2 else np.nan
-    return slopes[np.isfinite(slopes)]
+    # how often each block is drawn in each resample, then all resampled curves at once
+    picks = rng.integers(0, n_blocks, size=(n_boot, n_blocks))
+    weights = np.zeros((n_boot, n_blocks))
+    np.add.at(weights, (np.repeat(np.arange(n_boot), n_blocks), picks.ravel()), 1.0)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        curves = (weights @ s) / (weights @ c)
+    good = np.all(np.isfinite(curves), axis=1)
+    curves = curves[good]
+    dk = k - k.mean()
+    slopes = (curves - curves.mean(axis=1, keepdims=True)) @ dk / (dk @ dk)
+    return slopes
 
 
 def combine_interval(slope: float, boot, window) -> tuple[float, float]:

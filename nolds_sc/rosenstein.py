@@ -89,8 +89,13 @@ def _divergence(points, theiler, max_steps, metric, n_blocks_max=64):
     nn, _ = _kernels.kdtree_nearest_theiler(ref, *tree, theiler, metric, int(min(n_ref, 256)))
     n_blocks = int(np.clip(n_ref // (10 * (theiler + 1)), 4, n_blocks_max))
     n_blocks = min(n_blocks, n_ref)
-    edges = np.linspace(0, n_ref, n_blocks + 1).round().astype(np.int64)
+    # the kernel runs over 16 sub-blocks per block (load balance across threads); the bootstrap
+    # resamples whole blocks (contiguous in time, longer than the Theiler window)
+    sub = 16 if n_ref >= 16 * n_blocks else 1
+    edges = np.linspace(0, n_ref, n_blocks * sub + 1).round().astype(np.int64)
     sums, counts = _kernels.divergence_blocks(points, nn, n_ref, max_steps, metric, edges)
+    sums = sums.reshape(n_blocks, sub, -1).sum(axis=1)
+    counts = counts.reshape(n_blocks, sub, -1).sum(axis=1)
     return n_ref, sums, counts
 
 
@@ -102,17 +107,20 @@ def _mean_curve(sums, counts):
     return y, c
 
 
-def _is_saturated(y, sat_level):
-    """True once the curve has reached (or flattened near) its saturation level."""
+def _still_rising(y, sat_level):
+    """True while the curve keeps climbing towards saturation: more steps would show more.
+
+    The curve is done when its last fifth lies within 1 nat of the saturation level, or when its
+    second half rises by less than 0.5 nats (flat or bounded curves never saturate).
+    """
     finite = y[np.isfinite(y)]
     if finite.size < 8:
-        return False
+        return True
     tail = finite[-max(4, finite.size // 5):]
     if np.isfinite(sat_level) and tail.mean() >= sat_level - 1.0:
-        return True
-    rise_total = np.nanmax(finite) - finite[0]
-    tail_slope = linear_fit(np.arange(tail.size), tail)[0]
-    return rise_total > 0 and tail_slope * finite.size < 0.05 * rise_total
+        return False
+    half = finite[finite.size // 2:]
+    return bool(half.max() - half[0] >= 0.5)
 
 
 def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int | None = None,
@@ -208,7 +216,8 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
         steps = max(20, 5 * theiler)
     else:
         steps = check_int(max_steps, "max_steps", minimum=2)
-    what = f"dim={dim}, tau={tau}, max_steps={steps}, theiler={theiler}"
+    what = (f"dim={dim}, tau={tau}, max_steps={steps}{' (automatic)' if 'max_steps' in auto else ''}, "
+            f"theiler={theiler}{' (automatic)' if 'theiler' in auto else ''}")
     check_min_length(n, rosenstein_min_length(dim=dim, tau=tau, theiler=theiler, max_steps=steps),
                      what, "use a longer record or lower dim, tau, max_steps or theiler")
     if fit_range is not None:
@@ -225,7 +234,7 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
     while True:
         n_ref, sums, counts = _divergence(points, theiler, steps, code)
         y, cnt = _mean_curve(sums, counts)
-        if "max_steps" not in auto or _is_saturated(y, sat):
+        if "max_steps" not in auto or not _still_rising(y, sat):
             break
         new = min(2 * steps, cap, MAX_AUTO_STEPS)
         if new <= steps:
@@ -236,7 +245,7 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
     if check_halves and halves is None:
         notes.append("the record is too short to repeat the estimate on each half; the interval "
                      "does not include the dependence on the record length")
-    if not _is_saturated(y, sat):
+    if _still_rising(y, sat):
         notes.append(
             f"the divergence curve has not saturated by max_steps={steps}: the scaling region may "
             "extend further; raise max_steps"
@@ -269,6 +278,9 @@ def _classify(y, sat, window):
     "immediate": once the embedding window (`window` = (dim-1)*tau + 1 steps, after which two
     delay vectors share no sample of their own past) has passed, the curve stays within half of
     its way to the saturation level: neighbours forget each other as fast as noise does.
+    "bounded": the curve never rises by more than max(min_rise, half of its way to saturation):
+    neighbours stay neighbours, as on a periodic orbit.
+    "non-exponential": everything else (growth, but without a straight part).
     """
     finite = np.isfinite(y)
     if finite.sum() < 2:
@@ -279,7 +291,7 @@ def _classify(y, sat, window):
     span = (sat - start) if np.isfinite(sat) else np.nan
     if np.isfinite(span) and span > 0 and (later.min() - start) > 0.5 * span:
         return "immediate"
-    if np.nanmax(later) - start < DETECTOR_DEFAULTS["min_rise"]:
+    if np.nanmax(later) - start < max(DETECTOR_DEFAULTS["min_rise"], 0.5 * span):
         return "bounded"
     return "non-exponential"
 
@@ -359,6 +371,12 @@ def _assemble(y, cnt, sat, *, dt, fit_range, n_boot, rng, detector, params, n_po
                     "wide): the record may be non-stationary"
                 )
     # 3. warnings about the quality of what was fitted
+    if np.isfinite(sat) and np.isfinite(y[0]) and y[0] < sat - 25.0:
+        warn.append(
+            f"nearest neighbours start at rounding-error distance (e^{y[0] - sat:.0f} of the "
+            "typical distance): the record repeats itself exactly (a period of a whole number of "
+            "samples, or duplicated data); its divergence curve measures rounding, not dynamics"
+        )
     if chosen == "user" and not region:
         warn.append(
             f"the given fit range {a}:{b} is not a scaling region (rise {rise:.2f} nats, "

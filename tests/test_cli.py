@@ -1,0 +1,134 @@
+"""CLI through main([...]): exit 0 and valid JSON on data/ samples; exit 2 and a message on bad input."""
+import hashlib
+import json
+import math
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from nolds_sc.cli import main
+from tests.conftest import DATA
+
+LORENZ = os.path.join(DATA, "lorenz.csv")
+HENON = os.path.join(DATA, "henon.txt")
+
+
+def run(argv, capsys):
+    code = main(argv)
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_lyap_json_has_the_documented_keys(capsys):
+    code, out, err = run(["lyap", LORENZ, "--column", "x", "--dim", "5", "--tau", "10", "--json"], capsys)
+    assert code == 0, err
+    d = json.loads(out)
+    for key in ("exponent", "exponent_per_sample", "exponent_bits", "ci95", "method", "params",
+                "fit", "n_points", "warnings"):
+        assert key in d
+    for key in ("dim", "tau", "theiler", "dt", "max_steps", "column"):
+        assert key in d["params"]
+    assert d["params"]["column"] == "x" and d["params"]["dt"] == pytest.approx(0.01)
+    assert set(d["fit"]) >= {"range", "r2"}
+    assert d["method"] == "rosenstein"
+    assert d["exponent"] == pytest.approx(d["exponent_per_sample"] / 0.01)
+    assert d["exponent_bits"] == pytest.approx(d["exponent"] / math.log(2))
+    lo, hi = d["ci95"]
+    assert lo <= d["exponent"] <= hi
+    # Lorenz 0.9056 (Sprott 2003); N = 2e4 Rosenstein: within 10 % (interval ~ +-5 %)
+    assert abs(d["exponent"] / 0.9056 - 1) < 0.10
+    assert isinstance(d["warnings"], list)
+
+
+def test_lyap_text_output(capsys):
+    code, out, _ = run(["lyap", HENON, "--column", "0", "--dim", "2"], capsys)
+    assert code == 0
+    assert "nats per time unit" in out and "95 % interval" in out and "theiler=" in out
+    assert "scaling region yes" in out
+
+
+def test_no_exponent_for_noise_in_text_and_json(tmp_path, capsys):
+    p = tmp_path / "noise.csv"
+    x = np.random.default_rng(0).normal(size=5000)
+    p.write_text("x\n" + "\n".join(f"{v:.8f}" for v in x) + "\n")
+    code, out, _ = run(["lyap", str(p), "--dim", "4", "--json"], capsys)
+    assert code == 0
+    d = json.loads(out)
+    assert d["exponent"] is None and d["divergence"] == "immediate"
+    assert any("no scaling region" in w for w in d["warnings"])
+    code, out, _ = run(["lyap", str(p), "--dim", "4"], capsys)
+    assert "exponent   none" in out
+
+
+def test_curve_and_plot_outputs(tmp_path, capsys):
+    curve = tmp_path / "curve.csv"
+    png = tmp_path / "fig.png"
+    code, _, err = run(["lyap", HENON, "--column", "0", "--dim", "2", "--curve", str(curve),
+                        "--plot", str(png), "--fit", "1:10"], capsys)
+    assert code == 0, err
+    lines = curve.read_text().splitlines()
+    assert lines[0] == "k,t,mean_log_divergence,n_pairs,in_fit"
+    assert sum(int(line.split(",")[-1]) for line in lines[1:]) == 10
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
+    assert not [f for f in os.listdir(tmp_path) if f.startswith(".nolds-sc-")]
+
+
+def _bad(tmp_path, name, text):
+    p = tmp_path / name
+    p.write_text(text)
+    return str(p)
+
+
+@pytest.mark.parametrize(
+    "name, text, extra, message",
+    [
+        ("empty.csv", "", [], "empty"),
+        ("a.csv", "t,x\n0,1\n1,2\n", ["--column", "nope"], "unknown column 'nope'; available columns: 't', 'x'"),
+        ("a.csv", "t,x\n0,1\n1,oops\n", ["--column", "x"], "'oops' is not a number"),
+        ("a.csv", "t,x\n0,1\n1,nan\n2,3\n", ["--column", "x"], "NaN or infinite"),
+        ("a.csv", "t,x\n0,1\n1,2\n3,3\n4,4\n", ["--column", "x"], "not uniformly sampled"),
+        ("a.csv", "t,x\n" + "".join(f"{i},{np.sin(i)}\n" for i in range(40)), ["--column", "x"],
+         r"series has 40 samples; dim=5, tau=1, max_steps=\d+ \(automatic\), theiler=\d+ \(automatic\) needs at least \d+"),
+    ],
+)
+def test_bad_input_exits_2_with_message_and_no_output(tmp_path, capsys, name, text, extra, message):
+    import re
+
+    path = _bad(tmp_path, name, text)
+    before = hashlib.sha256(open(path, "rb").read()).hexdigest()
+    curve = tmp_path / "out_curve.csv"
+    code, out, err = run(["lyap", path, *extra, "--curve", str(curve), "--plot",
+                          str(tmp_path / "out.png")], capsys)
+    assert code == 2
+    assert err.startswith("nolds-sc: error: ")
+    assert re.search(message, err), err
+    assert "Traceback" not in err and out == ""
+    assert not curve.exists() and not (tmp_path / "out.png").exists()
+    assert hashlib.sha256(open(path, "rb").read()).hexdigest() == before
+
+
+def test_missing_file_exits_2(capsys):
+    code, _, err = run(["lyap", "/nonexistent/data.csv"], capsys)
+    assert code == 2 and "no such file" in err
+
+
+def test_bad_fit_syntax_and_unknown_metric_exit_2(capsys):
+    code, _, err = run(["lyap", HENON, "--fit", "3-9"], capsys)
+    assert code == 2 and "K0:K1" in err
+    code, _, err = run(["lyap", HENON, "--metric", "manhattan"], capsys)
+    assert code == 2 and "invalid choice" in err
+
+
+def test_output_into_missing_directory_exits_2(capsys):
+    code, _, err = run(["lyap", HENON, "--dim", "2", "--curve", "/nonexistent/dir/c.csv"], capsys)
+    assert code == 2 and "does not exist" in err
+
+
+def test_console_script_runs_without_traceback(tmp_path):
+    p = _bad(tmp_path, "empty.csv", "")
+    proc = subprocess.run([sys.executable, "-m", "nolds_sc", "lyap", p], capture_output=True, text=True)
+    assert proc.returncode == 2
+    assert proc.stderr.startswith("nolds-sc: error:") and "Traceback" not in proc.stderr

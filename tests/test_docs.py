@@ -1,0 +1,21 @@
+"""Every ```python block of every tutorial runs, in order, in one namespace per page."""
+import glob
+import os
+import re
+
+import pytest
+
+from tests.conftest import ROOT
+
+PAGES = sorted(glob.glob(os.path.join(ROOT, "docs", "tutorials", "*.md")))
+
+
+@pytest.mark.parametrize("page", PAGES, ids=[os.path.basename(p) for p in PAGES])
+def test_tutorial_runs(page, monkeypatch):
+    monkeypatch.chdir(ROOT)
+    text = open(page, encoding="utf-8").read()
+    blocks = re.findall(r"```python\n(.*?)```", text, flags=re.S)
+    assert blocks, f"{page} has no python blocks"
+    namespace = {"__name__": "__tutorial__"}
+    for i, block in enumerate(blocks):
+        exec(compile(block, f"{os.path.basename(page)}[block {i}]", "exec"), namespace)

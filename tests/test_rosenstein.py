@@ -1,0 +1,227 @@
+"""Rosenstein exponent: naive twin, properties, known systems and negative controls (tiers 2-4).
+
+Reference values: Sprott, *Chaos and Time-Series Analysis* (2003), as collected in
+../shared/reference-values.md (Hénon 0.41922 per iteration, logistic r=4 ln 2, Lorenz 0.9056 and
+Rössler 0.0714 per time unit).
+"""
+import math
+
+import numba
+import numpy as np
+import pandas as pd
+import pytest
+
+from nolds_sc import (
+    LyapunovResult,
+    NoScalingRegionWarning,
+    datasets,
+    lyap_rosenstein,
+    refit_rosenstein,
+    rosenstein_min_length,
+)
+from tests import naive
+
+
+@pytest.fixture(scope="module")
+def henon_x():
+    return datasets.henon(10_000, random_state=7)[:, 0]
+
+
+# ---------------------------------------------------------------- tier 2: naive twin
+@pytest.mark.parametrize("metric", ["euclidean", "chebyshev"])
+def test_curve_equals_naive_twin(metric):
+    x = datasets.henon(1200, random_state=3)[:, 0]
+    res = lyap_rosenstein(x, dim=3, tau=2, theiler=5, max_steps=15, metric=metric,
+                          check_halves=False)
+    y, counts = naive.rosenstein_curve(x, 3, 2, 5, 15, metric)
+    np.testing.assert_allclose(res.curve.mean_log_divergence, y, rtol=1e-12, atol=1e-12)
+    np.testing.assert_array_equal(res.curve.counts, counts)
+
+
+# ---------------------------------------------------------------- tier 3: properties
+def test_affine_invariance(henon_x):
+    a = lyap_rosenstein(henon_x, dim=2, random_state=1)
+    b = lyap_rosenstein(3.7 * henon_x - 12.0, dim=2, random_state=1)
+    assert b.exponent == pytest.approx(a.exponent, rel=1e-9)
+    assert b.fit.range == a.fit.range
+
+
+def test_units_exponent_is_per_sample_over_dt(henon_x):
+    a = lyap_rosenstein(henon_x, dim=2, dt=1.0)
+    b = lyap_rosenstein(henon_x, dim=2, dt=0.25)
+    assert b.exponent == pytest.approx(b.exponent_per_sample / 0.25, rel=1e-12)
+    assert b.exponent_per_sample == pytest.approx(a.exponent_per_sample, rel=1e-12)
+    assert b.exponent_bits == pytest.approx(b.exponent / math.log(2), rel=1e-12)
+    assert b.ci95[0] == pytest.approx(a.ci95[0] / 0.25) and b.ci95[1] == pytest.approx(a.ci95[1] / 0.25)
+
+
+def test_input_types_agree():
+    x = np.round(datasets.henon(3000, random_state=11)[:, 0] * 1e4).astype(np.int64)
+    ref = lyap_rosenstein(x.astype(np.float64), dim=2).exponent
+    for variant in (x, list(x), pd.Series(x), x.astype(np.float32)):
+        assert lyap_rosenstein(variant, dim=2).exponent == ref
+
+
+def test_same_result_for_any_thread_count(henon_x):
+    before = numba.get_num_threads()
+    try:
+        numba.set_num_threads(1)
+        one = lyap_rosenstein(henon_x, dim=2)
+        numba.set_num_threads(numba.config.NUMBA_NUM_THREADS)
+        many = lyap_rosenstein(henon_x, dim=2)
+    finally:
+        numba.set_num_threads(before)
+    np.testing.assert_array_equal(one.curve.mean_log_divergence, many.curve.mean_log_divergence)
+    assert one.exponent == many.exponent and one.ci95 == many.ci95
+
+
+def test_minimum_length_boundary():
+    need = rosenstein_min_length(dim=3, tau=2, theiler=4, max_steps=10)
+    x = datasets.logistic(need, random_state=1)
+    lyap_rosenstein(x, dim=3, tau=2, theiler=4, max_steps=10)  # exactly enough
+    with pytest.raises(ValueError, match=f"needs at least {need:,}"):
+        lyap_rosenstein(x[:-1], dim=3, tau=2, theiler=4, max_steps=10)
+
+
+def test_deterministic_for_a_fixed_seed(henon_x):
+    a = lyap_rosenstein(henon_x, dim=2, random_state=5)
+    b = lyap_rosenstein(henon_x, dim=2, random_state=5)
+    assert a.ci95 == b.ci95
+    np.testing.assert_array_equal(a.fit.bootstrap_slopes, b.fit.bootstrap_slopes)
+
+
+def test_result_is_frozen_and_round_trips(henon_x):
+    res = lyap_rosenstein(henon_x, dim=2)
+    assert isinstance(res, LyapunovResult)
+    with pytest.raises(Exception):
+        res.exponent = 1.0
+    assert not res.curve.mean_log_divergence.flags.writeable
+    back = LyapunovResult.from_dict(res.to_dict())
+    assert back.exponent == res.exponent and back.fit.range == res.fit.range
+    np.testing.assert_array_equal(back.curve.mean_log_divergence, res.curve.mean_log_divergence)
+    assert back.to_dict() == res.to_dict()
+
+
+def test_user_fit_range_and_refit(henon_x):
+    auto = lyap_rosenstein(henon_x, dim=2, max_steps=20)
+    user = lyap_rosenstein(henon_x, dim=2, max_steps=20, fit_range=auto.fit.range)
+    assert user.exponent == pytest.approx(auto.exponent, rel=1e-12)
+    assert user.fit.chosen == "user"
+    bad = refit_rosenstein(auto, (0, 20))  # includes saturation: not a scaling region
+    assert bad.fit.chosen == "user" and not bad.fit.scaling_region
+    assert any("not a scaling region" in w for w in bad.warnings)
+    assert bad.exponent < auto.exponent
+
+
+def test_bad_parameters_are_rejected(henon_x):
+    with pytest.raises(ValueError, match="fit_range"):
+        lyap_rosenstein(henon_x, dim=2, fit_range=(5, 5))
+    with pytest.raises(ValueError, match="beyond max_steps"):
+        lyap_rosenstein(henon_x, dim=2, max_steps=10, fit_range=(0, 15))
+    with pytest.raises(ValueError, match="dt must be positive"):
+        lyap_rosenstein(henon_x, dim=2, dt=0)
+    with pytest.raises(ValueError, match="unknown metric"):
+        lyap_rosenstein(henon_x, dim=2, metric="cosine")
+    with pytest.raises(ValueError, match="NaN"):
+        lyap_rosenstein(np.r_[henon_x, np.nan], dim=2)
+
+
+# ---------------------------------------------------------------- tier 4: known systems
+def _check(res, truth, rel):
+    assert res.divergence == "exponential" and res.fit.scaling_region
+    assert abs(res.exponent / truth - 1) < rel, (res.exponent, truth)
+    assert res.ci95[0] <= res.exponent <= res.ci95[1]
+
+
+@pytest.mark.parametrize("seed", [1, 2, 3])
+def test_henon(seed):
+    """Hénon, N = 1e4, dim 2: the interval half-width is about 2 %, so 2.5 % is ~ one interval."""
+    x = datasets.henon(10_000, random_state=seed)[:, 0]
+    res = lyap_rosenstein(x, dim=2)
+    _check(res, 0.41922, 0.025)
+    assert res.ci95[0] <= 0.41922 <= res.ci95[1]
+
+
+@pytest.mark.parametrize("dim", [1, 2])
+def test_logistic(dim):
+    """Logistic r = 4: ln 2 exactly; N = 1e4 gives a ~1 % interval, tolerance 2 %."""
+    x = datasets.logistic(10_000, random_state=4)
+    res = lyap_rosenstein(x, dim=dim)
+    _check(res, math.log(2), 0.02)
+    assert res.ci95[0] <= math.log(2) <= res.ci95[1]
+
+
+def test_lorenz():
+    """Lorenz x, N = 1e5, dt = 0.01, dim 5, tau 10 (the parameters of the reference notes).
+
+    Rosenstein-type curves of flows converge slowly from below: the existing tools reach -5 %
+    at this N (../shared/reference-values.md); we measure -5.3 % (docs/performance.md) and allow
+    -8 % .. +3 %, i.e. the published behaviour plus the ~2 % statistical interval.
+    """
+    x = datasets.lorenz(100_000, random_state=1)[:, 0]
+    res = lyap_rosenstein(x, dim=5, tau=10, dt=0.01)
+    assert res.divergence == "exponential"
+    assert -0.08 < res.exponent / 0.9056 - 1 < 0.03
+    # the fit must avoid the steep alignment transient of the first ~0.5 time units
+    assert res.fit.range[0] * 0.01 >= 0.5
+
+
+def test_rossler():
+    """Rössler x, N = 1e5, dt = 0.1, dim 4, tau 15 (the reference notes' parameters).
+
+    The reference notes report -11 % for the existing tools at this N (fits starting at k = 0,
+    which include a steeper start); the straight part of the curve lies at -14 %, and converges
+    only slowly with N (-12 % at 3e5, -10.5 % at 1e6, see docs/performance.md). Tolerance -20 % ..
+    +5 %: a Rosenstein estimate of Rössler at N = 1e5 cannot do better than about -10 %.
+    """
+    x = datasets.rossler(100_000, random_state=1)[:, 0]
+    res = lyap_rosenstein(x, dim=4, tau=15, dt=0.1)
+    assert res.divergence == "exponential"
+    assert -0.20 < res.exponent / 0.0714 - 1 < 0.05
+
+
+# ---------------------------------------------------------------- tier 4: negative controls
+@pytest.mark.parametrize("dim", [1, 3, 6])
+def test_white_noise_is_not_reported_as_chaos(dim, rng):
+    x = rng.normal(size=10_000)
+    with pytest.warns(NoScalingRegionWarning):
+        res = lyap_rosenstein(x, dim=dim)
+    assert math.isnan(res.exponent)
+    assert res.divergence == "immediate"
+    assert not res.fit.scaling_region
+    assert any("no scaling region" in w for w in res.warnings)
+
+
+@pytest.mark.parametrize("phi", [0.5, 0.9, 0.99])
+def test_ar1_red_noise_is_not_reported_as_chaos(phi):
+    x = datasets.ar1(10_000, phi=phi, random_state=2)
+    with pytest.warns(NoScalingRegionWarning):
+        res = lyap_rosenstein(x, dim=4)
+    assert math.isnan(res.exponent)
+    assert res.divergence in ("immediate", "non-exponential")
+
+
+def test_sine_has_no_divergence():
+    t = np.arange(20_000) * 0.05
+    x = np.sin(np.sqrt(5.0) * t)  # irrational number of samples per period: no exact repeats
+    with pytest.warns(NoScalingRegionWarning):
+        res = lyap_rosenstein(x, dim=3, tau=15, dt=0.05)
+    assert res.divergence == "bounded"
+    assert abs(res.exponent) < 0.01  # per time unit; the sine's exponent is 0
+
+
+def test_exactly_repeating_record_is_flagged():
+    t = np.arange(20_000) * 0.05
+    x = np.sin(2 * np.pi * t / 3.1)  # exactly 62 samples per period: neighbours at rounding level
+    res = lyap_rosenstein(x, dim=3, tau=15, dt=0.05)
+    assert res.divergence == "bounded"
+    assert any("rounding-error distance" in w for w in res.warnings)
+
+
+def test_quasi_periodic_signal_is_not_chaos():
+    t = np.arange(20_000) * 0.1
+    x = np.sin(t) + np.sin(math.sqrt(2) * t)
+    res = lyap_rosenstein(x, dim=4, tau=5, dt=0.1)
+    assert res.divergence in ("bounded", "non-exponential")
+    assert not res.fit.scaling_region
+    assert not (res.exponent > 0.02)  # NaN or about 0
