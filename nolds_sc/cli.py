@@ -1,7 +1,9 @@
 """Command-line interface: ``nolds-sc SUBCOMMAND FILE [options]``.
 
 main        main(argv=None) -> int: parse, run, print; the only place that prints or exits
-lyap        largest Lyapunov exponent (Rosenstein) of one column of a record
+lyap        largest Lyapunov exponent (Rosenstein) of one column, embedding chosen automatically
+delay       the delay from the mutual information (or the autocorrelation), with its curve
+dim         the embedding dimension from false nearest neighbours (or Cao's method)
 
 Errors in the input or the parameters print ``nolds-sc: error: <message>`` on stderr and return
 exit code 2, with no traceback. Input files are only read. Output files (--curve, --plot, ...)
@@ -21,17 +23,15 @@ import warnings
 
 __all__ = ["main", "build_parser"]
 
-DEFAULT_DIM = 5
-DEFAULT_TAU = 1
-
 EPILOG = """\
-defaults: --dim {dim} and --tau {tau} are fixed values until automatic selection lands; choose
-them for your data (for a flow sampled finely, tau of about a quarter of the mean period).
---theiler defaults to the larger of the mean period and the 1/e autocorrelation time of the
-column (safe for flows); --max-steps doubles until the divergence curve saturates; the fit
-range is chosen by a scaling-region detector unless --fit is given.
+defaults: --dim, --tau and --theiler are chosen from the data ("auto"): tau = 1 when the
+autocorrelation falls below 1/e within 2 samples (maps), else the first minimum of the mutual
+information; dim = the smallest with at most 1 % false nearest neighbours at that tau; theiler =
+the larger of the mean period and the 1/e autocorrelation time (safe for flows). --max-steps
+doubles until the divergence curve saturates; the fit range is chosen by a scaling-region
+detector unless --fit is given. Give numbers to override any of them.
 exit codes: 0 success, 2 bad input or parameters.
-""".format(dim=DEFAULT_DIM, tau=DEFAULT_TAU)
+"""
 
 
 class CLIError(Exception):
@@ -46,8 +46,33 @@ def _fit_range(text: str):
         raise argparse.ArgumentTypeError(f"expected K0:K1 (two integers), got {text!r}") from None
 
 
+def _auto_int(text: str):
+    if text == "auto":
+        return None
+    try:
+        return int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an integer or 'auto', got {text!r}") from None
+
+
 def _column(text: str):
     return int(text) if text.lstrip("-").isdigit() else text
+
+
+def _add_input(p):
+    p.add_argument("file", metavar="FILE", help="CSV, whitespace text (.txt/.dat) or .npy record")
+    p.add_argument("--column", type=_column, default=None,
+                   help="column name or 0-based index (default: first non-time column)")
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--time-column", type=_column, default=None,
+                   help="time column (default: one named t, time, time_s or t_s, if any)")
+    g.add_argument("--dt", type=float, default=None,
+                   help="sampling interval in time units (default: from the time column, else 1)")
+
+
+def _add_output(p, plot_help):
+    p.add_argument("--json", action="store_true", help="print one JSON object instead of text")
+    p.add_argument("--plot", metavar="OUT.png", default=None, help=plot_help)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -61,28 +86,52 @@ def build_parser() -> argparse.ArgumentParser:
         description="Largest Lyapunov exponent of one column of FILE, with its divergence curve, "
                     "an automatically chosen fit range, a 95 % interval and warnings.",
         epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("file", metavar="FILE", help="CSV, whitespace text (.txt/.dat) or .npy record")
-    p.add_argument("--column", type=_column, default=None,
-                   help="column name or 0-based index (default: first non-time column)")
-    g = p.add_mutually_exclusive_group()
-    g.add_argument("--time-column", type=_column, default=None,
-                   help="time column (default: one named t, time, time_s or t_s, if any)")
-    g.add_argument("--dt", type=float, default=None,
-                   help="sampling interval in time units (default: from the time column, else 1)")
-    p.add_argument("--dim", type=int, default=DEFAULT_DIM, help=f"embedding dimension (default {DEFAULT_DIM})")
-    p.add_argument("--tau", type=int, default=DEFAULT_TAU, help=f"delay in samples (default {DEFAULT_TAU})")
-    p.add_argument("--theiler", type=int, default=None,
-                   help="Theiler window in samples (default: from the data, see below)")
+    _add_input(p)
+    p.add_argument("--dim", type=_auto_int, default=None, metavar="M|auto",
+                   help="embedding dimension (default: auto, false nearest neighbours)")
+    p.add_argument("--tau", type=_auto_int, default=None, metavar="T|auto",
+                   help="delay in samples (default: auto, mutual information)")
+    p.add_argument("--theiler", type=_auto_int, default=None, metavar="W|auto",
+                   help="Theiler window in samples (default: auto, see below)")
     p.add_argument("--max-steps", type=int, default=None,
                    help="steps to follow neighbours (default: until the curve saturates)")
     p.add_argument("--fit", type=_fit_range, default=None, metavar="K0:K1",
                    help="fit range in steps, inclusive (default: automatic scaling region)")
     p.add_argument("--metric", choices=("euclidean", "chebyshev"), default="euclidean")
-    p.add_argument("--json", action="store_true", help="print one JSON object instead of text")
     p.add_argument("--curve", metavar="OUT.csv", default=None,
                    help="write the divergence curve (k, t, mean log divergence, pairs, in_fit)")
-    p.add_argument("--plot", metavar="OUT.png", default=None, help="write a figure of the curve and fit")
+    _add_output(p, "write a figure of the curve and fit")
     p.set_defaults(func=_cmd_lyap)
+
+    p = sub.add_parser(
+        "delay", help="choose the delay (mutual information or autocorrelation)",
+        description="Average mutual information (Fraser & Swinney 1986) or autocorrelation of one "
+                    "column against the lag, and the delay a rule chooses from it.")
+    _add_input(p)
+    p.add_argument("--method", choices=("mi", "acf"), default="mi",
+                   help="mutual information (default) or autocorrelation")
+    p.add_argument("--rule", default=None,
+                   help="mi: first_minimum (default); acf: first_zero (default) or 1/e")
+    p.add_argument("--max-lag", type=int, default=None,
+                   help="largest lag in samples (default: max(50, 2 x mean period))")
+    p.add_argument("--bins", type=int, default=16, help="histogram bins for the mutual information")
+    _add_output(p, "write a figure of the curve with the chosen delay")
+    p.set_defaults(func=_cmd_delay)
+
+    p = sub.add_parser(
+        "dim", help="choose the embedding dimension (false nearest neighbours or Cao)",
+        description="False nearest neighbours (Kennel et al. 1992) or Cao's E1/E2 (1997) of one "
+                    "column against the embedding dimension, and the dimension chosen.")
+    _add_input(p)
+    p.add_argument("--method", choices=("fnn", "cao"), default="fnn")
+    p.add_argument("--tau", type=_auto_int, default=None, metavar="T|auto",
+                   help="delay in samples (default: auto, as for lyap)")
+    p.add_argument("--theiler", type=_auto_int, default=None, metavar="W|auto")
+    p.add_argument("--max-dim", type=int, default=10, help="largest dimension tested (default 10)")
+    p.add_argument("--rtol", type=float, default=10.0, help="FNN criterion 1 (default 10)")
+    p.add_argument("--atol", type=float, default=2.0, help="FNN criterion 2 (default 2)")
+    _add_output(p, "write a figure of the curve with the chosen dimension")
+    p.set_defaults(func=_cmd_dim)
     return parser
 
 
@@ -92,11 +141,12 @@ def _fmt(v, digits=4):
     return f"{v:.{digits}g}"
 
 
-def _lyap_json(res, ts) -> dict:
+def _lyap_json(res, ts, emb) -> dict:
     d = res.to_dict()
     params = dict(d["params"])
     params["column"] = ts.columns[0]
     params["dt_source"] = ts.dt_source
+    params["auto"] = list(emb.auto) + [a for a in params["auto"] if a not in emb.auto]
     out = {
         "file": ts.path,
         "method": d["method"],
@@ -114,14 +164,15 @@ def _lyap_json(res, ts) -> dict:
                   "mean_log_divergence": d["curve"]["mean_log_divergence"],
                   "counts": d["curve"]["counts"],
                   "saturation_level": d["curve"]["saturation_level"]},
-        "warnings": list(ts.notes) + list(d["warnings"]),
+        "selection": emb.to_dict(),
+        "warnings": list(ts.notes) + list(emb.warnings) + list(d["warnings"]),
     }
     return out
 
 
-def _lyap_text(res, ts) -> str:
+def _lyap_text(res, ts, emb) -> str:
     p = res.params
-    auto = set(p.get("auto", []))
+    auto = set(p.get("auto", [])) | set(emb.auto)
     lines = [f"Largest Lyapunov exponent (Rosenstein 1993) of column {ts.columns[0]!r} in {ts.path}"]
     if math.isfinite(res.exponent):
         lo, hi = res.ci95
@@ -141,11 +192,16 @@ def _lyap_text(res, ts) -> str:
         lines.append("  fit        none")
     def tag(name):
         return " (auto)" if name in auto else ""
-    lines.append(f"  params     dim={p['dim']} tau={p['tau']} theiler={p['theiler']}{tag('theiler')} "
+    lines.append(f"  params     dim={p['dim']}{tag('dim')} tau={p['tau']}{tag('tau')} "
+                 f"theiler={p['theiler']}{tag('theiler')} "
                  f"dt={_fmt(p['dt'], 6)} ({ts.dt_source}) max_steps={p['max_steps']}{tag('max_steps')} "
                  f"metric={p['metric']}")
     lines.append(f"  points     {res.n_points:,} reference points from {res.n_samples:,} samples")
-    notes = list(ts.notes) + list(res.warnings)
+    if emb.delay is not None:
+        lines.append(f"  delay      tau={emb.tau} by {emb.delay.rule}")
+    if emb.dimension is not None:
+        lines.append(f"  dimension  dim={emb.dim} by {emb.dimension.method}: {emb.dimension.rule}")
+    notes = list(ts.notes) + list(emb.warnings) + list(res.warnings)
     if notes:
         lines.append("  warnings")
         lines.extend(f"    - {w}" for w in notes)
@@ -165,7 +221,8 @@ def _curve_csv(res) -> bytes:
     return buf.getvalue().encode()
 
 
-def _figure_png(res) -> bytes:
+def _render(res, **kwargs) -> bytes:
+    """PNG bytes of plot(res)."""
     import matplotlib
 
     matplotlib.use("Agg", force=True)
@@ -174,7 +231,7 @@ def _figure_png(res) -> bytes:
     from .plots import plot
 
     fig, ax = plt.subplots(figsize=(7.5, 4.8), layout="constrained")
-    plot(res, ax)
+    plot(res, ax, **kwargs)
     buf = _io.BytesIO()
     fig.savefig(buf, format="png", dpi=120)
     plt.close(fig)
@@ -205,7 +262,7 @@ def _write_all(outputs: dict[str, bytes]) -> None:
 
 
 def _check_outputs(args, inputs):
-    for opt in ("curve", "plot"):
+    for opt in ("curve", "plot"):  # never overwrite the input
         path = getattr(args, opt, None)
         if path is None:
             continue
@@ -213,26 +270,117 @@ def _check_outputs(args, inputs):
             raise CLIError(f"--{opt} {path} is the input file; choose another output path")
 
 
-def _cmd_lyap(args) -> int:
+def _read(args):
     from .io import read_series
+
+    if isinstance(args.column, list):
+        raise CLIError("give one --column")
+    return read_series(args.file, column=args.column, time_column=args.time_column, dt=args.dt)
+
+
+def _emit(args, payload: dict, text: str, outputs: dict) -> int:
+    out = json.dumps(payload, allow_nan=False) if args.json else text
+    _write_all(outputs)
+    print(out)
+    return 0
+
+
+def _cmd_lyap(args) -> int:
     from .results import EstimateWarning
     from .rosenstein import lyap_rosenstein
+    from .selection import choose_embedding
 
     _check_outputs(args, [args.file])
-    ts = read_series(args.file, column=args.column, time_column=args.time_column, dt=args.dt)
+    ts = _read(args)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", EstimateWarning)
-        res = lyap_rosenstein(ts.data, dim=args.dim, tau=args.tau, dt=ts.dt, theiler=args.theiler,
+        emb = choose_embedding(ts.data, tau=args.tau, dim=args.dim, theiler=args.theiler)
+        res = lyap_rosenstein(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler,
                               max_steps=args.max_steps, fit_range=args.fit, metric=args.metric)
     outputs = {}
     if args.curve:
         outputs[args.curve] = _curve_csv(res)
     if args.plot:
-        outputs[args.plot] = _figure_png(res)
-    text = (json.dumps(_lyap_json(res, ts), allow_nan=False) if args.json else _lyap_text(res, ts))
-    _write_all(outputs)
-    print(text)
-    return 0
+        outputs[args.plot] = _render(res)
+    return _emit(args, _lyap_json(res, ts, emb), _lyap_text(res, ts, emb), outputs)
+
+
+def _cmd_delay(args) -> int:
+    from .delay import autocorrelation, mutual_information, select_delay
+    from .results import EstimateWarning
+    from .selection import default_max_lag
+
+    _check_outputs(args, [args.file])
+    ts = _read(args)
+    max_lag = default_max_lag(ts.data) if args.max_lag is None else args.max_lag
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", EstimateWarning)
+        if args.method == "mi":
+            curve = mutual_information(ts.data, max_lag, bins=args.bins)
+        else:
+            curve = autocorrelation(ts.data, max_lag)
+        choice = select_delay(curve, rule=args.rule)
+    payload = {
+        "file": ts.path, "column": ts.columns[0], "method": curve.kind, "tau": choice.tau,
+        "tau_time": choice.tau * ts.dt, "dt": ts.dt, "rule": choice.rule,
+        "fallback": choice.fallback,
+        "curve": {"lags": curve.lags.tolist(), "values": curve.values.tolist()},
+        "params": curve.params, "warnings": list(ts.notes) + list(choice.warnings),
+    }
+    unit = "nats" if curve.kind == "mutual_information" else ""
+    text = "\n".join(
+        [f"Delay for column {ts.columns[0]!r} in {ts.path} ({curve.kind.replace('_', ' ')})",
+         f"  tau        {choice.tau} samples = {_fmt(choice.tau * ts.dt, 6)} time units",
+         f"  rule       {choice.rule}",
+         f"  curve      lag 0..{curve.lags[-1]}: {_fmt(curve.values[0])} {unit} at lag 0, "
+         f"{_fmt(curve.values[choice.tau])} {unit} at tau"]
+        + [f"  warning    {w}" for w in payload["warnings"]])
+    outputs = {args.plot: _render(choice, dt=ts.dt)} if args.plot else {}
+    return _emit(args, payload, text, outputs)
+
+
+def _cmd_dim(args) -> int:
+    from .results import EstimateWarning
+    from .selection import choose_embedding
+
+    _check_outputs(args, [args.file])
+    ts = _read(args)
+    if args.max_dim < 1:
+        raise CLIError(f"--max-dim must be at least 1, got {args.max_dim}")
+    from .fnn import cao, false_nearest_neighbors, select_dimension
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", EstimateWarning)
+        emb = choose_embedding(ts.data, tau=args.tau, dim=1, theiler=args.theiler)
+        dims = range(1, args.max_dim + 1)
+        if args.method == "fnn":
+            res = false_nearest_neighbors(ts.data, tau=emb.tau, dims=dims, rtol=args.rtol,
+                                          atol=args.atol, theiler=emb.theiler)
+        else:
+            res = cao(ts.data, tau=emb.tau, dims=dims, theiler=emb.theiler)
+        choice = select_dimension(res)
+    curve = {"dims": res.dims.tolist(), "values": choice.values.tolist()}
+    if args.method == "fnn":
+        curve.update(fraction_rtol=res.fraction_rtol.tolist(), fraction_atol=res.fraction_atol.tolist())
+    else:
+        curve.update(E1=res.E1.tolist(), E2=res.E2.tolist())
+    payload = {
+        "file": ts.path, "column": ts.columns[0], "method": args.method, "dim": choice.dim,
+        "rule": choice.rule, "fallback": choice.fallback, "curve": curve,
+        "params": {**res.params, "tau": emb.tau, "theiler": emb.theiler,
+                   "auto": [a for a in emb.auto if a != "dim"]},
+        "warnings": list(ts.notes) + list(emb.warnings) + list(choice.warnings),
+    }
+    vals = ", ".join(f"{d}:{v:.3g}" for d, v in zip(res.dims, choice.values))
+    text = "\n".join(
+        [f"Embedding dimension for column {ts.columns[0]!r} in {ts.path} ({args.method})",
+         f"  dim        {choice.dim}   ({choice.rule})",
+         f"  tau        {emb.tau}{' (auto)' if 'tau' in emb.auto else ''}   theiler {emb.theiler}"
+         f"{' (auto)' if 'theiler' in emb.auto else ''}",
+         f"  curve      {vals}"]
+        + [f"  warning    {w}" for w in payload["warnings"]])
+    outputs = {args.plot: _render(res)} if args.plot else {}
+    return _emit(args, payload, text, outputs)
 
 
 def main(argv=None) -> int:

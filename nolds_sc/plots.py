@@ -1,13 +1,16 @@
 """Figures of results (reads results, never recomputes; matplotlib is imported lazily).
 
-plot      plot(result, ax=None) -> Axes for every result object
+plot              plot(result, ax=None) -> Axes for every result object
 plot_divergence   the divergence curve of a LyapunovResult with the fit, its range and interval
+plot_delay        mutual information or autocorrelation against the lag, chosen delay marked
+plot_dimension    false nearest neighbours or Cao's E1/E2 against the dimension
+plot_spacetime    space-time separation contours
 """
 from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["plot", "plot_divergence"]
+__all__ = ["plot", "plot_divergence", "plot_delay", "plot_dimension", "plot_spacetime"]
 
 
 def _axes(ax):
@@ -62,8 +65,85 @@ def plot_divergence(result, ax=None, *, time_unit: str = "time units"):
 
 def plot(result, ax=None, **kwargs):
     """Plot any result object on `ax` (a new figure when None) and return the Axes."""
-    from .results import LyapunovResult
+    from . import results as r
 
-    if isinstance(result, LyapunovResult):
+    if isinstance(result, r.LyapunovResult):
         return plot_divergence(result, ax, **kwargs)
+    if isinstance(result, (r.DelayCurve, r.DelayChoice)):
+        return plot_delay(result, ax, **kwargs)
+    if isinstance(result, (r.FNNResult, r.CaoResult, r.DimensionChoice)):
+        return plot_dimension(result, ax, **kwargs)
+    if isinstance(result, r.SpaceTimeResult):
+        return plot_spacetime(result, ax, **kwargs)
     raise TypeError(f"no plot is defined for {type(result).__name__}")
+
+
+def plot_delay(result, ax=None, *, dt: float | None = None):
+    """A DelayCurve or DelayChoice: the curve against the lag, the chosen delay marked."""
+    from .results import DelayChoice
+
+    ax = _axes(ax)
+    choice = result if isinstance(result, DelayChoice) else None
+    curve = choice.curve if choice else result
+    scale = 1.0 if dt is None else dt
+    unit = "samples" if dt is None else "time units"
+    label = "average mutual information (nats)" if curve.kind == "mutual_information" else "autocorrelation"
+    ax.plot(curve.lags * scale, curve.values, color="C0", lw=1.5, label=label)
+    if choice is not None:
+        when = "" if dt is None else f" = {choice.tau * dt:.4g} time units"
+        ax.axvline(choice.tau * scale, color="C3", ls="--",
+                   label=f"tau = {choice.tau} samples{when} ({choice.rule})")
+    if curve.kind == "autocorrelation":
+        ax.axhline(0.0, color="0.5", lw=0.8)
+        ax.axhline(np.exp(-1.0), color="0.5", lw=0.8, ls=":", label="1/e")
+    ax.set_xlabel(f"lag ({unit})")
+    ax.set_ylabel(label)
+    ax.set_title("Choosing the delay")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="upper right", fontsize="small")
+    return ax
+
+
+def plot_dimension(result, ax=None):
+    """An FNNResult, CaoResult or DimensionChoice against the embedding dimension."""
+    from .results import CaoResult, DimensionChoice, FNNResult
+
+    ax = _axes(ax)
+    if isinstance(result, FNNResult):
+        ax.plot(result.dims, 100 * result.fraction, "o-", label="false neighbours, combined")
+        ax.plot(result.dims, 100 * result.fraction_rtol, "s--", ms=4, label="criterion 1 (rtol)")
+        ax.plot(result.dims, 100 * result.fraction_atol, "^--", ms=4, label="criterion 2 (atol)")
+        ax.axhline(1.0, color="C3", lw=0.8, ls=":", label="1 % (selection threshold)")
+        ax.set_yscale("symlog", linthresh=0.1)
+        ax.set_ylabel("false nearest neighbours (%)")
+    elif isinstance(result, CaoResult):
+        ax.plot(result.dims, result.E1, "o-", label="E1")
+        ax.plot(result.dims, result.E2, "s--", label="E2 (about 1 everywhere: noise)")
+        ax.axhline(1.0, color="0.5", lw=0.8)
+        ax.set_ylabel("Cao's E1, E2")
+    elif isinstance(result, DimensionChoice):
+        ylabel = "false nearest neighbours (fraction)" if result.method == "fnn" else "Cao's E1"
+        ax.plot(result.dims, result.values, "o-", label=ylabel)
+        ax.axvline(result.dim, color="C3", ls="--", label=f"dim = {result.dim} ({result.rule})")
+        ax.set_ylabel(ylabel)
+    else:
+        raise TypeError(f"plot_dimension cannot draw {type(result).__name__}")
+    ax.set_xlabel("embedding dimension")
+    ax.set_title("Choosing the embedding dimension")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize="small")
+    return ax
+
+
+def plot_spacetime(result, ax=None, *, dt: float | None = None):
+    """Space-time separation contours against the time separation."""
+    ax = _axes(ax)
+    scale = 1.0 if dt is None else dt
+    for p, d in zip(result.fractions, result.distances):
+        ax.plot(result.time_lags * scale, d, label=f"{100 * p:g} % of pairs closer")
+    ax.set_xlabel(f"time separation ({'samples' if dt is None else 'time units'})")
+    ax.set_ylabel("distance in the embedding")
+    ax.set_title("Space-time separation (Provenzale et al. 1992)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize="small")
+    return ax

@@ -252,3 +252,227 @@ class LyapunovResult:
         d["fit"] = FitInfo.from_dict(d["fit"])
         d["warnings"] = tuple(d["warnings"])
         return cls(**d)
+
+
+def _arrays_to_readonly(obj, names, dtype=float):
+    for name in names:
+        object.__setattr__(obj, name, _readonly(getattr(obj, name), dtype))
+
+
+class _Serializable:
+    """to_dict / from_dict for dataclasses whose fields are arrays, numbers, strings, dicts."""
+
+    __slots__ = ()
+    _float_arrays: tuple = ()
+    _int_arrays: tuple = ()
+
+    def to_dict(self) -> dict:
+        return {f.name: _plain(getattr(self, f.name)) for f in dataclasses.fields(self)}
+
+    @classmethod
+    def from_dict(cls, d: dict):
+        d = dict(d)
+        for key in cls._float_arrays:
+            d[key] = np.array([[_nan(v) for v in row] if isinstance(row, list) else _nan(row)
+                               for row in d[key]], float)
+        for key, value in list(d.items()):
+            if key not in cls._float_arrays and value is None and key not in ("rule",):
+                d[key] = float("nan")
+            if key == "warnings":
+                d[key] = tuple(value)
+        return cls(**d)
+
+
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
+class DelayCurve(_Serializable):
+    """A curve against the delay: autocorrelation or average mutual information.
+
+    Attributes
+    ----------
+    kind : str
+        ``"autocorrelation"`` (dimensionless) or ``"mutual_information"`` (nats).
+    lags : ndarray of int
+        0, 1, ..., max_lag (samples).
+    values : ndarray
+        The curve.
+    params : dict
+        Parameters used (max_lag, bins, binning, n_samples).
+    warnings : tuple of str
+    """
+
+    kind: str
+    lags: np.ndarray
+    values: np.ndarray
+    params: dict
+    warnings: tuple[str, ...] = ()
+
+    _float_arrays = ("values",)
+
+    def __post_init__(self):
+        _arrays_to_readonly(self, ("values",))
+        _arrays_to_readonly(self, ("lags",), int)
+        object.__setattr__(self, "warnings", tuple(self.warnings))
+
+
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
+class DelayChoice(_Serializable):
+    """A delay chosen from a DelayCurve by a rule.
+
+    Attributes
+    ----------
+    tau : int
+        The delay in samples.
+    rule : str
+        The rule that chose it (``"first_minimum"``, ``"first_zero"``, ``"1/e"``) or the fallback.
+    fallback : bool
+        True when the rule found nothing and the documented fallback was used.
+    curve : DelayCurve
+    warnings : tuple of str
+    """
+
+    tau: int
+    rule: str
+    fallback: bool
+    curve: DelayCurve
+    warnings: tuple[str, ...] = ()
+
+    def __post_init__(self):
+        object.__setattr__(self, "warnings", tuple(self.warnings))
+
+    @classmethod
+    def from_dict(cls, d: dict):
+        d = dict(d)
+        d["curve"] = DelayCurve.from_dict(d["curve"])
+        d["warnings"] = tuple(d["warnings"])
+        return cls(**d)
+
+
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
+class FNNResult(_Serializable):
+    """False nearest neighbours (Kennel, Brown & Abarbanel 1992) against the dimension.
+
+    Attributes
+    ----------
+    dims : ndarray of int
+        Embedding dimensions m tested.
+    fraction_rtol : ndarray
+        Fraction of neighbours (in m dimensions) whose distance grows by more than `rtol` times
+        when the (m+1)-th coordinate is added (criterion 1).
+    fraction_atol : ndarray
+        Fraction whose (m+1)-dimensional distance exceeds `atol` times the series' standard
+        deviation (criterion 2).
+    fraction : ndarray
+        Fraction false by either criterion (the combined test).
+    n_pairs : ndarray of int
+        Pairs with nonzero m-dimensional distance that entered each fraction.
+    params : dict
+    warnings : tuple of str
+    """
+
+    dims: np.ndarray
+    fraction_rtol: np.ndarray
+    fraction_atol: np.ndarray
+    fraction: np.ndarray
+    n_pairs: np.ndarray
+    params: dict
+    warnings: tuple[str, ...] = ()
+
+    _float_arrays = ("fraction_rtol", "fraction_atol", "fraction")
+
+    def __post_init__(self):
+        _arrays_to_readonly(self, ("fraction_rtol", "fraction_atol", "fraction"))
+        _arrays_to_readonly(self, ("dims", "n_pairs"), int)
+        object.__setattr__(self, "warnings", tuple(self.warnings))
+
+
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
+class CaoResult(_Serializable):
+    """Cao's (1997) E1 and E2 against the dimension.
+
+    Attributes
+    ----------
+    dims : ndarray of int
+        d = 1, 2, ...
+    E1 : ndarray
+        E(d+1) / E(d): saturates near 1 from the minimum embedding dimension on.
+    E2 : ndarray
+        E*(d+1) / E*(d): close to 1 at every d for stochastic data.
+    params : dict
+    warnings : tuple of str
+    """
+
+    dims: np.ndarray
+    E1: np.ndarray
+    E2: np.ndarray
+    params: dict
+    warnings: tuple[str, ...] = ()
+
+    _float_arrays = ("E1", "E2")
+
+    def __post_init__(self):
+        _arrays_to_readonly(self, ("E1", "E2"))
+        _arrays_to_readonly(self, ("dims",), int)
+        object.__setattr__(self, "warnings", tuple(self.warnings))
+
+
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
+class DimensionChoice(_Serializable):
+    """An embedding dimension chosen from an FNNResult or a CaoResult.
+
+    Attributes
+    ----------
+    dim : int
+    method : str
+        ``"fnn"`` or ``"cao"``.
+    rule : str
+        What chose it, e.g. ``"fraction <= 0.01"`` or ``"E1 >= 0.9"``, or the fallback.
+    fallback : bool
+    dims, values : ndarray
+        The curve the choice was read from (FNN combined fraction, or Cao's E1).
+    warnings : tuple of str
+    """
+
+    dim: int
+    method: str
+    rule: str
+    fallback: bool
+    dims: np.ndarray
+    values: np.ndarray
+    warnings: tuple[str, ...] = ()
+
+    _float_arrays = ("values",)
+
+    def __post_init__(self):
+        _arrays_to_readonly(self, ("values",))
+        _arrays_to_readonly(self, ("dims",), int)
+        object.__setattr__(self, "warnings", tuple(self.warnings))
+
+
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
+class SpaceTimeResult(_Serializable):
+    """Space-time separation plot (Provenzale et al. 1992).
+
+    Attributes
+    ----------
+    time_lags : ndarray of int
+        Time separations Δ (samples).
+    fractions : ndarray
+        Probabilities p of the contour lines (e.g. 0.01, 0.1, 0.5).
+    distances : ndarray, shape (len(fractions), len(time_lags))
+        Distance below which a fraction p of the pairs (i, i + Δ) lie.
+    params : dict
+    warnings : tuple of str
+    """
+
+    time_lags: np.ndarray
+    fractions: np.ndarray
+    distances: np.ndarray
+    params: dict
+    warnings: tuple[str, ...] = ()
+
+    _float_arrays = ("fractions", "distances")
+
+    def __post_init__(self):
+        _arrays_to_readonly(self, ("fractions", "distances"))
+        _arrays_to_readonly(self, ("time_lags",), int)
+        object.__setattr__(self, "warnings", tuple(self.warnings))

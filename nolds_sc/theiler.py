@@ -3,6 +3,7 @@
 mean_period          power-weighted mean period of a series, in samples (Rosenstein et al. 1993)
 decorrelation_time   first lag at which the autocorrelation drops below 1/e, in samples
 default_theiler      the window every estimator uses when none is given
+space_time_separation  the space-time separation plot, to check a Theiler window by eye
 
 The Theiler window excludes neighbours that are close in space only because they are close in
 time (Theiler 1986). For flows sampled finely this matters enormously: Rosenstein et al. (1993)
@@ -18,7 +19,7 @@ import numpy as np
 
 from ._validation import as_series
 
-__all__ = ["mean_period", "decorrelation_time", "default_theiler"]
+__all__ = ["mean_period", "decorrelation_time", "default_theiler", "space_time_separation"]
 
 
 def _spectrum(x: np.ndarray) -> np.ndarray:
@@ -69,3 +70,60 @@ def default_theiler(x) -> int:
     mp = x.size if not math.isfinite(mp) else int(math.ceil(mp))
     w = max(mp, decorrelation_time(x), 1)
     return int(min(w, max(1, x.size // 4)))
+
+
+def space_time_separation(x, *, dim: int, tau: int = 1, max_lag: int | None = None,
+                          n_lags: int = 60, fractions=(0.01, 0.1, 0.5), n_pairs: int = 2000,
+                          metric: str = "euclidean", random_state=0):
+    """Space-time separation plot (Provenzale, Smith, Vio & Murante 1992).
+
+    For time separations Δ on a grid up to `max_lag`, the distance below which a fraction p of
+    the delay-vector pairs (i, i + Δ) lie, for each p in `fractions`. Where the contours stop
+    rising with Δ, pairs have forgotten their common past: a Theiler window should be at least
+    that long.
+
+    Parameters
+    ----------
+    x : array_like, shape (n,)
+    dim, tau : int
+        Embedding dimension and delay (samples).
+    max_lag : int or None
+        Largest Δ in samples (default: 4 x `default_theiler(x)`, at most n/4).
+    n_lags : int
+        Number of Δ values (integers, roughly evenly spaced, from 1).
+    fractions : sequence of float in (0, 1)
+    n_pairs : int
+        Pairs sampled at random per Δ.
+    metric : {"euclidean", "chebyshev"}
+    random_state : None, int or Generator
+
+    Returns
+    -------
+    SpaceTimeResult
+    """
+    from ._validation import as_rng, check_int
+    from .embed import delay_embed
+    from .neighbors import metric_code
+    from .results import SpaceTimeResult
+
+    x = as_series(x)
+    pts = delay_embed(x, dim, tau)
+    m = pts.shape[0]
+    if max_lag is None:
+        max_lag = min(4 * default_theiler(x), max(1, m // 4))
+    max_lag = check_int(max_lag, "max_lag", minimum=1, maximum=m - 2)
+    code = metric_code(metric)
+    fractions = np.asarray(fractions, float)
+    if np.any((fractions <= 0) | (fractions >= 1)):
+        raise ValueError(f"fractions must lie strictly between 0 and 1, got {fractions.tolist()}")
+    rng = as_rng(random_state)
+    lags = np.unique(np.linspace(1, max_lag, n_lags).round().astype(int))
+    out = np.empty((fractions.size, lags.size))
+    for c, lag in enumerate(lags):
+        i = rng.integers(0, m - lag, size=n_pairs)
+        diff = pts[i] - pts[i + lag]
+        d = np.sqrt((diff**2).sum(axis=1)) if code == 0 else np.abs(diff).max(axis=1)
+        out[:, c] = np.quantile(d, fractions)
+    return SpaceTimeResult(time_lags=lags, fractions=fractions, distances=out,
+                           params=dict(dim=dim, tau=tau, max_lag=max_lag, n_pairs=n_pairs,
+                                       metric=metric))

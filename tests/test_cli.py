@@ -90,8 +90,10 @@ def _bad(tmp_path, name, text):
         ("a.csv", "t,x\n0,1\n1,oops\n", ["--column", "x"], "'oops' is not a number"),
         ("a.csv", "t,x\n0,1\n1,nan\n2,3\n", ["--column", "x"], "NaN or infinite"),
         ("a.csv", "t,x\n0,1\n1,2\n3,3\n4,4\n", ["--column", "x"], "not uniformly sampled"),
+        ("a.csv", "t,x\n" + "".join(f"{i},{np.sin(i)}\n" for i in range(40)), ["--column", "x", "--dim", "5", "--tau", "1"],
+         r"series has 40 samples; dim=5, tau=1, max_steps=\d+ \(automatic\), theiler=\d+ needs at least \d+"),
         ("a.csv", "t,x\n" + "".join(f"{i},{np.sin(i)}\n" for i in range(40)), ["--column", "x"],
-         r"series has 40 samples; dim=5, tau=1, max_steps=\d+ \(automatic\), theiler=\d+ \(automatic\) needs at least \d+"),
+         r"choosing the embedding dimension automatically failed: series has 40 samples; .* needs at least \d+; .*--dim"),
     ],
 )
 def test_bad_input_exits_2_with_message_and_no_output(tmp_path, capsys, name, text, extra, message):

@@ -1,0 +1,133 @@
+"""Choosing the whole embedding from the data.
+
+choose_embedding   delay (mutual information), dimension (false nearest neighbours or Cao) and
+                   Theiler window, each with the evidence it was read from
+EmbeddingChoice    the three choices and their curves
+
+The delay comes first: tau = 1 when the autocorrelation falls below 1/e within
+`MAP_LIKE_SAMPLES` samples (maps, undersampled records: their mutual information decays to its
+floor without a minimum); otherwise the first minimum of the mutual information (Fraser &
+Swinney 1986) over lags up to max(50, 2 x the mean period); the dimension is then chosen at that delay (Kennel
+et al. 1992: the smallest m with at most 1 % false neighbours; or Cao 1997: the smallest d with
+E1 >= 0.9); the Theiler window is `nolds_sc.theiler.default_theiler` (the larger of the mean
+period and the 1/e autocorrelation time). Every fallback is a warning in the result.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._validation import as_series
+from .delay import mutual_information, select_delay
+from .fnn import cao, false_nearest_neighbors, select_dimension
+from .results import DelayChoice, DimensionChoice
+from .theiler import decorrelation_time, default_theiler, mean_period
+
+__all__ = ["choose_embedding", "EmbeddingChoice", "default_max_lag", "MAP_LIKE_SAMPLES"]
+
+#: A series whose autocorrelation falls below 1/e within this many samples is embedded with tau=1.
+MAP_LIKE_SAMPLES = 2
+
+
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
+class EmbeddingChoice:
+    """Delay, dimension and Theiler window chosen from the data.
+
+    Attributes
+    ----------
+    tau, dim, theiler : int
+        The choices (samples, count, samples).
+    delay : DelayChoice or None
+        The mutual-information curve and the rule (None when tau was given).
+    dimension : DimensionChoice or None
+        The FNN or Cao curve and the rule (None when dim was given).
+    auto : tuple of str
+        Which of "tau", "dim", "theiler" were chosen here.
+    warnings : tuple of str
+    """
+
+    tau: int
+    dim: int
+    theiler: int
+    delay: DelayChoice | None
+    dimension: DimensionChoice | None
+    auto: tuple[str, ...]
+    warnings: tuple[str, ...] = ()
+
+    def to_dict(self) -> dict:
+        return {
+            "tau": self.tau, "dim": self.dim, "theiler": self.theiler, "auto": list(self.auto),
+            "delay": None if self.delay is None else self.delay.to_dict(),
+            "dimension": None if self.dimension is None else self.dimension.to_dict(),
+            "warnings": list(self.warnings),
+        }
+
+
+def default_max_lag(x) -> int:
+    """Largest lag searched for the delay: max(50, 2 x mean period), at most n // 4."""
+    x = as_series(x)
+    mp = mean_period(x)
+    mp = 25 if not math.isfinite(mp) else mp
+    return int(max(1, min(x.size // 4, max(50, 2 * math.ceil(mp)))))
+
+
+def choose_embedding(x, *, tau: int | None = None, dim: int | None = None,
+                     theiler: int | None = None, max_lag: int | None = None,
+                     dims=range(1, 11), method: str = "fnn", bins: int = 16) -> EmbeddingChoice:
+    """Choose the delay, the embedding dimension and the Theiler window of a scalar series.
+
+    Parameters
+    ----------
+    x : array_like, shape (n,)
+    tau, dim, theiler : int or None
+        Give a value to keep it; None chooses it from the data.
+    max_lag : int or None
+        Largest lag for the mutual information (default `default_max_lag`).
+    dims : iterable of int
+        Dimensions tested.
+    method : {"fnn", "cao"}
+    bins : int
+        Bins of the mutual-information histogram.
+
+    Returns
+    -------
+    EmbeddingChoice
+    """
+    x = as_series(x)
+    auto, warn = [], []
+    delay = dimension = None
+    if theiler is None:
+        theiler = default_theiler(x)
+        auto.append("theiler")
+    if tau is None:
+        lag = default_max_lag(x) if max_lag is None else max_lag
+        curve = mutual_information(x, lag, bins=bins)
+        if decorrelation_time(x) <= MAP_LIKE_SAMPLES:
+            # decorrelates within a sample or two (a map, or an undersampled flow): any delay
+            # beyond one sample only discards information
+            delay = DelayChoice(tau=1, rule=f"decorrelation time <= {MAP_LIKE_SAMPLES} samples (map-like)",
+                                fallback=False, curve=curve)
+        else:
+            delay = select_delay(curve)
+        tau = delay.tau
+        auto.append("tau")
+        warn.extend(delay.warnings)
+    if dim is None:
+        if method not in ("fnn", "cao"):
+            raise ValueError(f"unknown method {method!r}; use 'fnn' or 'cao'")
+        try:
+            if method == "fnn":
+                res = false_nearest_neighbors(x, tau=tau, dims=dims, theiler=theiler)
+            else:
+                res = cao(x, tau=tau, dims=dims, theiler=theiler)
+        except ValueError as exc:
+            raise ValueError(f"choosing the embedding dimension automatically failed: {exc}; "
+                             "or give the dimension (dim=, --dim) yourself") from None
+        dimension = select_dimension(res)
+        dim = dimension.dim
+        auto.append("dim")
+        warn.extend(dimension.warnings)
+    return EmbeddingChoice(tau=int(tau), dim=int(dim), theiler=int(theiler), delay=delay,
+                           dimension=dimension, auto=tuple(auto), warnings=tuple(warn))
