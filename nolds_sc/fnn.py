@@ -101,7 +101,7 @@ def false_nearest_neighbors(x, *, tau: int = 1, dims=range(1, 11), rtol: float =
     M. B. Kennel, R. Brown, H. D. I. Abarbanel, "Determining embedding dimension for phase-space
     reconstruction using a geometrical construction", Phys. Rev. A 45 (1992) 3403.
     """
-    ch, tau, dims, theiler, auto, n_rows = _prepare(x, tau, dims, theiler, extra=1)
+    ch, tau, dims, theiler, auto, n_rows = _prepare(x, tau, dims, theiler, extra=0)
     r_a = float(np.sqrt(np.mean(ch.var(axis=0))))
     f1, f2, fc, npairs = [], [], [], []
     for m in dims:
@@ -137,7 +137,7 @@ def cao(x, *, tau: int = 1, dims=range(1, 11), theiler: int | None = None) -> Ca
     L. Cao, "Practical method for determining the minimum embedding dimension of a scalar time
     series", Physica D 110 (1997) 43-50.
     """
-    ch, tau, dims, theiler, auto, n_rows = _prepare(x, tau, dims, theiler, extra=2)
+    ch, tau, dims, theiler, auto, n_rows = _prepare(x, tau, dims, theiler, extra=1)
     needed = sorted(set(dims.tolist()) | {d + 1 for d in dims.tolist()})
     E, Es = {}, {}
     for d in needed:

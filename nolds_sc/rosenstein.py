@@ -43,7 +43,7 @@ from .results import (
     LyapunovResult,
     NoScalingRegionWarning,
 )
-from .theiler import default_theiler
+from .theiler import default_theiler, mean_period
 
 __all__ = ["lyap_rosenstein", "rosenstein_min_length", "refit_rosenstein", "MIN_REFERENCES"]
 
@@ -96,7 +96,7 @@ def _divergence(points, theiler, max_steps, metric, n_blocks_max=64):
     sums, counts = _kernels.divergence_blocks(points, nn, n_ref, max_steps, metric, edges)
     sums = sums.reshape(n_blocks, sub, -1).sum(axis=1)
     counts = counts.reshape(n_blocks, sub, -1).sum(axis=1)
-    return n_ref, sums, counts
+    return n_ref, sums, counts, nn
 
 
 def _mean_curve(sums, counts):
@@ -144,8 +144,9 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
         Theiler window in samples; None uses `nolds_sc.theiler.default_theiler` (the larger of
         the mean period and the 1/e autocorrelation time), which is safe for flows.
     max_steps : int or None
-        Number of steps k the neighbours are followed. None doubles from max(20, 5 * theiler)
-        until the curve saturates (at most 20,000 steps or what the data allow).
+        Number of steps k the neighbours are followed. None doubles from max(20, 5 * theiler,
+        5 mean periods) until the curve saturates or stays flat (at most 20,000 steps or what the
+        data allow).
     fit_range : (int, int) or None
         Inclusive range of k to fit. None lets the scaling-region detector choose.
     metric : {"euclidean", "chebyshev"}
@@ -213,7 +214,8 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
     theiler = check_int(theiler, "theiler", minimum=0)
     if max_steps is None:
         auto.append("max_steps")
-        steps = max(20, 5 * theiler)
+        mp = mean_period(first)
+        steps = max(20, 5 * theiler, 5 * int(min(mp, n / 20)) if np.isfinite(mp) else 0)
     else:
         steps = check_int(max_steps, "max_steps", minimum=2)
     what = (f"dim={dim}, tau={tau}, max_steps={steps}{' (automatic)' if 'max_steps' in auto else ''}, "
@@ -232,7 +234,7 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
     # largest max_steps that leaves enough reference points
     cap = m - 2 * (theiler + 1) - MIN_REFERENCES
     while True:
-        n_ref, sums, counts = _divergence(points, theiler, steps, code)
+        n_ref, sums, counts, nn = _divergence(points, theiler, steps, code)
         y, cnt = _mean_curve(sums, counts)
         if "max_steps" not in auto or not _still_rising(y, sat):
             break
@@ -241,6 +243,14 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
             break
         steps = new
     notes = []
+    near = _near_window_fraction(nn, theiler)
+    if near > 0.2:
+        notes.append(
+            f"{near:.0%} of the nearest neighbours lie just outside the Theiler window "
+            f"(|i - j| <= {2 * (theiler + 1)}): they are the same stretch of trajectory a few samples "
+            "later, not independent neighbours; increase theiler (the space-time separation plot "
+            "shows how far)"
+        )
     halves = _half_curves(points, theiler, steps, code) if check_halves else None
     if check_halves and halves is None:
         notes.append("the record is too short to repeat the estimate on each half; the interval "
@@ -259,6 +269,14 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
     return result
 
 
+def _near_window_fraction(nn, theiler):
+    """Fraction of neighbour pairs with theiler < |i - j| <= 2 (theiler + 1)."""
+    i = np.flatnonzero(nn >= 0)
+    if i.size == 0:
+        return 0.0
+    return float(np.mean(np.abs(nn[i] - i) <= 2 * (theiler + 1)))
+
+
 def _half_curves(points, theiler, steps, code):
     """Mean divergence curves of the first and the second half of the delay vectors (or None)."""
     m = points.shape[0]
@@ -267,7 +285,7 @@ def _half_curves(points, theiler, steps, code):
         return None
     out = []
     for part in (points[:h], points[h:]):
-        _, s, c = _divergence(np.ascontiguousarray(part), theiler, steps, code)
+        _, s, c, _ = _divergence(np.ascontiguousarray(part), theiler, steps, code)
         out.append(_mean_curve(s, c)[0])
     return out
 

@@ -40,3 +40,42 @@ def rosenstein_curve(x, dim, tau, theiler, max_steps, metric="euclidean"):
         counts[k] = d.size
         y[k] = np.log(d).mean() if d.size else np.nan
     return y, counts
+
+
+def mutual_information(codes, n_bins, lag):
+    """Histogram mutual information (nats) of codes[i] and codes[i+lag] with numpy."""
+    a = codes[: codes.size - lag]
+    b = codes[lag:]
+    joint, _, _ = np.histogram2d(a, b, bins=n_bins, range=[[0, n_bins], [0, n_bins]])
+    p = joint / joint.sum()
+    pa = p.sum(axis=1, keepdims=True)
+    pb = p.sum(axis=0, keepdims=True)
+    nz = p > 0
+    return float((p[nz] * np.log(p[nz] / (pa @ pb)[nz])).sum())
+
+
+def false_nearest_fractions(x, tau, m, theiler, rtol, atol):
+    """Kennel et al. (1992) false-neighbour fractions at dimension m, brute force."""
+    x = np.asarray(x, float)
+    n_rows = x.size - m * tau
+    pts = np.column_stack([x[k * tau : k * tau + n_rows] for k in range(m)])
+    nn, dist = nearest_neighbors(pts, theiler)
+    ok = (nn >= 0) & (dist > 0)
+    i = np.flatnonzero(ok)
+    j = nn[ok]
+    added = np.abs(x[i + m * tau] - x[j + m * tau])
+    c1 = added / dist[ok] > rtol
+    c2 = np.sqrt(dist[ok] ** 2 + added**2) / x.std() > atol
+    return c1.mean(), c2.mean(), (c1 | c2).mean()
+
+
+def cao_E(x, tau, d, theiler, n_rows):
+    """Cao's E(d) and E*(d) (maximum norm) over the first n_rows delay vectors, brute force."""
+    x = np.asarray(x, float)
+    pts = np.column_stack([x[k * tau : k * tau + n_rows] for k in range(d)])
+    nn, dist = nearest_neighbors(pts, theiler, "chebyshev")
+    ok = (nn >= 0) & (dist > 0)
+    i = np.flatnonzero(ok)
+    j = nn[ok]
+    added = np.abs(x[i + d * tau] - x[j + d * tau])
+    return np.mean(np.maximum(dist[ok], added) / dist[ok]), np.mean(added)

@@ -134,3 +134,46 @@ def test_console_script_runs_without_traceback(tmp_path):
     proc = subprocess.run([sys.executable, "-m", "nolds_sc", "lyap", p], capture_output=True, text=True)
     assert proc.returncode == 2
     assert proc.stderr.startswith("nolds-sc: error:") and "Traceback" not in proc.stderr
+
+
+def test_lyap_is_fully_automatic_and_says_what_it_chose(capsys):
+    code, out, err = run(["lyap", LORENZ, "--column", "x", "--json"], capsys)
+    assert code == 0, err
+    d = json.loads(out)
+    assert {"dim", "tau", "theiler", "max_steps"} <= set(d["params"]["auto"])
+    assert d["params"]["dim"] == d["selection"]["dim"] == 3
+    assert 15 <= d["params"]["tau"] <= 19
+    assert abs(d["exponent"] / 0.9056 - 1) < 0.10
+
+
+def test_delay_json(capsys):
+    code, out, err = run(["delay", LORENZ, "--column", "x", "--json"], capsys)
+    assert code == 0, err
+    d = json.loads(out)
+    assert set(d) >= {"tau", "tau_time", "rule", "curve", "warnings"}
+    assert d["tau_time"] == pytest.approx(d["tau"] * 0.01)
+    assert set(d["curve"]) == {"lags", "values"} and len(d["curve"]["lags"]) == len(d["curve"]["values"])
+    code, out, _ = run(["delay", LORENZ, "--column", "x", "--method", "acf", "--rule", "1/e", "--json"], capsys)
+    assert json.loads(out)["rule"] == "1/e"
+
+
+@pytest.mark.parametrize("method", ["fnn", "cao"])
+def test_dim_json_and_plot(tmp_path, capsys, method):
+    png = tmp_path / "dim.png"
+    code, out, err = run(["dim", HENON, "--column", "0", "--method", method, "--json",
+                          "--plot", str(png)], capsys)
+    assert code == 0, err
+    d = json.loads(out)
+    assert set(d) >= {"dim", "method", "curve", "warnings"} and d["dim"] == 2
+    assert set(d["curve"]) >= {"dims", "values"}
+    assert png.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_delay_and_dim_bad_input(tmp_path, capsys):
+    p = _bad(tmp_path, "c.csv", "x\n" + "1\n" * 200)
+    code, _, err = run(["delay", p], capsys)
+    assert code == 2 and "constant" in err
+    code, _, err = run(["dim", p, "--tau", "1"], capsys)
+    assert code == 2 and "constant" in err
+    code, _, err = run(["dim", HENON, "--max-dim", "0"], capsys)
+    assert code == 2 and "--max-dim" in err

@@ -1,0 +1,95 @@
+"""Dimension selection: naive twins, known systems (Kennel 1992, Cao 1997), noise, bad input."""
+import numpy as np
+import pytest
+
+from nolds_sc import datasets
+from nolds_sc.fnn import cao, false_nearest_neighbors, select_dimension
+from nolds_sc.results import EstimateWarning
+from nolds_sc.selection import choose_embedding
+from tests import naive
+
+
+def test_fnn_equals_naive_twin():
+    x = datasets.henon(800, random_state=2)[:, 0]
+    res = false_nearest_neighbors(x, tau=1, dims=[1, 2, 3], theiler=2)
+    # the kernel embeds the first n - (max(dims)+1-1)*tau rows for every m; so does the twin
+    n_rows = x.size - 3
+    for k, m in enumerate([1, 2, 3]):
+        f1, _, _ = naive.false_nearest_fractions(x[: n_rows + m], 1, m, 2, 10.0, 2.0)
+        assert res.fraction_rtol[k] == pytest.approx(f1, abs=1e-12)
+        # criterion 2 uses the standard deviation of the whole series
+        pts = np.column_stack([x[j : j + n_rows] for j in range(m)])
+        nn, dist = naive.nearest_neighbors(pts, 2)
+        ok = (nn >= 0) & (dist > 0)
+        i, j = np.flatnonzero(ok), nn[ok]
+        added = np.abs(x[i + m] - x[j + m])
+        c2 = np.sqrt(dist[ok] ** 2 + added**2) / x.std() > 2.0
+        assert res.fraction_atol[k] == pytest.approx(c2.mean(), abs=1e-12)
+
+
+def test_cao_equals_naive_twin():
+    x = datasets.henon(800, random_state=2)[:, 0]
+    res = cao(x, tau=1, dims=[1, 2, 3], theiler=2)
+    n_rows = x.size - 4 * 1
+    E = {d: naive.cao_E(x, 1, d, 2, n_rows) for d in range(1, 5)}
+    for k, d in enumerate([1, 2, 3]):
+        assert res.E1[k] == pytest.approx(E[d + 1][0] / E[d][0], rel=1e-12)
+        assert res.E2[k] == pytest.approx(E[d + 1][1] / E[d][1], rel=1e-12)
+
+
+def test_henon_fnn_vanishes_at_dimension_2():
+    x = datasets.henon(10_000, random_state=1)[:, 0]
+    res = false_nearest_neighbors(x, tau=1, dims=range(1, 6))
+    assert res.fraction[1] < 0.01 and res.fraction[0] > 0.5
+    assert select_dimension(res).dim == 2
+
+
+def test_lorenz_fnn_vanishes_at_dimension_3():
+    """Kennel et al. (1992): Lorenz needs 3 dimensions; tau = 17 (first minimum of the MI)."""
+    x = datasets.lorenz(50_000, random_state=1)[:, 0]
+    res = false_nearest_neighbors(x, tau=17, dims=range(1, 7))
+    assert res.fraction[2] < 0.01 and res.fraction[1] > 0.01
+    assert select_dimension(res).dim == 3
+
+
+def test_white_noise_keeps_many_false_neighbours(rng):
+    res = false_nearest_neighbors(rng.normal(size=10_000), tau=1, dims=range(1, 9))
+    assert np.all(res.fraction > 0.1)
+    with pytest.warns(EstimateWarning, match="never falls"):
+        choice = select_dimension(res)
+    assert choice.fallback
+
+
+def test_cao_e2_near_one_for_noise_and_not_for_henon(rng):
+    noise = cao(rng.normal(size=10_000), tau=1, dims=range(1, 8))
+    assert np.all(np.abs(noise.E2 - 1) < 0.05)
+    with pytest.warns(EstimateWarning, match="stochastic"):
+        select_dimension(noise)
+    henon = cao(datasets.henon(10_000, random_state=1)[:, 0], tau=1, dims=range(1, 8))
+    assert henon.E2.min() < 0.5  # Cao (1997), Fig. 1: deterministic data have E2 far from 1
+    assert select_dimension(henon).dim == 2
+
+
+def test_multivariate_input():
+    X = datasets.lorenz(20_000, random_state=3)
+    res = false_nearest_neighbors(X, tau=10, dims=[1, 2])
+    assert res.params["channels"] == 3
+    assert res.fraction[0] < 0.05  # (x, y, z) is already an embedding
+
+
+def test_choose_embedding_on_reference_systems():
+    e = choose_embedding(datasets.henon(10_000, random_state=1)[:, 0])
+    assert (e.tau, e.dim) == (1, 2) and set(e.auto) == {"tau", "dim", "theiler"}
+    e = choose_embedding(datasets.lorenz(50_000, random_state=1)[:, 0])
+    assert 15 <= e.tau <= 19 and e.dim == 3 and e.theiler >= 50
+
+
+def test_bad_inputs():
+    with pytest.raises(ValueError, match="needs at least"):
+        false_nearest_neighbors(np.random.default_rng(0).normal(size=60), tau=5, dims=range(1, 11))
+    with pytest.raises(ValueError, match="constant"):
+        cao(np.ones(500), tau=1, dims=[1, 2])
+    with pytest.raises(ValueError, match="dims is empty"):
+        false_nearest_neighbors(np.arange(100.0), dims=[])
+    with pytest.raises(TypeError, match="FNNResult or a CaoResult"):
+        select_dimension(object())
