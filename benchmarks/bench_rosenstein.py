@@ -87,7 +87,7 @@ def worker_ours(n, repeats=1):
     t_fast = time.perf_counter() - t0
     return dict(times_s=times, time_curve_only_s=t_fast, peak_mb=_peak_mb(), base_mb=base,
                 exponent=res.exponent, fit=res.fit.range, ci95=res.ci95,
-                curve=np.asarray(res.curve.mean_log_divergence).tolist())
+                curve=np.asarray(res.curve.log_divergence).tolist())
 
 
 def worker_accuracy(system, n, seed, dim, tau, dt):

@@ -381,3 +381,66 @@ def mutual_information_lags(codes, n_bins, max_lag):
                     mi += c * math.log(c * m / (pa[a] * pb[b]))
         out[lag] = mi / m
     return out
+
+
+@njit(parallel=True, cache=True)
+def divergence_histograms(points, nn, n_ref, max_steps, metric, block_edges, lo, width, n_bins):
+    """Per-block histograms of ln d(k) (for the median curve).
+
+    Bin b holds lo + b*width <= ln d < lo + (b+1)*width; values outside go to the edge bins;
+    d = 0 is skipped. Returns hist of shape (n_blocks, max_steps + 1, n_bins), int32.
+    """
+    n_blocks = block_edges.shape[0] - 1
+    d = points.shape[1]
+    hist = np.zeros((n_blocks, max_steps + 1, n_bins), np.int32)
+    inv = 1.0 / width
+    for b in prange(n_blocks):
+        for i in range(block_edges[b], block_edges[b + 1]):
+            j = nn[i]
+            if j < 0:
+                continue
+            for k in range(max_steps + 1):
+                acc = 0.0
+                for c in range(d):
+                    t = points[i + k, c] - points[j + k, c]
+                    if metric == EUCLIDEAN:
+                        acc += t * t
+                    else:
+                        t = abs(t)
+                        if t > acc:
+                            acc = t
+                if acc > 0.0:
+                    v = 0.5 * math.log(acc) if metric == EUCLIDEAN else math.log(acc)
+                    q = int(math.floor((v - lo) * inv))
+                    if q < 0:
+                        q = 0
+                    elif q >= n_bins:
+                        q = n_bins - 1
+                    hist[b, k, q] += 1
+    return hist
+
+
+@njit(cache=True)
+def histogram_medians(hist, lo, width):
+    """Median of each row of hist (n_rows, n_bins), linearly interpolated inside its bin.
+
+    NaN for empty rows.
+    """
+    n_rows, n_bins = hist.shape
+    out = np.empty(n_rows)
+    for r in range(n_rows):
+        total = 0.0
+        for q in range(n_bins):
+            total += hist[r, q]
+        if total == 0:
+            out[r] = np.nan
+            continue
+        half = 0.5 * total
+        cum = 0.0
+        for q in range(n_bins):
+            c = hist[r, q]
+            if cum + c >= half and c > 0:
+                out[r] = lo + width * (q + (half - cum) / c)
+                break
+            cum += c
+    return out

@@ -161,7 +161,7 @@ def _lyap_json(res, ts, emb) -> dict:
         "n_points": d["n_points"],
         "n_samples": d["n_samples"],
         "curve": {"k": d["curve"]["steps"], "t": d["curve"]["time"],
-                  "mean_log_divergence": d["curve"]["mean_log_divergence"],
+                  "log_divergence": d["curve"]["log_divergence"],
                   "counts": d["curve"]["counts"],
                   "saturation_level": d["curve"]["saturation_level"]},
         "selection": emb.to_dict(),
@@ -212,10 +212,10 @@ def _lyap_text(res, ts, emb) -> str:
 
 def _curve_csv(res) -> bytes:
     buf = _io.StringIO()
-    buf.write("k,t,mean_log_divergence,n_pairs,in_fit\n")
+    buf.write("k,t,log_divergence,n_pairs,in_fit\n")
     a, b = res.fit.range if res.fit.range is not None else (-1, -2)
     c = res.curve
-    for k, t, y, n in zip(c.steps, c.time, c.mean_log_divergence, c.counts):
+    for k, t, y, n in zip(c.steps, c.time, c.log_divergence, c.counts):
         ys = "" if not math.isfinite(y) else repr(float(y))
         buf.write(f"{int(k)},{float(t)!r},{ys},{int(n)},{int(a <= k <= b)}\n")
     return buf.getvalue().encode()

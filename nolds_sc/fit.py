@@ -4,7 +4,8 @@ linear_fit              least-squares line with r^2
 window_stats            slope, rise, RMS residual and slope drift of one window of a curve
 find_scaling_region     the longest window over which a curve grows linearly (or None)
 window_sensitivity      slopes over the window with both ends moved by about 10 %
-bootstrap_block_slopes  slopes over the window for block-bootstrap resamples of the references
+MeanBlocks, MedianBlocks  per-block statistics of a divergence curve: the curve and its block
+                        bootstrap (mean of ln d, or its median from histograms)
 combine_interval        95 % interval from the bootstrap and window spreads
 
 The detector. A divergence curve y(k) = <ln d(k)> of a chaotic record has three parts: a short
@@ -36,7 +37,8 @@ __all__ = [
     "window_stats",
     "find_scaling_region",
     "window_sensitivity",
-    "bootstrap_block_slopes",
+    "MeanBlocks",
+    "MedianBlocks",
     "combine_interval",
     "DETECTOR_DEFAULTS",
 ]
@@ -149,28 +151,79 @@ def window_sensitivity(y, a: int, b: int, *, fraction: float = 0.1):
     return np.asarray(slopes, float)
 
 
-def bootstrap_block_slopes(block_sums, block_counts, a: int, b: int, *, n_boot: int = 200,
-                           rng: np.random.Generator):
-    """Slopes over [a, b] of mean curves rebuilt from resampled blocks of reference points.
-
-    `block_sums[i, k]` and `block_counts[i, k]` are the sum and number of ln d(k) values of the
-    references in block i (contiguous in time, so that the resampling respects their correlation).
-    """
-    n_blocks = block_sums.shape[0]
-    k = np.arange(a, b + 1, dtype=float)
-    s = block_sums[:, a : b + 1]
-    c = block_counts[:, a : b + 1]
-    # how often each block is drawn in each resample, then all resampled curves at once
+def _boot_weights(n_boot, n_blocks, rng):
+    """How often each block is drawn in each of n_boot resamples (with replacement)."""
     picks = rng.integers(0, n_blocks, size=(n_boot, n_blocks))
     weights = np.zeros((n_boot, n_blocks))
     np.add.at(weights, (np.repeat(np.arange(n_boot), n_blocks), picks.ravel()), 1.0)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        curves = (weights @ s) / (weights @ c)
-    good = np.all(np.isfinite(curves), axis=1)
-    curves = curves[good]
+    return weights
+
+
+def _slopes_of_rows(curves, k):
+    curves = curves[np.all(np.isfinite(curves), axis=1)]
     dk = k - k.mean()
-    slopes = (curves - curves.mean(axis=1, keepdims=True)) @ dk / (dk @ dk)
-    return slopes
+    return (curves - curves.mean(axis=1, keepdims=True)) @ dk / (dk @ dk)
+
+
+class MeanBlocks:
+    """Per-block sums and counts of ln d(k): the mean curve and its block bootstrap.
+
+    Blocks are contiguous in time (longer than the Theiler window), so resampling them keeps
+    the correlation between neighbouring reference points.
+    """
+
+    statistic = "mean"
+
+    def __init__(self, sums, counts):
+        self.sums = sums
+        self.counts = counts
+        self.n_blocks = sums.shape[0]
+
+    def curve(self):
+        c = self.counts.sum(axis=0)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            y = self.sums.sum(axis=0) / c
+        y[c == 0] = np.nan
+        return y, c
+
+    def bootstrap(self, a, b, *, n_boot, rng):
+        """Slopes over [a, b] of the mean curves of `n_boot` block resamples."""
+        w = _boot_weights(n_boot, self.n_blocks, rng)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            curves = (w @ self.sums[:, a : b + 1]) / (w @ self.counts[:, a : b + 1])
+        return _slopes_of_rows(curves, np.arange(a, b + 1, dtype=float))
+
+
+class MedianBlocks:
+    """Per-block histograms of ln d(k): the median curve and its block bootstrap.
+
+    Bins of width `width` nats from `lo`; the median is interpolated inside its bin.
+    """
+
+    statistic = "median"
+
+    def __init__(self, hist, lo, width):
+        self.hist = hist
+        self.lo = float(lo)
+        self.width = float(width)
+        self.n_blocks = hist.shape[0]
+
+    def curve(self):
+        pooled = self.hist.sum(axis=0, dtype=np.int64)
+        y = _kernels.histogram_medians(pooled.astype(np.float64), self.lo, self.width)
+        return y, pooled.sum(axis=1)
+
+    def bootstrap(self, a, b, *, n_boot, rng, chunk=16):
+        """Slopes over [a, b] of the median curves of `n_boot` block resamples."""
+        w = _boot_weights(n_boot, self.n_blocks, rng)
+        h = self.hist[:, a : b + 1, :].astype(np.float64)
+        nb, L, nbins = h.shape
+        flat = h.reshape(nb, L * nbins)
+        curves = np.empty((n_boot, L))
+        for s in range(0, n_boot, chunk):
+            pooled = (w[s : s + chunk] @ flat).reshape(-1, nbins)
+            curves[s : s + chunk] = _kernels.histogram_medians(pooled, self.lo, self.width).reshape(-1, L)
+        return _slopes_of_rows(curves, np.arange(a, b + 1, dtype=float))
 
 
 def combine_interval(slope: float, boot, window) -> tuple[float, float]:

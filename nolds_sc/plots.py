@@ -31,8 +31,9 @@ def plot_divergence(result, ax=None, *, time_unit: str = "time units"):
     curve = result.curve
     dt = result.params["dt"]
     t = curve.time
-    y = curve.mean_log_divergence
-    ax.plot(t, y, color="C0", lw=1.5, label=r"$\langle \ln d(k) \rangle$")
+    y = curve.log_divergence
+    stat = getattr(curve, "statistic", "mean")
+    ax.plot(t, y, color="C0", lw=1.5, label=f"{stat} of ln d(k) over {int(curve.counts[0]):,} pairs")
     fit = result.fit
     if fit.range is not None:
         a, b = fit.range
@@ -51,7 +52,7 @@ def plot_divergence(result, ax=None, *, time_unit: str = "time units"):
         ax.axhline(curve.saturation_level, color="0.5", ls="--", lw=1.0,
                    label="saturation (random pairs)")
     ax.set_xlabel(f"time along trajectory, k dt ({time_unit})")
-    ax.set_ylabel("mean log divergence (nats)")
+    ax.set_ylabel(f"{stat} log divergence (nats)")
     title = f"{result.method.capitalize()}: "
     if np.isfinite(result.exponent):
         title += f"λ = {result.exponent:.4g} per {time_unit} ({result.divergence})"

@@ -131,7 +131,7 @@ class FitInfo:
 
 @dataclass(frozen=True, slots=True, kw_only=True, eq=False)
 class DivergenceCurve:
-    """Mean logarithmic divergence of neighbouring trajectories.
+    """Logarithmic divergence of neighbouring trajectories against the number of steps.
 
     Attributes
     ----------
@@ -139,24 +139,28 @@ class DivergenceCurve:
         k = 0, 1, ..., max_steps (samples).
     time : ndarray
         k * dt (time units).
-    mean_log_divergence : ndarray
-        <ln d(k)> over reference points, in nats (NaN where every distance was zero).
+    log_divergence : ndarray
+        Median (or mean) of ln d(k) over reference points, in nats (NaN where every distance
+        was zero).
     counts : ndarray of int
-        Number of pairs with nonzero distance that entered each mean.
+        Number of pairs with nonzero distance that entered each value.
+    statistic : str
+        ``"median"`` or ``"mean"``: how ln d(k) was averaged over the pairs.
     saturation_level : float
         Mean ln distance between random pairs of points: the level the curve saturates at.
     """
 
     steps: np.ndarray
     time: np.ndarray
-    mean_log_divergence: np.ndarray
+    log_divergence: np.ndarray
     counts: np.ndarray
     saturation_level: float
+    statistic: str = "mean"
 
     def __post_init__(self):
         object.__setattr__(self, "steps", _readonly(self.steps, int))
         object.__setattr__(self, "time", _readonly(self.time))
-        object.__setattr__(self, "mean_log_divergence", _readonly(self.mean_log_divergence))
+        object.__setattr__(self, "log_divergence", _readonly(self.log_divergence))
         object.__setattr__(self, "counts", _readonly(self.counts, int))
 
     def to_dict(self) -> dict:
@@ -165,7 +169,7 @@ class DivergenceCurve:
     @classmethod
     def from_dict(cls, d: dict) -> "DivergenceCurve":
         d = dict(d)
-        d["mean_log_divergence"] = [_nan(v) for v in d["mean_log_divergence"]]
+        d["log_divergence"] = [_nan(v) for v in d["log_divergence"]]
         d["saturation_level"] = _nan(d["saturation_level"])
         return cls(**d)
 

@@ -27,7 +27,8 @@ from ._validation import as_points, as_rng, as_series, check_int, check_min_leng
 from .embed import delay_embed, embed_multivariate
 from .fit import (
     DETECTOR_DEFAULTS,
-    bootstrap_block_slopes,
+    MeanBlocks,
+    MedianBlocks,
     combine_interval,
     find_scaling_region,
     linear_fit,
@@ -49,6 +50,8 @@ __all__ = ["lyap_rosenstein", "rosenstein_min_length", "refit_rosenstein", "MIN_
 
 #: Reference points needed beyond the 2 * (theiler + 1) that a Theiler window removes.
 MIN_REFERENCES = 20
+#: statistic="auto" takes the median from this many reference points per Theiler window on.
+MEDIAN_MIN_INDEPENDENT = 500
 #: Upper limit of the automatic max_steps search.
 MAX_AUTO_STEPS = 20_000
 _LEAF = 16
@@ -80,15 +83,40 @@ def _saturation_level(points, theiler, metric, rng, n_pairs=4000):
     return float(np.mean(np.log(d))) if d.size else float("nan")
 
 
-def _divergence(points, theiler, max_steps, metric, n_blocks_max=64):
-    """Neighbour search and per-block divergence sums for a given max_steps."""
+#: Bins of the ln d histograms behind the median curve, and their memory budget.
+MEDIAN_BINS = 400
+_HIST_BYTES = 256 * 2**20
+
+
+def _log_range(points, nn_dist, metric):
+    """(lo, width) of the ln d histogram: from below the smallest neighbour distance to above
+    the diameter of the point cloud."""
+    span = points.max(axis=0) - points.min(axis=0)
+    diam = float(np.sqrt((span**2).sum()) if metric == _kernels.EUCLIDEAN else span.max())
+    d0 = nn_dist[np.isfinite(nn_dist) & (nn_dist > 0)]
+    dmin = float(d0.min()) if d0.size else diam * 1e-12
+    lo = np.log(dmin) - 2.0
+    hi = np.log(max(diam, dmin)) + 0.5
+    return lo, (hi - lo) / MEDIAN_BINS
+
+
+def _divergence(points, theiler, max_steps, metric, statistic, n_blocks_max=64):
+    """Neighbour search and per-block statistics (MeanBlocks or MedianBlocks) for max_steps."""
     m = points.shape[0]
     n_ref = m - max_steps
     ref = points[:n_ref]
     tree = _kernels.kdtree_build(ref, _LEAF)
-    nn, _ = _kernels.kdtree_nearest_theiler(ref, *tree, theiler, metric, int(min(n_ref, 256)))
+    nn, dist = _kernels.kdtree_nearest_theiler(ref, *tree, theiler, metric, int(min(n_ref, 256)))
     n_blocks = int(np.clip(n_ref // (10 * (theiler + 1)), 4, n_blocks_max))
+    if statistic == "median":
+        n_blocks = min(n_blocks, max(2, _HIST_BYTES // ((max_steps + 1) * MEDIAN_BINS * 4)))
     n_blocks = min(n_blocks, n_ref)
+    if statistic == "median":
+        lo, width = _log_range(points, dist, metric)
+        edges = np.linspace(0, n_ref, n_blocks + 1).round().astype(np.int64)
+        hist = _kernels.divergence_histograms(points, nn, n_ref, max_steps, metric, edges, lo,
+                                              width, MEDIAN_BINS)
+        return n_ref, MedianBlocks(hist, lo, width), nn
     # the kernel runs over 16 sub-blocks per block (load balance across threads); the bootstrap
     # resamples whole blocks (contiguous in time, longer than the Theiler window)
     sub = 16 if n_ref >= 16 * n_blocks else 1
@@ -96,15 +124,7 @@ def _divergence(points, theiler, max_steps, metric, n_blocks_max=64):
     sums, counts = _kernels.divergence_blocks(points, nn, n_ref, max_steps, metric, edges)
     sums = sums.reshape(n_blocks, sub, -1).sum(axis=1)
     counts = counts.reshape(n_blocks, sub, -1).sum(axis=1)
-    return n_ref, sums, counts, nn
-
-
-def _mean_curve(sums, counts):
-    c = counts.sum(axis=0)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        y = sums.sum(axis=0) / c
-    y[c == 0] = np.nan
-    return y, c
+    return n_ref, MeanBlocks(sums, counts), nn
 
 
 def _still_rising(y, sat_level):
@@ -125,8 +145,9 @@ def _still_rising(y, sat_level):
 
 def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int | None = None,
                     max_steps: int | None = None, fit_range: tuple[int, int] | None = None,
-                    metric: str = "euclidean", n_boot: int = 200, random_state=0,
-                    detector: dict | None = None, check_halves: bool = True) -> LyapunovResult:
+                    metric: str = "euclidean", statistic: str = "auto", n_boot: int = 200,
+                    random_state=0, detector: dict | None = None,
+                    check_halves: bool = True) -> LyapunovResult:
     """Largest Lyapunov exponent of a time series (Rosenstein et al. 1993).
 
     Parameters
@@ -150,6 +171,19 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
     fit_range : (int, int) or None
         Inclusive range of k to fit. None lets the scaling-region detector choose.
     metric : {"euclidean", "chebyshev"}
+    statistic : {"auto", "median", "mean"}
+        How the ln-distances of the pairs are averaged at each step. ``"mean"`` is Rosenstein et
+        al.'s definition (and nolds'). ``"median"`` is robust to the pairs that saturate early:
+        with the mean, the upper tail of ln d(k) reaches the attractor size long before the
+        typical pair does and bends the whole curve (Lorenz: -5 % at N = 1e5, in every tool),
+        while the median moves only once half of the pairs have saturated (Lorenz: +0.6 %
+        averaged over five records of 1e5). The median is noisier, though: on short records
+        (Lorenz 1e4-2e4) its curve wanders and single estimates can be far off. ``"auto"``
+        (default) takes the median when there are at least `MEDIAN_MIN_INDEPENDENT` = 500
+        reference points per Theiler window length (n_points / (theiler + 1), a count of nearly
+        independent pairs), else the mean; `params["statistic"]` records the choice. The median
+        comes from per-block histograms of ln d (400 bins from below the smallest neighbour
+        distance to the diameter of the data). See docs/performance.md for the measurements.
     n_boot : int
         Block-bootstrap resamples for the interval.
     random_state : None, int or numpy Generator
@@ -201,6 +235,8 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
     """
     dim = check_int(dim, "dim", minimum=1)
     tau = check_int(tau, "tau", minimum=1)
+    if statistic not in ("auto", "median", "mean"):
+        raise ValueError(f"unknown statistic {statistic!r}; use 'auto', 'median' or 'mean'")
     dt = check_positive(dt, "dt")
     code = metric_code(metric)
     n_boot = check_int(n_boot, "n_boot", minimum=0)
@@ -229,13 +265,17 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
         if max_steps is not None and k1 > steps:
             raise ValueError(f"fit_range ends at k={k1} beyond max_steps={steps}; raise max_steps")
         steps = max(steps, k1)
+    if statistic == "auto":
+        auto.append("statistic")
+        n_ref_guess = points.shape[0] - steps
+        statistic = "median" if n_ref_guess / (theiler + 1) >= MEDIAN_MIN_INDEPENDENT else "mean"
     sat = _saturation_level(points, theiler, code, rng)
     m = points.shape[0]
     # largest max_steps that leaves enough reference points
     cap = m - 2 * (theiler + 1) - MIN_REFERENCES
     while True:
-        n_ref, sums, counts, nn = _divergence(points, theiler, steps, code)
-        y, cnt = _mean_curve(sums, counts)
+        n_ref, blocks, nn = _divergence(points, theiler, steps, code, statistic)
+        y, cnt = blocks.curve()
         if "max_steps" not in auto or not _still_rising(y, sat):
             break
         new = min(2 * steps, cap, MAX_AUTO_STEPS)
@@ -251,7 +291,7 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
             "later, not independent neighbours; increase theiler (the space-time separation plot "
             "shows how far)"
         )
-    halves = _half_curves(points, theiler, steps, code) if check_halves else None
+    halves = _half_curves(points, theiler, steps, code, statistic) if check_halves else None
     if check_halves and halves is None:
         notes.append("the record is too short to repeat the estimate on each half; the interval "
                      "does not include the dependence on the record length")
@@ -263,8 +303,8 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
     result = _assemble(
         y, cnt, sat, dt=dt, fit_range=fit_range, n_boot=n_boot, rng=rng, detector=detector,
         params=dict(dim=dim, tau=tau, theiler=theiler, dt=dt, max_steps=steps, metric=metric,
-                    n_blocks=int(sums.shape[0]), auto=auto),
-        n_points=n_ref, n_samples=n, notes=notes, blocks=(sums, counts), halves=halves,
+                    statistic=statistic, n_blocks=int(blocks.n_blocks), auto=auto),
+        n_points=n_ref, n_samples=n, notes=notes, blocks=blocks, halves=halves,
     )
     return result
 
@@ -277,16 +317,16 @@ def _near_window_fraction(nn, theiler):
     return float(np.mean(np.abs(nn[i] - i) <= 2 * (theiler + 1)))
 
 
-def _half_curves(points, theiler, steps, code):
-    """Mean divergence curves of the first and the second half of the delay vectors (or None)."""
+def _half_curves(points, theiler, steps, code, statistic):
+    """Divergence curves of the first and the second half of the delay vectors (or None)."""
     m = points.shape[0]
     h = m // 2
     if h - steps < 2 * (theiler + 1) + MIN_REFERENCES:
         return None
     out = []
     for part in (points[:h], points[h:]):
-        _, s, c, _ = _divergence(np.ascontiguousarray(part), theiler, steps, code)
-        out.append(_mean_curve(s, c)[0])
+        _, blocks, _ = _divergence(np.ascontiguousarray(part), theiler, steps, code, statistic)
+        out.append(blocks.curve()[0])
     return out
 
 
@@ -373,7 +413,7 @@ def _assemble(y, cnt, sat, *, dt, fit_range, n_boot, rng, detector, params, n_po
                       and drift <= cfg["max_drift"] and residual <= cfg["max_residual"])
         wslopes = window_sensitivity(y, a, b)
         if n_boot and blocks is not None:
-            bslopes = bootstrap_block_slopes(*blocks, a, b, n_boot=n_boot, rng=rng)
+            bslopes = blocks.bootstrap(a, b, n_boot=n_boot, rng=rng)
         lo, hi = combine_interval(slope, bslopes, wslopes)
         half = _half_slopes(halves, a, b)
         if all(np.isfinite(half)):
@@ -410,8 +450,8 @@ def _assemble(y, cnt, sat, *, dt, fit_range, n_boot, rng, detector, params, n_po
     for msg in notes:
         _warnings.warn(msg, EstimateWarning, stacklevel=3)
     steps = np.arange(y.size)
-    curve = DivergenceCurve(steps=steps, time=steps * dt, mean_log_divergence=y, counts=cnt,
-                            saturation_level=sat)
+    curve = DivergenceCurve(steps=steps, time=steps * dt, log_divergence=y, counts=cnt,
+                            saturation_level=sat, statistic=params.get("statistic", "mean"))
     fit = FitInfo(range=None if a is None else (a, b), slope=slope, intercept=intercept, r2=r2,
                   chosen=chosen, scaling_region=region, drift=drift, rise=rise,
                   residual=residual, window_slopes=wslopes, bootstrap_slopes=bslopes)
@@ -429,7 +469,7 @@ def refit_rosenstein(result: LyapunovResult, fit_range: tuple[int, int]) -> Lyap
     The per-block sums are not kept in a result, so the new interval reflects only the
     sensitivity to the fit window.
     """
-    y = np.array(result.curve.mean_log_divergence)
+    y = np.array(result.curve.log_divergence)
     a, b = (check_int(v, "fit_range", minimum=0) for v in fit_range)
     if not a < b < y.size:
         raise ValueError(f"fit_range must satisfy 0 <= k0 < k1 <= {y.size - 1}, got {fit_range!r}")

@@ -21,8 +21,8 @@ def nearest_neighbors(points, theiler, metric="euclidean"):
     return idx, dist
 
 
-def rosenstein_curve(x, dim, tau, theiler, max_steps, metric="euclidean"):
-    """Mean ln-divergence curve exactly as Rosenstein et al. (1993) / nolds define it."""
+def rosenstein_curve(x, dim, tau, theiler, max_steps, metric="euclidean", statistic="mean"):
+    """ln-divergence curve as Rosenstein et al. (1993) / nolds define it (mean), or its median."""
     x = np.asarray(x, float)
     m = len(x) - (dim - 1) * tau
     pts = np.column_stack([x[k * tau : k * tau + m] for k in range(dim)])
@@ -38,7 +38,8 @@ def rosenstein_curve(x, dim, tau, theiler, max_steps, metric="euclidean"):
         d = np.sqrt((diff**2).sum(1)) if metric == "euclidean" else np.abs(diff).max(1)
         d = d[d > 0]
         counts[k] = d.size
-        y[k] = np.log(d).mean() if d.size else np.nan
+        stat = np.mean if statistic == "mean" else np.median
+        y[k] = stat(np.log(d)) if d.size else np.nan
     return y, counts
 
 

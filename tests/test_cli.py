@@ -70,7 +70,7 @@ def test_curve_and_plot_outputs(tmp_path, capsys):
                         "--plot", str(png), "--fit", "1:10"], capsys)
     assert code == 0, err
     lines = curve.read_text().splitlines()
-    assert lines[0] == "k,t,mean_log_divergence,n_pairs,in_fit"
+    assert lines[0] == "k,t,log_divergence,n_pairs,in_fit"
     assert sum(int(line.split(",")[-1]) for line in lines[1:]) == 10
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
     assert not [f for f in os.listdir(tmp_path) if f.startswith(".nolds-sc-")]

@@ -29,13 +29,29 @@ def henon_x():
 
 # ---------------------------------------------------------------- tier 2: naive twin
 @pytest.mark.parametrize("metric", ["euclidean", "chebyshev"])
-def test_curve_equals_naive_twin(metric):
+def test_mean_curve_equals_naive_twin(metric):
     x = datasets.henon(1200, random_state=3)[:, 0]
     res = lyap_rosenstein(x, dim=3, tau=2, theiler=5, max_steps=15, metric=metric,
-                          check_halves=False)
+                          statistic="mean", check_halves=False)
     y, counts = naive.rosenstein_curve(x, 3, 2, 5, 15, metric)
-    np.testing.assert_allclose(res.curve.mean_log_divergence, y, rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(res.curve.log_divergence, y, rtol=1e-12, atol=1e-12)
     np.testing.assert_array_equal(res.curve.counts, counts)
+
+
+@pytest.mark.parametrize("metric", ["euclidean", "chebyshev"])
+def test_median_curve_equals_naive_twin_within_a_bin(metric):
+    from nolds_sc.rosenstein import MEDIAN_BINS
+
+    x = datasets.henon(1200, random_state=3)[:, 0]
+    res = lyap_rosenstein(x, dim=3, tau=2, theiler=5, max_steps=15, metric=metric,
+                          statistic="median", check_halves=False)
+    assert res.curve.statistic == "median"
+    y = naive.rosenstein_curve(x, 3, 2, 5, 15, metric, statistic="median")[0]
+    # the histogram spans ln(min distance) - 2 .. ln(diameter) + 0.5 in MEDIAN_BINS bins; the
+    # interpolated median is within one bin of the exact one
+    span = np.log(np.ptp(x) * (np.sqrt(3) if metric == "euclidean" else 1.0))
+    width = (span + 0.5 - (np.nanmin(y) - 2.0)) / MEDIAN_BINS
+    np.testing.assert_allclose(res.curve.log_divergence, y, atol=1.5 * width)
 
 
 # ---------------------------------------------------------------- tier 3: properties
@@ -71,7 +87,7 @@ def test_same_result_for_any_thread_count(henon_x):
         many = lyap_rosenstein(henon_x, dim=2)
     finally:
         numba.set_num_threads(before)
-    np.testing.assert_array_equal(one.curve.mean_log_divergence, many.curve.mean_log_divergence)
+    np.testing.assert_array_equal(one.curve.log_divergence, many.curve.log_divergence)
     assert one.exponent == many.exponent and one.ci95 == many.ci95
 
 
@@ -95,10 +111,10 @@ def test_result_is_frozen_and_round_trips(henon_x):
     assert isinstance(res, LyapunovResult)
     with pytest.raises(Exception):
         res.exponent = 1.0
-    assert not res.curve.mean_log_divergence.flags.writeable
+    assert not res.curve.log_divergence.flags.writeable
     back = LyapunovResult.from_dict(res.to_dict())
     assert back.exponent == res.exponent and back.fit.range == res.fit.range
-    np.testing.assert_array_equal(back.curve.mean_log_divergence, res.curve.mean_log_divergence)
+    np.testing.assert_array_equal(back.curve.log_divergence, res.curve.log_divergence)
     assert back.to_dict() == res.to_dict()
 
 
