@@ -387,12 +387,13 @@ def mutual_information_lags(codes, n_bins, max_lag):
 def divergence_histograms(points, nn, n_ref, max_steps, metric, block_edges, lo, width, n_bins):
     """Per-block histograms of ln d(k) (for the median curve).
 
-    Bin b holds lo + b*width <= ln d < lo + (b+1)*width; values outside go to the edge bins;
-    d = 0 is skipped. Returns hist of shape (n_blocks, max_steps + 1, n_bins), int32.
+    Bin q holds lo + q*width <= ln d < lo + (q+1)*width; values outside go to the edge bins;
+    d = 0 is skipped. Returns hist of shape (n_blocks, n_bins, max_steps + 1), int32: k is the
+    fastest index because ln d changes slowly along a pair, so consecutive writes are adjacent.
     """
     n_blocks = block_edges.shape[0] - 1
     d = points.shape[1]
-    hist = np.zeros((n_blocks, max_steps + 1, n_bins), np.int32)
+    hist = np.zeros((n_blocks, n_bins, max_steps + 1), np.int32)
     inv = 1.0 / width
     for b in prange(n_blocks):
         for i in range(block_edges[b], block_edges[b + 1]):
@@ -416,7 +417,7 @@ def divergence_histograms(points, nn, n_ref, max_steps, metric, block_edges, lo,
                         q = 0
                     elif q >= n_bins:
                         q = n_bins - 1
-                    hist[b, k, q] += 1
+                    hist[b, q, k] += 1
     return hist
 
 

@@ -197,7 +197,8 @@ class MeanBlocks:
 class MedianBlocks:
     """Per-block histograms of ln d(k): the median curve and its block bootstrap.
 
-    Bins of width `width` nats from `lo`; the median is interpolated inside its bin.
+    `hist` has shape (n_blocks, n_bins, n_steps): bins of width `width` nats from `lo`; the
+    median is interpolated inside its bin.
     """
 
     statistic = "median"
@@ -209,14 +210,14 @@ class MedianBlocks:
         self.n_blocks = hist.shape[0]
 
     def curve(self):
-        pooled = self.hist.sum(axis=0, dtype=np.int64)
+        pooled = np.ascontiguousarray(self.hist.sum(axis=0, dtype=np.int64).T)  # (steps, bins)
         y = _kernels.histogram_medians(pooled.astype(np.float64), self.lo, self.width)
         return y, pooled.sum(axis=1)
 
     def bootstrap(self, a, b, *, n_boot, rng, chunk=16):
         """Slopes over [a, b] of the median curves of `n_boot` block resamples."""
         w = _boot_weights(n_boot, self.n_blocks, rng)
-        h = self.hist[:, a : b + 1, :].astype(np.float64)
+        h = np.ascontiguousarray(self.hist[:, :, a : b + 1].transpose(0, 2, 1), dtype=np.float64)
         nb, L, nbins = h.shape
         flat = h.reshape(nb, L * nbins)
         curves = np.empty((n_boot, L))

@@ -170,25 +170,31 @@ def test_logistic(dim):
 def test_lorenz():
     """Lorenz x, N = 1e5, dt = 0.01, dim 5, tau 10 (the parameters of the reference notes).
 
-    Rosenstein-type curves of flows converge slowly from below: the existing tools reach -5 %
-    at this N (../shared/reference-values.md); we measure -5.3 % (docs/performance.md) and allow
-    -8 % .. +3 %, i.e. the published behaviour plus the ~2 % statistical interval.
+    With Rosenstein's mean of ln d the existing tools reach -5 % at this N (reference notes) and
+    so do we (statistic="mean": -5.1 % over 5 records, docs/performance.md). statistic="auto"
+    uses the median of ln d here (>= 500 references per Theiler window), which is not bent by
+    early-saturating pairs: +0.6 % over 5 records, interval half-width about 4 %. Tolerance 5 %.
     """
     x = datasets.lorenz(100_000, random_state=1)[:, 0]
     res = lyap_rosenstein(x, dim=5, tau=10, dt=0.01)
+    assert res.params["statistic"] == "median" and "statistic" in res.params["auto"]
     assert res.divergence == "exponential"
-    assert -0.08 < res.exponent / 0.9056 - 1 < 0.03
+    assert abs(res.exponent / 0.9056 - 1) < 0.05
+    assert res.ci95[0] <= 0.9056 <= res.ci95[1]
     # the fit must avoid the steep alignment transient of the first ~0.5 time units
     assert res.fit.range[0] * 0.01 >= 0.5
+    mean = lyap_rosenstein(x, dim=5, tau=10, dt=0.01, statistic="mean")
+    assert -0.08 < mean.exponent / 0.9056 - 1 < 0.0  # the known bias of the mean, from below
 
 
 def test_rossler():
     """Rössler x, N = 1e5, dt = 0.1, dim 4, tau 15 (the reference notes' parameters).
 
-    The reference notes report -11 % for the existing tools at this N (fits starting at k = 0,
-    which include a steeper start); the straight part of the curve lies at -14 %, and converges
-    only slowly with N (-12 % at 3e5, -10.5 % at 1e6, see docs/performance.md). Tolerance -20 % ..
-    +5 %: a Rosenstein estimate of Rössler at N = 1e5 cannot do better than about -10 %.
+    The reference notes report -11 % for the existing tools at this N (fits from k = 0, which
+    include a steeper start). The straight part of the curve lies at -14 % with the mean and
+    -11 % with the median (5 records, docs/performance.md), converging only slowly with N (mean:
+    -12 % at 3e5, -10.5 % at 1e6). Tolerance -20 % .. +5 %: Rosenstein's method on Rössler at
+    N = 1e5 is not better than about -10 %.
     """
     x = datasets.rossler(100_000, random_state=1)[:, 0]
     res = lyap_rosenstein(x, dim=4, tau=15, dt=0.1)
