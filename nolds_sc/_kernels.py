@@ -2,7 +2,13 @@
 
 kdtree_build            balanced kd-tree (median splits, bounding boxes per node)
 kdtree_nearest_theiler  exact nearest neighbour of every point, excluding |i - j| <= theiler
-divergence_blocks       per-block sums of ln d(k) along neighbour pairs (Rosenstein)
+kdtree_knn_theiler      the k nearest neighbours within a radius, same exclusion
+divergence_blocks       per-block sums of ln d(k) along neighbour pairs (Rosenstein, mean)
+divergence_histograms   per-block histograms of ln d(k) (Rosenstein, median)
+histogram_medians       interpolated medians of histogram rows
+window_scan             straight-line diagnostics of every window of a curve (fit.py)
+mutual_information_lags average mutual information against the lag (delay.py)
+kantz_blocks            per-block sums of ln(mean distance in an epsilon-neighbourhood) (Kantz)
 
 Metric codes: 0 = Euclidean (squared distances internally), 1 = Chebyshev (maximum norm).
 Ties are broken towards the smaller index, so results equal a brute-force argmin exactly.
@@ -445,3 +451,166 @@ def histogram_medians(hist, lo, width):
                 break
             cum += c
     return out
+
+
+@njit(cache=True)
+def _heap_push(hd, hi, size, d, j):
+    """Insert (d, j) into a max-heap of the `size` smallest (ties: larger j is 'larger')."""
+    pos = size
+    hd[pos] = d
+    hi[pos] = j
+    while pos > 0:
+        parent = (pos - 1) >> 1
+        if hd[parent] < hd[pos] or (hd[parent] == hd[pos] and hi[parent] < hi[pos]):
+            hd[parent], hd[pos] = hd[pos], hd[parent]
+            hi[parent], hi[pos] = hi[pos], hi[parent]
+            pos = parent
+        else:
+            break
+
+
+@njit(cache=True)
+def _heap_replace_top(hd, hi, size, d, j):
+    hd[0] = d
+    hi[0] = j
+    pos = 0
+    while True:
+        l = 2 * pos + 1
+        r = l + 1
+        big = pos
+        if l < size and (hd[l] > hd[big] or (hd[l] == hd[big] and hi[l] > hi[big])):
+            big = l
+        if r < size and (hd[r] > hd[big] or (hd[r] == hd[big] and hi[r] > hi[big])):
+            big = r
+        if big == pos:
+            break
+        hd[big], hd[pos] = hd[pos], hd[big]
+        hi[big], hi[pos] = hi[pos], hi[big]
+        pos = big
+
+
+@njit(parallel=True, cache=True)
+def kdtree_knn_theiler(points, queries, perm, start, end, left, right, lo, hi, pp, theiler,
+                       metric, k, radius, n_chunks):
+    """The k nearest neighbours within `radius` of the points `queries` (row indices of
+    `points`, which the tree was built on), |i - j| > theiler excluded.
+
+    Returns (idx, dist), each (len(queries), k), sorted by distance then index; missing entries
+    are -1 and inf. `radius` is a true distance (not squared); inf means no bound. Ties go to the
+    smaller j.
+    """
+    nq = queries.shape[0]
+    d = points.shape[1]
+    idx = np.full((nq, k), -1, np.int64)
+    dist = np.full((nq, k), np.inf)
+    bound0 = radius * radius if metric == EUCLIDEAN else radius
+    chunk = (nq + n_chunks - 1) // n_chunks
+    for c in prange(n_chunks):
+        stack = np.empty(256, np.int64)
+        bounds = np.empty(256)
+        hd = np.empty(k)
+        hj = np.empty(k, np.int64)
+        q = np.empty(d)
+        for qi in range(c * chunk, min(nq, (c + 1) * chunk)):
+            i = queries[qi]
+            for t in range(d):
+                q[t] = points[i, t]
+            size = 0
+            top = 0
+            stack[0] = 0
+            bounds[0] = 0.0
+            while top >= 0:
+                node = stack[top]
+                bnd = bounds[top]
+                top -= 1
+                worst = hd[0] if size == k else bound0
+                if bnd > worst:
+                    continue
+                if left[node] < 0:
+                    for p in range(start[node], end[node]):
+                        j = perm[p]
+                        if abs(j - i) <= theiler:
+                            continue
+                        worst = hd[0] if size == k else bound0
+                        dd = _point_distance(q, pp, p, worst, metric)
+                        if dd > bound0:
+                            continue
+                        if size < k:
+                            _heap_push(hd, hj, size, dd, j)
+                            size += 1
+                        elif dd < hd[0] or (dd == hd[0] and j < hj[0]):
+                            _heap_replace_top(hd, hj, size, dd, j)
+                else:
+                    lc = left[node]
+                    rc = right[node]
+                    bl = _box_distance(q, lo, hi, lc, metric)
+                    br = _box_distance(q, lo, hi, rc, metric)
+                    if bl <= br:
+                        stack[top + 1] = rc
+                        bounds[top + 1] = br
+                        stack[top + 2] = lc
+                        bounds[top + 2] = bl
+                    else:
+                        stack[top + 1] = lc
+                        bounds[top + 1] = bl
+                        stack[top + 2] = rc
+                        bounds[top + 2] = br
+                    top += 2
+            # heap -> sorted ascending by (distance, index)
+            m = size
+            while m > 0:
+                m -= 1
+                dist[qi, m] = math.sqrt(hd[0]) if metric == EUCLIDEAN else hd[0]
+                idx[qi, m] = hj[0]
+                last_d = hd[m]
+                last_j = hj[m]
+                if m > 0:
+                    _heap_replace_top(hd, hj, m, last_d, last_j)
+    return idx, dist
+
+
+@njit(parallel=True, cache=True)
+def kantz_blocks(points, refs, idx, dist, max_steps, metric, radii, block_edges):
+    """Kantz (1994) per-block sums: for each radius r, each reference refs[q] whose neighbour set
+    U(r) = {idx[q, s] : dist[q, s] <= r} is not empty contributes ln(mean_j d(i+k, j+k)).
+
+    Block b holds the references block_edges[b] <= q < block_edges[b+1]. Returns (sums, counts)
+    of shape (n_radii, n_blocks, max_steps + 1).
+    """
+    n_blocks = block_edges.shape[0] - 1
+    n_r = radii.shape[0]
+    kmax = idx.shape[1]
+    d = points.shape[1]
+    sums = np.zeros((n_r, n_blocks, max_steps + 1))
+    counts = np.zeros((n_r, n_blocks, max_steps + 1), np.int64)
+    for b in prange(n_blocks):
+        acc = np.empty(kmax)
+        for qi in range(block_edges[b], block_edges[b + 1]):
+            i = refs[qi]
+            for k in range(max_steps + 1):
+                for s in range(kmax):
+                    j = idx[qi, s]
+                    if j < 0:
+                        break
+                    tot = 0.0
+                    for c in range(d):
+                        t = points[i + k, c] - points[j + k, c]
+                        if metric == EUCLIDEAN:
+                            tot += t * t
+                        else:
+                            t = abs(t)
+                            if t > tot:
+                                tot = t
+                    acc[s] = math.sqrt(tot) if metric == EUCLIDEAN else tot
+                for r in range(n_r):
+                    total = 0.0
+                    m = 0
+                    for s in range(kmax):
+                        if idx[qi, s] < 0 or dist[qi, s] > radii[r]:
+                            break
+                        total += acc[s]
+                        m += 1
+                    if m > 0 and total > 0.0:
+                        sums[r, b, k] += math.log(total / m)
+                        counts[r, b, k] += 1
+    return sums, counts

@@ -11,7 +11,6 @@ equals a brute-force argmin exactly (tests/naive.py holds that twin).
 """
 from __future__ import annotations
 
-import numpy as np
 
 from . import _kernels
 from ._validation import as_points, check_int

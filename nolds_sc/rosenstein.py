@@ -17,33 +17,16 @@ When the curve has no scaling region the exponent is NaN, never a slope of somet
 """
 from __future__ import annotations
 
-import math
-import warnings as _warnings
 
 import numpy as np
 
 from . import _kernels
 from ._validation import as_points, as_rng, as_series, check_int, check_min_length, check_positive
 from .embed import delay_embed, embed_multivariate
-from .fit import (
-    DETECTOR_DEFAULTS,
-    MeanBlocks,
-    MedianBlocks,
-    combine_interval,
-    find_scaling_region,
-    linear_fit,
-    window_sensitivity,
-    window_stats,
-)
+from .divergence import assemble_result, saturation_level, still_rising
+from .fit import MeanBlocks, MedianBlocks
 from .neighbors import metric_code
-from .results import (
-    LN2,
-    DivergenceCurve,
-    EstimateWarning,
-    FitInfo,
-    LyapunovResult,
-    NoScalingRegionWarning,
-)
+from .results import LyapunovResult
 from .theiler import default_theiler, mean_period
 
 __all__ = ["lyap_rosenstein", "rosenstein_min_length", "refit_rosenstein", "MIN_REFERENCES"]
@@ -69,18 +52,6 @@ def _embed(x, dim, tau):
         return pts, embed_multivariate(pts, dim, tau), pts[:, 0]
     xs = as_series(x)
     return xs, np.ascontiguousarray(delay_embed(xs, dim, tau)), xs
-
-
-def _saturation_level(points, theiler, metric, rng, n_pairs=4000):
-    """Mean ln distance between random pairs of points more than `theiler` apart."""
-    m = points.shape[0]
-    i = rng.integers(0, m, size=n_pairs)
-    j = rng.integers(0, m, size=n_pairs)
-    ok = np.abs(i - j) > theiler
-    diff = points[i[ok]] - points[j[ok]]
-    d = np.sqrt((diff**2).sum(axis=1)) if metric == _kernels.EUCLIDEAN else np.abs(diff).max(axis=1)
-    d = d[d > 0]
-    return float(np.mean(np.log(d))) if d.size else float("nan")
 
 
 #: Bins of the ln d histograms behind the median curve, and their memory budget.
@@ -125,22 +96,6 @@ def _divergence(points, theiler, max_steps, metric, statistic, n_blocks_max=64):
     sums = sums.reshape(n_blocks, sub, -1).sum(axis=1)
     counts = counts.reshape(n_blocks, sub, -1).sum(axis=1)
     return n_ref, MeanBlocks(sums, counts), nn
-
-
-def _still_rising(y, sat_level):
-    """True while the curve keeps climbing towards saturation: more steps would show more.
-
-    The curve is done when its last fifth lies within 1 nat of the saturation level, or when its
-    second half rises by less than 0.5 nats (flat or bounded curves never saturate).
-    """
-    finite = y[np.isfinite(y)]
-    if finite.size < 8:
-        return True
-    tail = finite[-max(4, finite.size // 5):]
-    if np.isfinite(sat_level) and tail.mean() >= sat_level - 1.0:
-        return False
-    half = finite[finite.size // 2:]
-    return bool(half.max() - half[0] >= 0.5)
 
 
 def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int | None = None,
@@ -269,14 +224,14 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
         auto.append("statistic")
         n_ref_guess = points.shape[0] - steps
         statistic = "median" if n_ref_guess / (theiler + 1) >= MEDIAN_MIN_INDEPENDENT else "mean"
-    sat = _saturation_level(points, theiler, code, rng)
+    sat = saturation_level(points, theiler, code, rng)
     m = points.shape[0]
     # largest max_steps that leaves enough reference points
     cap = m - 2 * (theiler + 1) - MIN_REFERENCES
     while True:
         n_ref, blocks, nn = _divergence(points, theiler, steps, code, statistic)
         y, cnt = blocks.curve()
-        if "max_steps" not in auto or not _still_rising(y, sat):
+        if "max_steps" not in auto or not still_rising(y, sat):
             break
         new = min(2 * steps, cap, MAX_AUTO_STEPS)
         if new <= steps:
@@ -295,12 +250,12 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
     if check_halves and halves is None:
         notes.append("the record is too short to repeat the estimate on each half; the interval "
                      "does not include the dependence on the record length")
-    if _still_rising(y, sat):
+    if still_rising(y, sat):
         notes.append(
             f"the divergence curve has not saturated by max_steps={steps}: the scaling region may "
             "extend further; raise max_steps"
         )
-    result = _assemble(
+    result = assemble_result(
         y, cnt, sat, dt=dt, fit_range=fit_range, n_boot=n_boot, rng=rng, detector=detector,
         params=dict(dim=dim, tau=tau, theiler=theiler, dt=dt, max_steps=steps, metric=metric,
                     statistic=statistic, n_blocks=int(blocks.n_blocks), auto=auto),
@@ -330,139 +285,6 @@ def _half_curves(points, theiler, steps, code, statistic):
     return out
 
 
-def _classify(y, sat, window):
-    """What a curve without a scaling region shows: bounded, immediate or non-exponential.
-
-    "immediate": once the embedding window (`window` = (dim-1)*tau + 1 steps, after which two
-    delay vectors share no sample of their own past) has passed, the curve stays within half of
-    its way to the saturation level: neighbours forget each other as fast as noise does.
-    "bounded": the curve never rises by more than max(min_rise, half of its way to saturation):
-    neighbours stay neighbours, as on a periodic orbit.
-    "non-exponential": everything else (growth, but without a straight part).
-    """
-    finite = np.isfinite(y)
-    if finite.sum() < 2:
-        return "bounded"
-    yk = y[finite]
-    start = yk[0]
-    later = yk[min(window, yk.size - 1):]
-    span = (sat - start) if np.isfinite(sat) else np.nan
-    if np.isfinite(span) and span > 0 and (later.min() - start) > 0.5 * span:
-        return "immediate"
-    if np.nanmax(later) - start < max(DETECTOR_DEFAULTS["min_rise"], 0.5 * span):
-        return "bounded"
-    return "non-exponential"
-
-
-_NO_REGION_MESSAGES = {
-    "bounded": (
-        "no exponential divergence: the neighbour distances stay bounded (the exponent shown is "
-        "the overall slope over k = 1..max_steps); consistent with periodic motion, largest "
-        "exponent about 0 or negative"
-    ),
-    "immediate": (
-        "no scaling region: neighbours separate to the attractor size as soon as their delay "
-        "vectors stop sharing samples, as for noise or a badly undersampled record; no exponent "
-        "can be estimated (NaN)"
-    ),
-    "non-exponential": (
-        "no scaling region: the divergence grows, but not exponentially (the local slope keeps "
-        "changing), as for red noise or quasi-periodic drift; no exponent can be estimated (NaN). "
-        "Check the embedding, or give a fit range to force a fit"
-    ),
-}
-
-
-def _half_slopes(halves, a, b):
-    if halves is None:
-        return (float("nan"), float("nan"))
-    k = np.arange(a, b + 1)
-    return tuple(linear_fit(k, h[a : b + 1])[0] if np.all(np.isfinite(h[a : b + 1]))
-                 else float("nan") for h in halves)
-
-
-def _assemble(y, cnt, sat, *, dt, fit_range, n_boot, rng, detector, params, n_points,
-              n_samples, notes, blocks, halves=None):
-    """Choose the fit range, fit, build the interval and the warnings, and return the result."""
-    cfg = dict(DETECTOR_DEFAULTS)
-    cfg.update(detector or {})
-    warn = list(notes)
-    # 1. the fit range
-    if fit_range is not None:
-        a, b = int(fit_range[0]), int(fit_range[1])
-        chosen, divergence = "user", "user-range"
-    else:
-        found = find_scaling_region(y, **cfg)
-        if found is not None:
-            (a, b), chosen, divergence = found, "auto", "exponential"
-        else:
-            divergence = _classify(y, sat, (params["dim"] - 1) * params["tau"] + 1)
-            chosen = "none"
-            a, b = (1, y.size - 1) if divergence == "bounded" else (None, None)
-            warn.append(_NO_REGION_MESSAGES[divergence])
-            _warnings.warn(warn[-1], NoScalingRegionWarning, stacklevel=3)
-    # 2. the fit, its sensitivity and the interval
-    nan = float("nan")
-    slope = intercept = r2 = rise = residual = drift = lo = hi = nan
-    wslopes = bslopes = np.array([])
-    half = (nan, nan)
-    region = False
-    if a is not None:
-        slope, intercept, r2, rise, residual, drift = window_stats(y, a, b)
-        region = bool(np.isfinite(slope) and slope > 0 and rise >= cfg["min_rise"]
-                      and drift <= cfg["max_drift"] and residual <= cfg["max_residual"])
-        wslopes = window_sensitivity(y, a, b)
-        if n_boot and blocks is not None:
-            bslopes = blocks.bootstrap(a, b, n_boot=n_boot, rng=rng)
-        lo, hi = combine_interval(slope, bslopes, wslopes)
-        half = _half_slopes(halves, a, b)
-        if all(np.isfinite(half)):
-            trend = slope - 0.5 * (half[0] + half[1])  # dependence on record length
-            if trend > 0:
-                hi += trend
-            else:
-                lo += trend
-            if abs(half[0] - half[1]) > (hi - lo):
-                warn.append(
-                    f"the two halves of the record give different exponents ({half[0] / dt:.4g} "
-                    f"and {half[1] / dt:.4g} per time unit, further apart than the interval is "
-                    "wide): the record may be non-stationary"
-                )
-    # 3. warnings about the quality of what was fitted
-    if np.isfinite(sat) and np.isfinite(y[0]) and y[0] < sat - 25.0:
-        warn.append(
-            f"nearest neighbours start at rounding-error distance (e^{y[0] - sat:.0f} of the "
-            "typical distance): the record repeats itself exactly (a period of a whole number of "
-            "samples, or duplicated data); its divergence curve measures rounding, not dynamics"
-        )
-    if chosen == "user" and not region:
-        warn.append(
-            f"the given fit range {a}:{b} is not a scaling region (rise {rise:.2f} nats, "
-            f"slope drift {drift:.0%}, residual {residual:.1%}); the slope may not be an exponent"
-        )
-    if region and r2 < 0.98:
-        warn.append(f"fit quality is low (r2 = {r2:.3f}) over the scaling region")
-    if region and np.isfinite(lo) and (hi - lo) > abs(slope):
-        warn.append("the 95 % interval is wider than the estimate: the exponent is poorly determined")
-    for msg in warn[len(notes):]:
-        if "no scaling region" not in msg and "no exponential divergence" not in msg:
-            _warnings.warn(msg, EstimateWarning, stacklevel=3)
-    for msg in notes:
-        _warnings.warn(msg, EstimateWarning, stacklevel=3)
-    steps = np.arange(y.size)
-    curve = DivergenceCurve(steps=steps, time=steps * dt, log_divergence=y, counts=cnt,
-                            saturation_level=sat, statistic=params.get("statistic", "mean"))
-    fit = FitInfo(range=None if a is None else (a, b), slope=slope, intercept=intercept, r2=r2,
-                  chosen=chosen, scaling_region=region, drift=drift, rise=rise,
-                  residual=residual, window_slopes=wslopes, bootstrap_slopes=bslopes)
-    return LyapunovResult(
-        exponent=slope / dt, exponent_per_sample=slope, exponent_bits=slope / dt / LN2,
-        ci95=(lo / dt, hi / dt), method="rosenstein", divergence=divergence, curve=curve,
-        fit=fit, params=params, n_points=int(n_points), n_samples=int(n_samples),
-        half_exponents=(half[0] / dt, half[1] / dt), warnings=tuple(warn),
-    )
-
-
 def refit_rosenstein(result: LyapunovResult, fit_range: tuple[int, int]) -> LyapunovResult:
     """Return a new result with the exponent refitted over `fit_range` of the same curve.
 
@@ -473,7 +295,7 @@ def refit_rosenstein(result: LyapunovResult, fit_range: tuple[int, int]) -> Lyap
     a, b = (check_int(v, "fit_range", minimum=0) for v in fit_range)
     if not a < b < y.size:
         raise ValueError(f"fit_range must satisfy 0 <= k0 < k1 <= {y.size - 1}, got {fit_range!r}")
-    return _assemble(
+    return assemble_result(
         y, np.array(result.curve.counts), result.curve.saturation_level, dt=result.params["dt"],
         fit_range=(a, b), n_boot=0, rng=np.random.default_rng(0), detector=None,
         params=result.params, n_points=result.n_points, n_samples=result.n_samples, notes=[],

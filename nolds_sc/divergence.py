@@ -1,0 +1,199 @@
+"""Divergence curves shared by the exponent estimators (Rosenstein, Kantz).
+
+saturation_level   mean ln distance of random pairs: where a divergence curve flattens
+still_rising       whether following the neighbours longer would show more of the curve
+classify_curve     what a curve without a scaling region shows (bounded, immediate, ...)
+half_slopes        slopes of the two half-record curves over a fit range
+assemble_result    fit range, fit, interval and warnings of a curve -> LyapunovResult
+
+The interval of `assemble_result` combines (in quadrature, per side) the block bootstrap over
+reference points and the spread of slopes when the ends of the fit window move by about 10 %;
+when the two halves of the record were analysed too, the difference between the full-record
+slope and the mean of the halves (the dependence on record length) widens it on that side.
+"""
+from __future__ import annotations
+
+import warnings as _warnings
+
+import numpy as np
+
+from . import _kernels
+from .fit import (
+    DETECTOR_DEFAULTS,
+    combine_interval,
+    find_scaling_region,
+    linear_fit,
+    window_sensitivity,
+    window_stats,
+)
+from .results import (
+    LN2,
+    DivergenceCurve,
+    EstimateWarning,
+    FitInfo,
+    LyapunovResult,
+    NoScalingRegionWarning,
+)
+
+__all__ = ["saturation_level", "still_rising", "classify_curve", "half_slopes", "assemble_result"]
+
+
+def saturation_level(points, theiler, metric, rng, n_pairs=4000):
+    """Mean ln distance between random pairs of points more than `theiler` apart."""
+    m = points.shape[0]
+    i = rng.integers(0, m, size=n_pairs)
+    j = rng.integers(0, m, size=n_pairs)
+    ok = np.abs(i - j) > theiler
+    diff = points[i[ok]] - points[j[ok]]
+    d = np.sqrt((diff**2).sum(axis=1)) if metric == _kernels.EUCLIDEAN else np.abs(diff).max(axis=1)
+    d = d[d > 0]
+    return float(np.mean(np.log(d))) if d.size else float("nan")
+
+
+def still_rising(y, sat_level):
+    """True while the curve keeps climbing towards saturation: more steps would show more.
+
+    The curve is done when its last fifth lies within 1 nat of the saturation level, or when its
+    second half rises by less than 0.5 nats (flat or bounded curves never saturate).
+    """
+    finite = y[np.isfinite(y)]
+    if finite.size < 8:
+        return True
+    tail = finite[-max(4, finite.size // 5):]
+    if np.isfinite(sat_level) and tail.mean() >= sat_level - 1.0:
+        return False
+    half = finite[finite.size // 2:]
+    return bool(half.max() - half[0] >= 0.5)
+
+
+def classify_curve(y, sat, window):
+    """What a curve without a scaling region shows: bounded, immediate or non-exponential.
+
+    "immediate": once the embedding window (`window` = (dim-1)*tau + 1 steps, after which two
+    delay vectors share no sample of their own past) has passed, the curve stays within half of
+    its way to the saturation level: neighbours forget each other as fast as noise does.
+    "bounded": the curve never rises by more than max(min_rise, half of its way to saturation):
+    neighbours stay neighbours, as on a periodic orbit.
+    "non-exponential": everything else (growth, but without a straight part).
+    """
+    finite = np.isfinite(y)
+    if finite.sum() < 2:
+        return "bounded"
+    yk = y[finite]
+    start = yk[0]
+    later = yk[min(window, yk.size - 1):]
+    span = (sat - start) if np.isfinite(sat) else np.nan
+    if np.isfinite(span) and span > 0 and (later.min() - start) > 0.5 * span:
+        return "immediate"
+    if np.nanmax(later) - start < max(DETECTOR_DEFAULTS["min_rise"], 0.5 * span):
+        return "bounded"
+    return "non-exponential"
+
+
+_NO_REGION_MESSAGES = {
+    "bounded": (
+        "no exponential divergence: the neighbour distances stay bounded (the exponent shown is "
+        "the overall slope over k = 1..max_steps); consistent with periodic motion, largest "
+        "exponent about 0 or negative"
+    ),
+    "immediate": (
+        "no scaling region: neighbours separate to the attractor size as soon as their delay "
+        "vectors stop sharing samples, as for noise or a badly undersampled record; no exponent "
+        "can be estimated (NaN)"
+    ),
+    "non-exponential": (
+        "no scaling region: the divergence grows, but not exponentially (the local slope keeps "
+        "changing), as for red noise or quasi-periodic drift; no exponent can be estimated (NaN). "
+        "Check the embedding, or give a fit range to force a fit"
+    ),
+}
+
+
+def half_slopes(halves, a, b):
+    if halves is None:
+        return (float("nan"), float("nan"))
+    k = np.arange(a, b + 1)
+    return tuple(linear_fit(k, h[a : b + 1])[0] if np.all(np.isfinite(h[a : b + 1]))
+                 else float("nan") for h in halves)
+
+
+def assemble_result(y, cnt, sat, *, dt, fit_range, n_boot, rng, detector, params, n_points,
+                    n_samples, notes, blocks, halves=None, method="rosenstein"):
+    """Choose the fit range, fit, build the interval and the warnings, and return the result."""
+    cfg = dict(DETECTOR_DEFAULTS)
+    cfg.update(detector or {})
+    warn = list(notes)
+    # 1. the fit range
+    if fit_range is not None:
+        a, b = int(fit_range[0]), int(fit_range[1])
+        chosen, divergence = "user", "user-range"
+    else:
+        found = find_scaling_region(y, **cfg)
+        if found is not None:
+            (a, b), chosen, divergence = found, "auto", "exponential"
+        else:
+            divergence = classify_curve(y, sat, (params["dim"] - 1) * params["tau"] + 1)
+            chosen = "none"
+            a, b = (1, y.size - 1) if divergence == "bounded" else (None, None)
+            warn.append(_NO_REGION_MESSAGES[divergence])
+            _warnings.warn(warn[-1], NoScalingRegionWarning, stacklevel=4)
+    # 2. the fit, its sensitivity and the interval
+    nan = float("nan")
+    slope = intercept = r2 = rise = residual = drift = lo = hi = nan
+    wslopes = bslopes = np.array([])
+    half = (nan, nan)
+    region = False
+    if a is not None:
+        slope, intercept, r2, rise, residual, drift = window_stats(y, a, b)
+        region = bool(np.isfinite(slope) and slope > 0 and rise >= cfg["min_rise"]
+                      and drift <= cfg["max_drift"] and residual <= cfg["max_residual"])
+        wslopes = window_sensitivity(y, a, b)
+        if n_boot and blocks is not None:
+            bslopes = blocks.bootstrap(a, b, n_boot=n_boot, rng=rng)
+        lo, hi = combine_interval(slope, bslopes, wslopes)
+        half = half_slopes(halves, a, b)
+        if all(np.isfinite(half)):
+            trend = slope - 0.5 * (half[0] + half[1])  # dependence on record length
+            if trend > 0:
+                hi += trend
+            else:
+                lo += trend
+            if abs(half[0] - half[1]) > (hi - lo):
+                warn.append(
+                    f"the two halves of the record give different exponents ({half[0] / dt:.4g} "
+                    f"and {half[1] / dt:.4g} per time unit, further apart than the interval is "
+                    "wide): the record may be non-stationary"
+                )
+    # 3. warnings about the quality of what was fitted
+    if np.isfinite(sat) and np.isfinite(y[0]) and y[0] < sat - 25.0:
+        warn.append(
+            f"nearest neighbours start at rounding-error distance (e^{y[0] - sat:.0f} of the "
+            "typical distance): the record repeats itself exactly (a period of a whole number of "
+            "samples, or duplicated data); its divergence curve measures rounding, not dynamics"
+        )
+    if chosen == "user" and not region:
+        warn.append(
+            f"the given fit range {a}:{b} is not a scaling region (rise {rise:.2f} nats, "
+            f"slope drift {drift:.0%}, residual {residual:.1%}); the slope may not be an exponent"
+        )
+    if region and r2 < 0.98:
+        warn.append(f"fit quality is low (r2 = {r2:.3f}) over the scaling region")
+    if region and np.isfinite(lo) and (hi - lo) > abs(slope):
+        warn.append("the 95 % interval is wider than the estimate: the exponent is poorly determined")
+    for msg in warn[len(notes):]:
+        if "no scaling region" not in msg and "no exponential divergence" not in msg:
+            _warnings.warn(msg, EstimateWarning, stacklevel=4)
+    for msg in notes:
+        _warnings.warn(msg, EstimateWarning, stacklevel=4)
+    steps = np.arange(y.size)
+    curve = DivergenceCurve(steps=steps, time=steps * dt, log_divergence=y, counts=cnt,
+                            saturation_level=sat, statistic=params.get("statistic", "mean"))
+    fit = FitInfo(range=None if a is None else (a, b), slope=slope, intercept=intercept, r2=r2,
+                  chosen=chosen, scaling_region=region, drift=drift, rise=rise,
+                  residual=residual, window_slopes=wslopes, bootstrap_slopes=bslopes)
+    return LyapunovResult(
+        exponent=slope / dt, exponent_per_sample=slope, exponent_bits=slope / dt / LN2,
+        ci95=(lo / dt, hi / dt), method=method, divergence=divergence, curve=curve,
+        fit=fit, params=params, n_points=int(n_points), n_samples=int(n_samples),
+        half_exponents=(half[0] / dt, half[1] / dt), warnings=tuple(warn),
+    )
