@@ -83,7 +83,7 @@ def worker_ours(n, repeats=1):
         res = lyap_rosenstein(x, dt=0.01, **PARAMS)
         times.append(time.perf_counter() - t0)
     t0 = time.perf_counter()
-    res_fast = lyap_rosenstein(x, dt=0.01, check_halves=False, n_boot=0, **PARAMS)
+    lyap_rosenstein(x, dt=0.01, check_halves=False, n_boot=0, **PARAMS)
     t_fast = time.perf_counter() - t0
     return dict(times_s=times, time_curve_only_s=t_fast, peak_mb=_peak_mb(), base_mb=base,
                 exponent=res.exponent, fit=res.fit.range, ci95=res.ci95,

@@ -7,15 +7,23 @@ delay_embed        delay-coordinate embedding (nolds_sc.embed)
 embed_multivariate several channels side by side (nolds_sc.embed)
 nearest_neighbors  exact nearest neighbours with a Theiler window (nolds_sc.neighbors)
 lyap_rosenstein    largest Lyapunov exponent, Rosenstein et al. 1993 (nolds_sc.rosenstein)
-default_theiler    Theiler window from the data (nolds_sc.theiler)
+lyap_kantz         largest Lyapunov exponent, Kantz 1994 (nolds_sc.kantz)
+mutual_information, autocorrelation, select_delay     choosing the delay (nolds_sc.delay)
+false_nearest_neighbors, cao, select_dimension        choosing the dimension (nolds_sc.fnn)
+choose_embedding   delay, dimension and Theiler window at once (nolds_sc.selection)
+default_theiler, space_time_separation                the Theiler window (nolds_sc.theiler)
 datasets           seeded Hénon, logistic, Lorenz, Rössler and AR(1) generators
 """
 from . import datasets
 from .embed import delay_embed, embed_multivariate
 from .neighbors import nearest_neighbors
 from .results import EstimateWarning, LyapunovResult, NoScalingRegionWarning
+from .delay import autocorrelation, mutual_information, select_delay
+from .fnn import cao, false_nearest_neighbors, select_dimension
+from .kantz import lyap_kantz
 from .rosenstein import lyap_rosenstein, refit_rosenstein, rosenstein_min_length
-from .theiler import default_theiler
+from .selection import choose_embedding
+from .theiler import default_theiler, space_time_separation
 
 __version__ = "0.1.0"
 
@@ -35,7 +43,16 @@ __all__ = [
     "embed_multivariate",
     "nearest_neighbors",
     "lyap_rosenstein",
+    "lyap_kantz",
     "refit_rosenstein",
+    "autocorrelation",
+    "mutual_information",
+    "select_delay",
+    "false_nearest_neighbors",
+    "cao",
+    "select_dimension",
+    "choose_embedding",
+    "space_time_separation",
     "rosenstein_min_length",
     "default_theiler",
     "datasets",

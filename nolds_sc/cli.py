@@ -1,7 +1,8 @@
 """Command-line interface: ``nolds-sc SUBCOMMAND FILE [options]``.
 
 main        main(argv=None) -> int: parse, run, print; the only place that prints or exits
-lyap        largest Lyapunov exponent (Rosenstein) of one column, embedding chosen automatically
+lyap        largest Lyapunov exponent (Rosenstein or Kantz) of one column, embedding chosen
+            automatically
 delay       the delay from the mutual information (or the autocorrelation), with its curve
 dim         the embedding dimension from false nearest neighbours (or Cao's method)
 
@@ -98,6 +99,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--fit", type=_fit_range, default=None, metavar="K0:K1",
                    help="fit range in steps, inclusive (default: automatic scaling region)")
     p.add_argument("--metric", choices=("euclidean", "chebyshev"), default="euclidean")
+    p.add_argument("--method", choices=("rosenstein", "kantz"), default="rosenstein",
+                   help="Rosenstein et al. 1993 (nearest neighbour, default) or Kantz 1994 "
+                        "(epsilon-neighbourhoods over 5 radii)")
     p.add_argument("--curve", metavar="OUT.csv", default=None,
                    help="write the divergence curve (k, t, mean log divergence, pairs, in_fit)")
     _add_output(p, "write a figure of the curve and fit")
@@ -165,6 +169,7 @@ def _lyap_json(res, ts, emb) -> dict:
                   "counts": d["curve"]["counts"],
                   "saturation_level": d["curve"]["saturation_level"]},
         "selection": emb.to_dict(),
+        **({"by_radius": d["by_radius"]} if d["method"] == "kantz" else {}),
         "warnings": list(ts.notes) + list(emb.warnings) + list(d["warnings"]),
     }
     return out
@@ -173,7 +178,8 @@ def _lyap_json(res, ts, emb) -> dict:
 def _lyap_text(res, ts, emb) -> str:
     p = res.params
     auto = set(p.get("auto", [])) | set(emb.auto)
-    lines = [f"Largest Lyapunov exponent (Rosenstein 1993) of column {ts.columns[0]!r} in {ts.path}"]
+    title = "Rosenstein 1993" if res.method == "rosenstein" else "Kantz 1994"
+    lines = [f"Largest Lyapunov exponent ({title}) of column {ts.columns[0]!r} in {ts.path}"]
     if math.isfinite(res.exponent):
         lo, hi = res.ci95
         lines.append(f"  exponent   {_fmt(res.exponent)} nats per time unit   "
@@ -197,6 +203,9 @@ def _lyap_text(res, ts, emb) -> str:
                  f"dt={_fmt(p['dt'], 6)} ({ts.dt_source}) max_steps={p['max_steps']}{tag('max_steps')} "
                  f"metric={p['metric']}")
     lines.append(f"  points     {res.n_points:,} reference points from {res.n_samples:,} samples")
+    for r in res.by_radius:
+        lines.append(f"  radius     {r['radius']:.4g}: {_fmt(r['exponent'])} per time unit"
+                     f"{'' if r['scaling_region'] else ' (no scaling region)'}")
     if emb.delay is not None:
         lines.append(f"  delay      tau={emb.tau} by {emb.delay.rule}")
     if emb.dimension is not None:
@@ -286,6 +295,7 @@ def _emit(args, payload: dict, text: str, outputs: dict) -> int:
 
 
 def _cmd_lyap(args) -> int:
+    from .kantz import lyap_kantz
     from .results import EstimateWarning
     from .rosenstein import lyap_rosenstein
     from .selection import choose_embedding
@@ -295,8 +305,9 @@ def _cmd_lyap(args) -> int:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", EstimateWarning)
         emb = choose_embedding(ts.data, tau=args.tau, dim=args.dim, theiler=args.theiler)
-        res = lyap_rosenstein(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler,
-                              max_steps=args.max_steps, fit_range=args.fit, metric=args.metric)
+        estimator = lyap_kantz if args.method == "kantz" else lyap_rosenstein
+        res = estimator(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler,
+                        max_steps=args.max_steps, fit_range=args.fit, metric=args.metric)
     outputs = {}
     if args.curve:
         outputs[args.curve] = _curve_csv(res)

@@ -191,7 +191,7 @@ class LyapunovResult:
         95 % interval in nats per time unit, combining the spread over reference points (block
         bootstrap) and the sensitivity to the fit window.
     method : str
-        ``"rosenstein"``.
+        ``"rosenstein"`` or ``"kantz"``.
     divergence : str
         What the curve shows: ``"exponential"`` (a scaling region was found), ``"bounded"`` (the
         distances stay small: periodic motion, exponent <= 0), ``"immediate"`` (neighbours separate
@@ -211,6 +211,9 @@ class LyapunovResult:
     half_exponents : (float, float)
         The exponent (nats per time unit) over the same fit range from the first and from the
         second half of the record alone (NaN when not computed).
+    by_radius : tuple of dict
+        Kantz only: per neighbourhood radius, ``radius``, ``exponent``, ``ci95``,
+        ``scaling_region``, ``fit_range`` and ``n_references`` (references with neighbours).
     warnings : tuple of str
         Everything the user should know before trusting the number.
     """
@@ -227,9 +230,11 @@ class LyapunovResult:
     n_points: int
     n_samples: int
     half_exponents: tuple[float, float] = (float("nan"), float("nan"))
+    by_radius: tuple[dict, ...] = ()
     warnings: tuple[str, ...] = ()
 
     def __post_init__(self):
+        object.__setattr__(self, "by_radius", tuple(dict(r) for r in self.by_radius))
         object.__setattr__(self, "ci95", (float(self.ci95[0]), float(self.ci95[1])))
         object.__setattr__(self, "half_exponents",
                            (float(self.half_exponents[0]), float(self.half_exponents[1])))
@@ -252,6 +257,9 @@ class LyapunovResult:
             d[key] = _nan(d[key])
         d["ci95"] = tuple(_nan(v) for v in d["ci95"])
         d["half_exponents"] = tuple(_nan(v) for v in d["half_exponents"])
+        d["by_radius"] = tuple(
+            {**r, "exponent": _nan(r["exponent"]), "ci95": [_nan(v) for v in r["ci95"]]}
+            for r in d.get("by_radius", ()))
         d["curve"] = DivergenceCurve.from_dict(d["curve"])
         d["fit"] = FitInfo.from_dict(d["fit"])
         d["warnings"] = tuple(d["warnings"])

@@ -80,3 +80,37 @@ def cao_E(x, tau, d, theiler, n_rows):
     j = nn[ok]
     added = np.abs(x[i + d * tau] - x[j + d * tau])
     return np.mean(np.maximum(dist[ok], added) / dist[ok]), np.mean(added)
+
+
+def knn_within(points, theiler, k, radius, metric="euclidean"):
+    """The k nearest neighbours within `radius` (ties to the smaller index), brute force."""
+    pts = np.asarray(points, float)
+    n = pts.shape[0]
+    out = []
+    for i in range(n):
+        diff = pts - pts[i]
+        d = np.sqrt((diff**2).sum(1)) if metric == "euclidean" else np.abs(diff).max(1)
+        d[max(0, i - theiler) : i + theiler + 1] = np.inf
+        order = np.lexsort((np.arange(n), d))
+        out.append([int(j) for j in order[:k] if d[j] <= radius])
+    return out
+
+
+def kantz_curve(x, dim, tau, theiler, max_steps, radius, k):
+    """Kantz's S(k) with the k nearest neighbours within `radius`, every reference, brute force."""
+    x = np.asarray(x, float)
+    m = len(x) - (dim - 1) * tau
+    pts = np.column_stack([x[j * tau : j * tau + m] for j in range(dim)])
+    n_ref = m - max_steps
+    nbrs = knn_within(pts[:n_ref], theiler, k, radius)
+    y = np.zeros(max_steps + 1)
+    cnt = np.zeros(max_steps + 1, int)
+    for i, U in enumerate(nbrs):
+        if not U:
+            continue
+        for s in range(max_steps + 1):
+            mean = np.mean([np.linalg.norm(pts[i + s] - pts[j + s]) for j in U])
+            if mean > 0:
+                y[s] += np.log(mean)
+                cnt[s] += 1
+    return y / cnt, cnt

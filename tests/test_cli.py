@@ -177,3 +177,11 @@ def test_delay_and_dim_bad_input(tmp_path, capsys):
     assert code == 2 and "constant" in err
     code, _, err = run(["dim", HENON, "--max-dim", "0"], capsys)
     assert code == 2 and "--max-dim" in err
+
+
+def test_lyap_method_kantz(capsys):
+    code, out, err = run(["lyap", HENON, "--column", "0", "--method", "kantz", "--json"], capsys)
+    assert code == 0, err
+    d = json.loads(out)
+    assert d["method"] == "kantz" and len(d["by_radius"]) == 5
+    assert abs(d["exponent"] / 0.41922 - 1) < 0.05  # N = 5000

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from nolds_sc import datasets, lyap_rosenstein
+from nolds_sc import datasets, lyap_kantz, lyap_rosenstein
 from nolds_sc.results import LyapunovResult
 
 X = datasets.henon(3000, random_state=0)[:, 0]
@@ -11,6 +11,8 @@ X = datasets.henon(3000, random_state=0)[:, 0]
 ESTIMATORS = {
     "rosenstein": (lambda x, **kw: lyap_rosenstein(x, dim=2, theiler=3, max_steps=20, **kw),
                    LyapunovResult),
+    "kantz": (lambda x, **kw: lyap_kantz(x, dim=2, theiler=3, max_steps=20, **kw),
+              LyapunovResult),
 }
 
 

@@ -1,0 +1,185 @@
+"""Largest Lyapunov exponent by the method of Kantz (1994).
+
+lyap_kantz           exponent from the stretching of epsilon-neighbourhoods, for several radii
+kantz_min_length     the shortest series lyap_kantz accepts
+
+Algorithm. For reference vectors i (evenly spaced, at most `n_refs`), U_i(r) holds the
+neighbours j, |i - j| > theiler, within distance r (the `max_neighbors` nearest at most). The
+stretching curve S_r(k) = < ln( mean_{j in U_i(r)} ||X[i+k] - X[j+k]|| ) >_i grows with slope
+lambda in its scaling region. Each radius gets its own curve, scaling-region fit and interval
+(the machinery of `nolds_sc.divergence`); the exponent is the median over the radii that have a
+scaling region, and the interval spans theirs (so it includes the dependence on the radius).
+
+Averaging the distance inside the logarithm over a neighbourhood, rather than following one
+nearest neighbour, makes the curve less sensitive to the direction of the initial separation;
+Kantz's estimate of Lorenz reaches +0.3 % at N = 1e5 in TISEAN's lyap_k. Cost: the neighbour
+sets are capped (`max_neighbors`) and the references subsampled (`n_refs`), so the work is
+O(n_refs * max_steps * max_neighbors) instead of TISEAN's O(N^2) at a fixed radius.
+
+References
+----------
+H. Kantz, "A robust method to estimate the maximal Lyapunov exponent of a time series",
+Phys. Lett. A 185 (1994) 77-87.
+"""
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from . import _kernels
+from ._validation import as_rng, check_int, check_min_length, check_positive
+from .divergence import assemble_result, saturation_level, still_rising
+from .fit import MeanBlocks
+from .neighbors import metric_code
+from .results import LN2, LyapunovResult
+from .rosenstein import MAX_AUTO_STEPS, MIN_REFERENCES, _embed
+from .theiler import default_theiler, mean_period
+
+__all__ = ["lyap_kantz", "kantz_min_length"]
+
+
+def kantz_min_length(*, dim: int, tau: int, theiler: int, max_steps: int) -> int:
+    """Shortest series `lyap_kantz` accepts (the same as Rosenstein's)."""
+    return (dim - 1) * tau + max_steps + 2 * (theiler + 1) + MIN_REFERENCES
+
+
+def _curves(points, refs, idx, dist, steps, code, radii, n_blocks):
+    edges = np.linspace(0, refs.size, n_blocks + 1).round().astype(np.int64)
+    sums, counts = _kernels.kantz_blocks(points, refs, idx, dist, steps, code, radii, edges)
+    return [MeanBlocks(sums[r], counts[r]) for r in range(radii.size)]
+
+
+def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
+               theiler: int | None = None, max_steps: int | None = None,
+               max_neighbors: int = 20, n_refs: int = 8000, fit_range=None,
+               metric: str = "euclidean", n_boot: int = 200, random_state=0,
+               detector: dict | None = None) -> LyapunovResult:
+    """Largest Lyapunov exponent of a time series (Kantz 1994).
+
+    Parameters
+    ----------
+    x : array_like, shape (n,) or (n, c)
+    dim, tau : int
+        Embedding dimension and delay (samples).
+    dt : float
+        Sampling interval (time units); the exponent is per time unit.
+    radii : sequence of float or None
+        Neighbourhood radii (in the units of x). None: 5 radii, geometrically spaced from the
+        median distance to the nearest to the median distance to the `max_neighbors`-th neighbour.
+    theiler : int or None
+        Theiler window (samples); None: `default_theiler`.
+    max_steps : int or None
+        Steps k to follow; None doubles from 5 mean periods until the curves saturate.
+    max_neighbors : int
+        At most this many (nearest) neighbours per neighbourhood.
+    n_refs : int
+        At most this many reference points, evenly spaced in time.
+    fit_range : (int, int) or None
+        Inclusive step range to fit for every radius; None: scaling-region detector.
+    metric : {"euclidean", "chebyshev"}
+    n_boot : int
+    random_state : None, int or Generator
+    detector : dict or None
+        Overrides of ``nolds_sc.fit.DETECTOR_DEFAULTS``.
+
+    Returns
+    -------
+    LyapunovResult
+        ``method="kantz"``; `exponent` is the median over radii with a scaling region, `ci95`
+        spans their intervals, `curve` and `fit` are those of the radius whose exponent is the
+        median, and `by_radius` lists every radius.
+    """
+    dim = check_int(dim, "dim", minimum=1)
+    tau = check_int(tau, "tau", minimum=1)
+    dt = check_positive(dt, "dt")
+    code = metric_code(metric)
+    max_neighbors = check_int(max_neighbors, "max_neighbors", minimum=1)
+    n_refs = check_int(n_refs, "n_refs", minimum=MIN_REFERENCES)
+    rng = as_rng(random_state)
+    raw, points, first = _embed(x, dim, tau)
+    n = raw.shape[0]
+    auto = []
+    if theiler is None:
+        theiler = default_theiler(first)
+        auto.append("theiler")
+    theiler = check_int(theiler, "theiler", minimum=0)
+    if max_steps is None:
+        auto.append("max_steps")
+        mp = mean_period(first)
+        steps = max(20, 5 * theiler, 5 * int(min(mp, n / 20)) if np.isfinite(mp) else 0)
+    else:
+        steps = check_int(max_steps, "max_steps", minimum=2)
+    if fit_range is not None:
+        steps = max(steps, int(fit_range[1]))
+    what = (f"dim={dim}, tau={tau}, max_steps={steps}{' (automatic)' if 'max_steps' in auto else ''}, "
+            f"theiler={theiler}")
+    check_min_length(n, kantz_min_length(dim=dim, tau=tau, theiler=theiler, max_steps=steps),
+                     what, "use a longer record or lower dim, tau, max_steps or theiler")
+    sat = saturation_level(points, theiler, code, rng)
+    m = points.shape[0]
+    cap = m - 2 * (theiler + 1) - MIN_REFERENCES
+    radii_given = radii is not None
+    while True:
+        n_ref = m - steps
+        cand = np.ascontiguousarray(points[:n_ref])
+        refs = np.unique(np.linspace(0, n_ref - 1, min(n_refs, n_ref)).round().astype(np.int64))
+        tree = _kernels.kdtree_build(cand, 16)
+        idx, dist = _kernels.kdtree_knn_theiler(cand, refs, *tree, theiler, code, max_neighbors,
+                                                np.inf, int(min(refs.size, 256)))
+        if radii_given:
+            r_arr = np.array(sorted(check_positive(float(r), "radii") for r in radii))
+        else:
+            d1 = dist[:, 0][np.isfinite(dist[:, 0])]
+            dk = dist[:, -1][np.isfinite(dist[:, -1])]
+            r_lo, r_hi = np.median(d1), np.median(dk)
+            r_arr = np.geomspace(r_lo, max(r_hi, r_lo * 1.01), 5)
+        n_blocks = int(np.clip(refs.size // 50, 4, 64))
+        blocks = _curves(points, refs, idx, dist, steps, code, r_arr, n_blocks)
+        curves = [b.curve() for b in blocks]
+        if "max_steps" not in auto or not any(still_rising(y, sat) for y, _ in curves):
+            break
+        new = min(2 * steps, cap, MAX_AUTO_STEPS)
+        if new <= steps:
+            break
+        steps = new
+    params = dict(dim=dim, tau=tau, theiler=theiler, dt=dt, max_steps=steps, metric=metric,
+                  statistic="mean", n_blocks=n_blocks, max_neighbors=max_neighbors,
+                  n_refs=int(refs.size), radii=r_arr.tolist(),
+                  auto=auto + ([] if radii_given else ["radii"]))
+    per_radius = []
+    for r, (block, (y, cnt)) in zip(r_arr, zip(blocks, curves)):
+        res = assemble_result(y, cnt, sat, dt=dt, fit_range=fit_range, n_boot=n_boot, rng=rng,
+                              detector=detector, params=params, n_points=int(refs.size),
+                              n_samples=n, notes=[], blocks=block, method="kantz")
+        per_radius.append((float(r), res))
+    table = tuple(
+        dict(radius=r, exponent=res.exponent, ci95=list(res.ci95),
+             scaling_region=bool(res.fit.scaling_region), fit_range=res.fit.range,
+             n_references=int(res.curve.counts[0]))
+        for r, res in per_radius)
+    good = [(r, res) for r, res in per_radius
+            if res.fit.scaling_region and np.isfinite(res.exponent)]
+    warn = []
+    if fit_range is not None:
+        good = [(r, res) for r, res in per_radius if np.isfinite(res.exponent)]
+    if not good:
+        rep = per_radius[len(per_radius) // 2][1]
+        warn.append("no radius gives a scaling region: " + (rep.warnings[0] if rep.warnings else
+                                                            "no exponent can be estimated"))
+        return dataclasses.replace(rep, by_radius=table, warnings=tuple(warn) + rep.warnings)
+    exps = np.array([res.exponent for _, res in good])
+    order = np.argsort(exps)
+    rep = good[order[(len(good) - 1) // 2]][1]
+    lam = float(np.median(exps))
+    lo = float(min(res.ci95[0] for _, res in good))
+    hi = float(max(res.ci95[1] for _, res in good))
+    if len(good) < len(per_radius):
+        warn.append(f"{len(per_radius) - len(good)} of {len(per_radius)} radii have no scaling "
+                    "region and were left out of the median")
+    if len(good) > 1 and (exps.max() - exps.min()) > 0.2 * abs(lam):
+        warn.append(f"the exponent depends on the radius ({exps.min():.4g} to {exps.max():.4g} per "
+                    "time unit): the scaling is not clean; see by_radius")
+    return dataclasses.replace(
+        rep, exponent=lam, exponent_per_sample=lam * dt, exponent_bits=lam / LN2, ci95=(lo, hi),
+        by_radius=table, params=params, warnings=tuple(warn) + rep.warnings)

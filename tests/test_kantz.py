@@ -1,0 +1,63 @@
+"""Kantz exponent: naive twins of the kernels, known systems, noise (tiers 2 and 4).
+
+Reference values: Sprott (2003), see ../shared/reference-values.md. TISEAN's lyap_k reaches
++0.3 % on Lorenz at N = 1e5 (median over 5 radii).
+"""
+import math
+
+import numpy as np
+import pytest
+
+from nolds_sc import _kernels, datasets, lyap_kantz
+from nolds_sc.results import LyapunovResult
+from tests import naive
+
+
+@pytest.mark.parametrize("metric", [0, 1])
+@pytest.mark.parametrize("grid", [False, True])
+def test_knn_within_radius_equals_brute_force(rng, metric, grid):
+    pts = rng.integers(0, 3, size=(400, 2)).astype(float) if grid else rng.normal(size=(400, 3))
+    tree = _kernels.kdtree_build(pts, 6)
+    queries = np.arange(0, 400, 3, dtype=np.int64)
+    for radius in (np.inf, 0.9):
+        idx, _ = _kernels.kdtree_knn_theiler(pts, queries, *tree, 4, metric, 6, radius, 8)
+        ref = naive.knn_within(pts, 4, 6, radius, "euclidean" if metric == 0 else "chebyshev")
+        for q, i in enumerate(queries):
+            assert [j for j in idx[q] if j >= 0] == ref[i]
+
+
+def test_curve_equals_naive_twin():
+    x = datasets.henon(700, random_state=5)[:, 0]
+    res = lyap_kantz(x, dim=2, theiler=3, max_steps=8, radii=[0.05], max_neighbors=5,
+                     n_refs=10_000, n_boot=0)
+    y, cnt = naive.kantz_curve(x, 2, 1, 3, 8, 0.05, 5)
+    np.testing.assert_allclose(res.curve.log_divergence, y, rtol=1e-10)
+    np.testing.assert_array_equal(res.curve.counts, cnt)
+
+
+def test_henon():
+    """N = 1e4: interval half-width about 3 %; tolerance 3 %."""
+    res = lyap_kantz(datasets.henon(10_000, random_state=1)[:, 0], dim=2)
+    assert isinstance(res, LyapunovResult) and res.method == "kantz"
+    assert abs(res.exponent / 0.41922 - 1) < 0.03
+    assert len(res.by_radius) == 5
+
+
+def test_lorenz():
+    """Lorenz x, N = 1e5, dim 5, tau 10: the issue's target is 3 % (TISEAN lyap_k: +0.3 %)."""
+    x = datasets.lorenz(100_000, random_state=1)[:, 0]
+    res = lyap_kantz(x, dim=5, tau=10, dt=0.01)
+    assert abs(res.exponent / 0.9056 - 1) < 0.03
+    assert res.ci95[0] <= 0.9056 <= res.ci95[1]
+    assert res.exponent_bits == pytest.approx(res.exponent / math.log(2))
+
+
+def test_white_noise_has_no_exponent(rng):
+    res = lyap_kantz(rng.normal(size=8000), dim=4)
+    assert math.isnan(res.exponent) and not any(r["scaling_region"] for r in res.by_radius)
+    assert res.warnings and "no radius gives a scaling region" in res.warnings[0]
+
+
+def test_round_trip():
+    res = lyap_kantz(datasets.henon(3000, random_state=2)[:, 0], dim=2)
+    assert LyapunovResult.from_dict(res.to_dict()).to_dict() == res.to_dict()
