@@ -12,6 +12,7 @@ mutual_information, autocorrelation, select_delay     choosing the delay (nolds_
 false_nearest_neighbors, cao, select_dimension        choosing the dimension (nolds_sc.fnn)
 choose_embedding   delay, dimension and Theiler window at once (nolds_sc.selection)
 default_theiler, space_time_separation                the Theiler window (nolds_sc.theiler)
+surrogate_test, iaaft, prediction_error   is it distinguishable from linear noise? (nolds_sc.surrogates)
 datasets           seeded Hénon, logistic, Lorenz, Rössler and AR(1) generators
 """
 from . import datasets
@@ -23,6 +24,7 @@ from .fnn import cao, false_nearest_neighbors, select_dimension
 from .kantz import lyap_kantz
 from .rosenstein import lyap_rosenstein, refit_rosenstein, rosenstein_min_length
 from .selection import choose_embedding
+from .surrogates import iaaft, prediction_error, surrogate_test
 from .theiler import default_theiler, space_time_separation
 
 __version__ = "0.1.0"
@@ -53,6 +55,9 @@ __all__ = [
     "select_dimension",
     "choose_embedding",
     "space_time_separation",
+    "surrogate_test",
+    "iaaft",
+    "prediction_error",
     "rosenstein_min_length",
     "default_theiler",
     "datasets",

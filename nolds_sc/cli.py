@@ -102,8 +102,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--method", choices=("rosenstein", "kantz"), default="rosenstein",
                    help="Rosenstein et al. 1993 (nearest neighbour, default) or Kantz 1994 "
                         "(epsilon-neighbourhoods over 5 radii)")
+    p.add_argument("--surrogates", type=int, default=0, metavar="N",
+                   help="also test against N IAAFT surrogates (linear-noise null; 19 for 5 %%)")
     p.add_argument("--curve", metavar="OUT.csv", default=None,
-                   help="write the divergence curve (k, t, mean log divergence, pairs, in_fit)")
+                   help="write the divergence curve (k, t, log divergence, pairs, in_fit)")
     _add_output(p, "write a figure of the curve and fit")
     p.set_defaults(func=_cmd_lyap)
 
@@ -175,7 +177,7 @@ def _lyap_json(res, ts, emb) -> dict:
     return out
 
 
-def _lyap_text(res, ts, emb) -> str:
+def _lyap_text(res, ts, emb, extra=(), surr_line=None) -> str:
     p = res.params
     auto = set(p.get("auto", [])) | set(emb.auto)
     title = "Rosenstein 1993" if res.method == "rosenstein" else "Kantz 1994"
@@ -210,7 +212,9 @@ def _lyap_text(res, ts, emb) -> str:
         lines.append(f"  delay      tau={emb.tau} by {emb.delay.rule}")
     if emb.dimension is not None:
         lines.append(f"  dimension  dim={emb.dim} by {emb.dimension.method}: {emb.dimension.rule}")
-    notes = list(ts.notes) + list(emb.warnings) + list(res.warnings)
+    if surr_line:
+        lines.append(surr_line)
+    notes = list(ts.notes) + list(emb.warnings) + list(res.warnings) + list(extra)
     if notes:
         lines.append("  warnings")
         lines.extend(f"    - {w}" for w in notes)
@@ -308,12 +312,48 @@ def _cmd_lyap(args) -> int:
         estimator = lyap_kantz if args.method == "kantz" else lyap_rosenstein
         res = estimator(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler,
                         max_steps=args.max_steps, fit_range=args.fit, metric=args.metric)
+    surr = None
+    if args.surrogates:
+        if args.surrogates < 0:
+            raise CLIError(f"--surrogates must be a positive number, got {args.surrogates}")
+        from .surrogates import surrogate_test
+
+        def exponent(v):
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", EstimateWarning)
+                return estimator(v, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler,
+                                 max_steps=res.params["max_steps"], fit_range=args.fit,
+                                 metric=args.metric, n_boot=0).exponent
+
+        surr = surrogate_test(ts.data, exponent, n_surrogates=args.surrogates, random_state=0)
     outputs = {}
     if args.curve:
         outputs[args.curve] = _curve_csv(res)
     if args.plot:
         outputs[args.plot] = _render(res)
-    return _emit(args, _lyap_json(res, ts, emb), _lyap_text(res, ts, emb), outputs)
+    payload = _lyap_json(res, ts, emb)
+    extra, surr_line = [], None
+    if surr is not None:
+        payload["surrogates"] = {
+            "n": surr.n, "kind": surr.kind, "statistic": "exponent", "p_value": surr.p_value,
+            "statistic_data": surr.statistic_data if math.isfinite(surr.statistic_data) else None,
+            "statistic_surrogates": [v if math.isfinite(v) else None
+                                     for v in surr.statistic_surrogates.tolist()],
+            "alpha": surr.alpha, "reject": surr.reject, "warnings": list(surr.warnings)}
+        beaten = surr.n - (int(round(surr.p_value * (surr.n + 1))) - 1)
+        verdict = (f"rejected at {surr.alpha:g}: the exponent exceeds those of {beaten} of the "
+                   f"{surr.n} surrogates" if surr.reject else
+                   f"not rejected at {surr.alpha:g}")
+        surr_line = (f"  surrogates {surr.n} IAAFT (linear-noise null), statistic = exponent: "
+                     f"p = {surr.p_value:.3g}, {verdict}")
+        if not surr.reject:
+            extra.append(f"surrogate test (n={surr.n}, p={surr.p_value:.3g}): the exponent cannot be "
+                         "told apart from that of linear noise with the same spectrum and "
+                         "amplitude distribution")
+        extra.extend(surr.warnings)
+        payload["warnings"].extend(extra)
+    text = _lyap_text(res, ts, emb, extra, surr_line)
+    return _emit(args, payload, text, outputs)
 
 
 def _cmd_delay(args) -> int:

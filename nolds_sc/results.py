@@ -488,3 +488,48 @@ class SpaceTimeResult(_Serializable):
         _arrays_to_readonly(self, ("fractions", "distances"))
         _arrays_to_readonly(self, ("time_lags",), int)
         object.__setattr__(self, "warnings", tuple(self.warnings))
+
+
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
+class SurrogateResult(_Serializable):
+    """A surrogate-data test of the null hypothesis "linear Gaussian process, observed through a
+    static monotone function" (IAAFT surrogates, Schreiber & Schmitz 1996).
+
+    Attributes
+    ----------
+    n : int
+        Number of surrogates.
+    kind : str
+        ``"iaaft"``.
+    statistic : str
+        ``"prediction_error"`` (smaller for determinism) or ``"exponent"`` (larger for chaos).
+    statistic_data : float
+        The statistic of the data (NaN when it could not be computed, e.g. no exponent).
+    statistic_surrogates : ndarray
+        The statistic of every surrogate.
+    p_value : float
+        One-sided rank p-value: (1 + #surrogates at least as extreme) / (n + 1). NaN (no
+        exponent, no prediction) is the least extreme value, for data (p = 1) and surrogates.
+    alpha : float
+    reject : bool
+        p_value <= alpha: the data are unlikely under the linear null.
+    params : dict
+    warnings : tuple of str
+    """
+
+    n: int
+    kind: str
+    statistic: str
+    statistic_data: float
+    statistic_surrogates: np.ndarray
+    p_value: float
+    alpha: float
+    reject: bool
+    params: dict
+    warnings: tuple[str, ...] = ()
+
+    _float_arrays = ("statistic_surrogates",)
+
+    def __post_init__(self):
+        _arrays_to_readonly(self, ("statistic_surrogates",))
+        object.__setattr__(self, "warnings", tuple(self.warnings))

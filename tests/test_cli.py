@@ -185,3 +185,12 @@ def test_lyap_method_kantz(capsys):
     d = json.loads(out)
     assert d["method"] == "kantz" and len(d["by_radius"]) == 5
     assert abs(d["exponent"] / 0.41922 - 1) < 0.05  # N = 5000
+
+
+def test_lyap_surrogates_json(capsys):
+    code, out, err = run(["lyap", HENON, "--column", "0", "--surrogates", "19", "--json"], capsys)
+    assert code == 0, err
+    s = json.loads(out)["surrogates"]
+    assert set(s) >= {"n", "p_value", "statistic_data", "statistic_surrogates"}
+    assert s["n"] == 19 and len(s["statistic_surrogates"]) == 19
+    assert s["p_value"] == pytest.approx(0.05) and s["reject"]
