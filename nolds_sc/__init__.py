@@ -8,6 +8,7 @@ embed_multivariate several channels side by side (nolds_sc.embed)
 nearest_neighbors  exact nearest neighbours with a Theiler window (nolds_sc.neighbors)
 lyap_rosenstein    largest Lyapunov exponent, Rosenstein et al. 1993 (nolds_sc.rosenstein)
 lyap_kantz         largest Lyapunov exponent, Kantz 1994 (nolds_sc.kantz)
+lyap_wolf          largest Lyapunov exponent, Wolf et al. 1985 (nolds_sc.wolf)
 mutual_information, autocorrelation, select_delay     choosing the delay (nolds_sc.delay)
 false_nearest_neighbors, cao, select_dimension        choosing the dimension (nolds_sc.fnn)
 choose_embedding   delay, dimension and Theiler window at once (nolds_sc.selection)
@@ -22,6 +23,7 @@ from .results import EstimateWarning, LyapunovResult, NoScalingRegionWarning
 from .delay import autocorrelation, mutual_information, select_delay
 from .fnn import cao, false_nearest_neighbors, select_dimension
 from .kantz import lyap_kantz
+from .wolf import lyap_wolf
 from .rosenstein import lyap_rosenstein, refit_rosenstein, rosenstein_min_length
 from .selection import choose_embedding
 from .surrogates import iaaft, prediction_error, surrogate_test
@@ -46,6 +48,7 @@ __all__ = [
     "nearest_neighbors",
     "lyap_rosenstein",
     "lyap_kantz",
+    "lyap_wolf",
     "refit_rosenstein",
     "autocorrelation",
     "mutual_information",

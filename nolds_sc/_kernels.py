@@ -489,6 +489,79 @@ def _heap_replace_top(hd, hi, size, d, j):
         pos = big
 
 
+@njit(cache=True)
+def knn_query(points, i, perm, start, end, left, right, lo, hi, pp, theiler, metric, k, bound0,
+              stack, bounds, hd, hj, out_idx, out_dist):
+    """k nearest neighbours of points[i] with (squared for Euclidean) distance <= bound0 and
+    |i - j| > theiler, sorted by distance then index, into out_idx / out_dist (true distances;
+    -1 / inf where fewer exist). `stack`, `bounds`, `hd`, `hj` are work arrays. Returns the count.
+    """
+    d = points.shape[1]
+    size = 0
+    top = 0
+    stack[0] = 0
+    bounds[0] = 0.0
+    while top >= 0:
+        node = stack[top]
+        bnd = bounds[top]
+        top -= 1
+        worst = hd[0] if size == k else bound0
+        if bnd > worst:
+            continue
+        if left[node] < 0:
+            for p in range(start[node], end[node]):
+                j = perm[p]
+                if abs(j - i) <= theiler:
+                    continue
+                worst = hd[0] if size == k else bound0
+                acc = 0.0
+                for t in range(d):
+                    u = pp[p, t] - points[i, t]
+                    if metric == EUCLIDEAN:
+                        acc += u * u
+                    else:
+                        u = abs(u)
+                        if u > acc:
+                            acc = u
+                    if acc > worst:
+                        break
+                if acc > bound0:
+                    continue
+                if size < k:
+                    _heap_push(hd, hj, size, acc, j)
+                    size += 1
+                elif acc < hd[0] or (acc == hd[0] and j < hj[0]):
+                    _heap_replace_top(hd, hj, size, acc, j)
+        else:
+            lc = left[node]
+            rc = right[node]
+            bl = _box_distance(points[i], lo, hi, lc, metric)
+            br = _box_distance(points[i], lo, hi, rc, metric)
+            if bl <= br:
+                stack[top + 1] = rc
+                bounds[top + 1] = br
+                stack[top + 2] = lc
+                bounds[top + 2] = bl
+            else:
+                stack[top + 1] = lc
+                bounds[top + 1] = bl
+                stack[top + 2] = rc
+                bounds[top + 2] = br
+            top += 2
+    for s in range(k):
+        out_idx[s] = -1
+        out_dist[s] = np.inf
+    count = size
+    m = size
+    while m > 0:
+        m -= 1
+        out_dist[m] = math.sqrt(hd[0]) if metric == EUCLIDEAN else hd[0]
+        out_idx[m] = hj[0]
+        if m > 0:
+            _heap_replace_top(hd, hj, m, hd[m], hj[m])
+    return count
+
+
 @njit(parallel=True, cache=True)
 def kdtree_knn_theiler(points, queries, perm, start, end, left, right, lo, hi, pp, theiler,
                        metric, k, radius, n_chunks):
@@ -500,7 +573,6 @@ def kdtree_knn_theiler(points, queries, perm, start, end, left, right, lo, hi, p
     smaller j.
     """
     nq = queries.shape[0]
-    d = points.shape[1]
     idx = np.full((nq, k), -1, np.int64)
     dist = np.full((nq, k), np.inf)
     bound0 = radius * radius if metric == EUCLIDEAN else radius
@@ -510,62 +582,14 @@ def kdtree_knn_theiler(points, queries, perm, start, end, left, right, lo, hi, p
         bounds = np.empty(256)
         hd = np.empty(k)
         hj = np.empty(k, np.int64)
-        q = np.empty(d)
+        oi = np.empty(k, np.int64)
+        od = np.empty(k)
         for qi in range(c * chunk, min(nq, (c + 1) * chunk)):
-            i = queries[qi]
-            for t in range(d):
-                q[t] = points[i, t]
-            size = 0
-            top = 0
-            stack[0] = 0
-            bounds[0] = 0.0
-            while top >= 0:
-                node = stack[top]
-                bnd = bounds[top]
-                top -= 1
-                worst = hd[0] if size == k else bound0
-                if bnd > worst:
-                    continue
-                if left[node] < 0:
-                    for p in range(start[node], end[node]):
-                        j = perm[p]
-                        if abs(j - i) <= theiler:
-                            continue
-                        worst = hd[0] if size == k else bound0
-                        dd = _point_distance(q, pp, p, worst, metric)
-                        if dd > bound0:
-                            continue
-                        if size < k:
-                            _heap_push(hd, hj, size, dd, j)
-                            size += 1
-                        elif dd < hd[0] or (dd == hd[0] and j < hj[0]):
-                            _heap_replace_top(hd, hj, size, dd, j)
-                else:
-                    lc = left[node]
-                    rc = right[node]
-                    bl = _box_distance(q, lo, hi, lc, metric)
-                    br = _box_distance(q, lo, hi, rc, metric)
-                    if bl <= br:
-                        stack[top + 1] = rc
-                        bounds[top + 1] = br
-                        stack[top + 2] = lc
-                        bounds[top + 2] = bl
-                    else:
-                        stack[top + 1] = lc
-                        bounds[top + 1] = bl
-                        stack[top + 2] = rc
-                        bounds[top + 2] = br
-                    top += 2
-            # heap -> sorted ascending by (distance, index)
-            m = size
-            while m > 0:
-                m -= 1
-                dist[qi, m] = math.sqrt(hd[0]) if metric == EUCLIDEAN else hd[0]
-                idx[qi, m] = hj[0]
-                last_d = hd[m]
-                last_j = hj[m]
-                if m > 0:
-                    _heap_replace_top(hd, hj, m, last_d, last_j)
+            knn_query(points, queries[qi], perm, start, end, left, right, lo, hi, pp, theiler,
+                      metric, k, bound0, stack, bounds, hd, hj, oi, od)
+            for s in range(k):
+                idx[qi, s] = oi[s]
+                dist[qi, s] = od[s]
     return idx, dist
 
 
@@ -614,3 +638,114 @@ def kantz_blocks(points, refs, idx, dist, max_steps, metric, radii, block_edges)
                         sums[r, b, k] += math.log(total / m)
                         counts[r, b, k] += 1
     return sums, counts
+
+
+@njit(cache=True)
+def _dist(points, a, b, metric):
+    acc = 0.0
+    for t in range(points.shape[1]):
+        u = points[a, t] - points[b, t]
+        if metric == EUCLIDEAN:
+            acc += u * u
+        else:
+            u = abs(u)
+            if u > acc:
+                acc = u
+    return math.sqrt(acc) if metric == EUCLIDEAN else acc
+
+
+@njit(cache=True)
+def wolf_fet(points, n_usable, perm, start, end, left, right, lo, hi, pp, theiler, metric,
+             evolve, scale_min, scale_max, max_angle, n_candidates):
+    """Wolf et al. (1985) fixed-evolution-time loop.
+
+    The tree holds points[:n_usable] (points that can still be evolved). Returns (log_ratio,
+    flag, ref, dist0): per evolution step the log stretching ln(L1/L0), how the next neighbour
+    was chosen (0 replaced within max_angle, 1 kept the evolved neighbour, 2 replaced by the
+    best angle above max_angle, 3 no neighbour in range: nearest taken), the reference index and
+    the starting distance.
+    """
+    n_steps = (n_usable - 1) // evolve
+    log_ratio = np.full(n_steps, np.nan)
+    flag = np.zeros(n_steps, np.int64)
+    refs = np.zeros(n_steps, np.int64)
+    d0s = np.zeros(n_steps)
+    k = n_candidates
+    stack = np.empty(256, np.int64)
+    bounds = np.empty(256)
+    hd = np.empty(k)
+    hj = np.empty(k, np.int64)
+    ci = np.empty(k, np.int64)
+    cd = np.empty(k)
+    big = np.inf
+    # first neighbour: nearest with distance >= scale_min
+    i = 0
+    cnt = knn_query(points, i, perm, start, end, left, right, lo, hi, pp, theiler, metric, k,
+                    big, stack, bounds, hd, hj, ci, cd)
+    j = -1
+    for s in range(cnt):
+        if cd[s] >= scale_min:
+            j = ci[s]
+            break
+    if j < 0 and cnt > 0:
+        j = ci[0]
+    step = 0
+    while step < n_steps and j >= 0:
+        L0 = _dist(points, i, j, metric)
+        i1 = i + evolve
+        j1 = j + evolve
+        if i1 >= n_usable or j1 >= points.shape[0]:
+            break
+        L1 = _dist(points, i1, j1, metric)
+        refs[step] = i
+        d0s[step] = L0
+        if L0 > 0 and L1 > 0:
+            log_ratio[step] = math.log(L1 / L0)
+        # choose the neighbour of i1 for the next step
+        bound = scale_max * scale_max if metric == EUCLIDEAN else scale_max
+        cnt = knn_query(points, i1, perm, start, end, left, right, lo, hi, pp, theiler, metric,
+                        k, bound, stack, bounds, hd, hj, ci, cd)
+        best = -1
+        best_angle = np.inf
+        for s in range(cnt):
+            c = ci[s]
+            if cd[s] < scale_min or c == j1:
+                continue
+            # angle between (X_c - X_i1) and (X_j1 - X_i1)
+            dot = 0.0
+            n1 = 0.0
+            n2 = 0.0
+            for t in range(points.shape[1]):
+                u = points[c, t] - points[i1, t]
+                v = points[j1, t] - points[i1, t]
+                dot += u * v
+                n1 += u * u
+                n2 += v * v
+            if n1 == 0.0 or n2 == 0.0:
+                continue
+            cosang = dot / math.sqrt(n1 * n2)
+            if cosang > 1.0:
+                cosang = 1.0
+            elif cosang < -1.0:
+                cosang = -1.0
+            ang = math.acos(cosang)
+            if ang < best_angle:
+                best_angle = ang
+                best = c
+        if best >= 0 and best_angle <= max_angle:
+            j = best
+            flag[step] = 0
+        elif L1 <= scale_max and L1 >= scale_min and j1 < n_usable:
+            j = j1
+            flag[step] = 1
+        elif best >= 0:
+            j = best
+            flag[step] = 2
+        else:
+            cnt = knn_query(points, i1, perm, start, end, left, right, lo, hi, pp, theiler,
+                            metric, k, big, stack, bounds, hd, hj, ci, cd)
+            j = ci[0] if cnt > 0 else -1
+            flag[step] = 3
+        i = i1
+        step += 1
+    return log_ratio[:step], flag[:step], refs[:step], d0s[:step]

@@ -99,9 +99,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--fit", type=_fit_range, default=None, metavar="K0:K1",
                    help="fit range in steps, inclusive (default: automatic scaling region)")
     p.add_argument("--metric", choices=("euclidean", "chebyshev"), default="euclidean")
-    p.add_argument("--method", choices=("rosenstein", "kantz"), default="rosenstein",
-                   help="Rosenstein et al. 1993 (nearest neighbour, default) or Kantz 1994 "
-                        "(epsilon-neighbourhoods over 5 radii)")
+    p.add_argument("--method", choices=("rosenstein", "kantz", "wolf"), default="rosenstein",
+                   help="Rosenstein et al. 1993 (nearest neighbour, default), Kantz 1994 "
+                        "(epsilon-neighbourhoods over 5 radii) or Wolf et al. 1985 (fixed "
+                        "evolution time with replacement, the paper's method)")
     p.add_argument("--surrogates", type=int, default=0, metavar="N",
                    help="also test against N IAAFT surrogates (linear-noise null; 19 for 5 %%)")
     p.add_argument("--curve", metavar="OUT.csv", default=None,
@@ -306,6 +307,8 @@ def _cmd_lyap(args) -> int:
 
     _check_outputs(args, [args.file])
     ts = _read(args)
+    if args.method == "wolf":
+        return _cmd_wolf(args, ts)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", EstimateWarning)
         emb = choose_embedding(ts.data, tau=args.tau, dim=args.dim, theiler=args.theiler)
@@ -354,6 +357,53 @@ def _cmd_lyap(args) -> int:
         payload["warnings"].extend(extra)
     text = _lyap_text(res, ts, emb, extra, surr_line)
     return _emit(args, payload, text, outputs)
+
+
+def _cmd_wolf(args, ts) -> int:
+    from .results import EstimateWarning
+    from .selection import choose_embedding
+    from .wolf import lyap_wolf
+
+    for opt in ("fit", "curve", "max_steps", "surrogates"):
+        if getattr(args, opt):
+            raise CLIError(f"--{opt.replace('_', '-')} does not apply to --method wolf (it has a "
+                           "running estimate, not a divergence curve); --plot draws that")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", EstimateWarning)
+        emb = choose_embedding(ts.data, tau=args.tau, dim=args.dim, theiler=args.theiler)
+        res = lyap_wolf(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler,
+                        metric=args.metric)
+    d = res.to_dict()
+    params = dict(d["params"], column=ts.columns[0], dt_source=ts.dt_source,
+                  auto=list(emb.auto) + list(d["params"]["auto"]))
+    payload = {
+        "file": ts.path, "method": "wolf", "exponent": d["exponent"],
+        "exponent_per_sample": d["exponent_per_sample"], "exponent_bits": d["exponent_bits"],
+        "ci95": d["ci95"], "params": params, "fit": {"range": None, "r2": None},
+        "n_points": d["n_points"], "n_samples": d["n_samples"],
+        "n_replacements": d["n_replacements"], "n_kept": d["n_kept"], "n_failed": d["n_failed"],
+        "memory": d["memory"], "running": {"t": d["times"], "exponent": d["running"]},
+        "selection": emb.to_dict(),
+        "warnings": list(ts.notes) + list(emb.warnings) + list(d["warnings"]),
+    }
+    p = res.params
+    lines = [f"Largest Lyapunov exponent (Wolf et al. 1985) of column {ts.columns[0]!r} in {ts.path}"]
+    if math.isfinite(res.exponent):
+        lines.append(f"  exponent   {_fmt(res.exponent)} nats per time unit   95 % interval "
+                     f"[{_fmt(res.ci95[0])}, {_fmt(res.ci95[1])}]")
+        lines.append(f"             {_fmt(res.exponent_bits)} bits per time unit")
+    else:
+        lines.append("  exponent   none: no exponential divergence (see the warnings)")
+    lines.append(f"  steps      {res.n_points:,} evolutions of {p['evolve']} samples: "
+                 f"{res.n_replacements:,} replaced, {res.n_kept:,} kept, {res.n_failed:,} failed; "
+                 f"memory {res.memory:.2f}")
+    lines.append(f"  params     dim={p['dim']} tau={p['tau']} theiler={p['theiler']} dt={_fmt(p['dt'], 6)} "
+                 f"scales [{p['scale_min']:.3g}, {p['scale_max']:.3g}] max_angle={p['max_angle']:g}")
+    notes = payload["warnings"]
+    lines.append("  warnings" + ("" if notes else "   none"))
+    lines.extend(f"    - {w}" for w in notes)
+    outputs = {args.plot: _render(res)} if args.plot else {}
+    return _emit(args, payload, "\n".join(lines), outputs)
 
 
 def _cmd_delay(args) -> int:
@@ -443,6 +493,9 @@ def main(argv=None) -> int:
         return int(exc.code) if isinstance(exc.code, int) else 2
     try:
         return args.func(args)
+    except BrokenPipeError:  # output piped into e.g. `head`, which closed early
+        sys.stderr.close()
+        return 0
     except (CLIError, ValueError, TypeError, OSError) as exc:
         msg = str(exc) or exc.__class__.__name__
         print(f"nolds-sc: error: {msg}", file=sys.stderr)

@@ -5,12 +5,13 @@ plot_divergence   the divergence curve of a LyapunovResult with the fit, its ran
 plot_delay        mutual information or autocorrelation against the lag, chosen delay marked
 plot_dimension    false nearest neighbours or Cao's E1/E2 against the dimension
 plot_spacetime    space-time separation contours
+plot_running      running estimate of Wolf's algorithm
 """
 from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["plot", "plot_divergence", "plot_delay", "plot_dimension", "plot_spacetime"]
+__all__ = ["plot", "plot_divergence", "plot_delay", "plot_dimension", "plot_spacetime", "plot_running"]
 
 
 def _axes(ax):
@@ -64,6 +65,21 @@ def plot_divergence(result, ax=None, *, time_unit: str = "time units"):
     return ax
 
 
+def plot_running(result, ax=None, *, time_unit: str = "time units"):
+    """Running estimate of a WolfResult against time, with its final value and interval."""
+    ax = _axes(ax)
+    ax.plot(result.times, result.running, color="C0", lw=1.2, label="running estimate")
+    if np.isfinite(result.exponent):
+        ax.axhline(result.exponent, color="C1", lw=1.5, label=f"final {result.exponent:.4g}")
+        ax.axhspan(*result.ci95, color="C1", alpha=0.15, label="95 % interval")
+    ax.set_xlabel(f"time ({time_unit})")
+    ax.set_ylabel(f"exponent (nats per {time_unit})")
+    ax.set_title(f"Wolf et al. (1985): {result.n_replacements} replacements, {result.n_failed} failed")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize="small")
+    return ax
+
+
 def plot(result, ax=None, **kwargs):
     """Plot any result object on `ax` (a new figure when None) and return the Axes."""
     from . import results as r
@@ -76,6 +92,8 @@ def plot(result, ax=None, **kwargs):
         return plot_dimension(result, ax, **kwargs)
     if isinstance(result, r.SpaceTimeResult):
         return plot_spacetime(result, ax, **kwargs)
+    if isinstance(result, r.WolfResult):
+        return plot_running(result, ax, **kwargs)
     raise TypeError(f"no plot is defined for {type(result).__name__}")
 
 

@@ -533,3 +533,71 @@ class SurrogateResult(_Serializable):
     def __post_init__(self):
         _arrays_to_readonly(self, ("statistic_surrogates",))
         object.__setattr__(self, "warnings", tuple(self.warnings))
+
+
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
+class WolfResult(_Serializable):
+    """Largest Lyapunov exponent by Wolf et al. (1985), fixed evolution time.
+
+    Attributes
+    ----------
+    exponent : float
+        Nats per time unit: sum of ln(L1/L0) over the run divided by the time evolved.
+    exponent_per_sample, exponent_bits : float
+        Nats per sample; bits per time unit (Wolf et al. report bits).
+    ci95 : (float, float)
+        95 % interval (nats per time unit) from the spread of contiguous blocks of the run and
+        the change of the running estimate over its second half.
+    method : str
+        ``"wolf"``.
+    times : ndarray
+        Time (time units) at the end of each evolution step.
+    running : ndarray
+        The running estimate (nats per time unit) after each step: its convergence.
+    n_replacements, n_kept, n_failed : int
+        Steps whose next neighbour was a replacement within max_angle; steps that kept the
+        evolved neighbour (still within the scales); steps where no candidate met the angle or
+        the scales (the best available was taken).
+    memory : float
+        Slope of ln L1 against ln L0 over the steps: about 1 when the separations grow
+        exponentially (the final separation remembers the initial one), about 0 for noise. Below
+        0.5 the exponent is NaN.
+    params : dict
+    n_points, n_samples : int
+    warnings : tuple of str
+    """
+
+    exponent: float
+    exponent_per_sample: float
+    exponent_bits: float
+    ci95: tuple
+    method: str
+    times: np.ndarray
+    running: np.ndarray
+    n_replacements: int
+    n_kept: int
+    n_failed: int
+    memory: float
+    params: dict
+    n_points: int
+    n_samples: int
+    warnings: tuple[str, ...] = ()
+
+    _float_arrays = ("times", "running")
+
+    def __post_init__(self):
+        _arrays_to_readonly(self, ("times", "running"))
+        object.__setattr__(self, "ci95", (float(self.ci95[0]), float(self.ci95[1])))
+        object.__setattr__(self, "warnings", tuple(self.warnings))
+
+    @classmethod
+    def from_dict(cls, d: dict):
+        d = dict(d)
+        d["ci95"] = tuple(_nan(v) for v in d["ci95"])
+        for key in ("exponent", "exponent_per_sample", "exponent_bits"):
+            d[key] = _nan(d[key])
+        d["times"] = np.array(d["times"], float)
+        d["running"] = np.array([_nan(v) for v in d["running"]], float)
+        d["memory"] = _nan(d["memory"])
+        d["warnings"] = tuple(d["warnings"])
+        return cls(**d)

@@ -194,3 +194,16 @@ def test_lyap_surrogates_json(capsys):
     assert set(s) >= {"n", "p_value", "statistic_data", "statistic_surrogates"}
     assert s["n"] == 19 and len(s["statistic_surrogates"]) == 19
     assert s["p_value"] == pytest.approx(0.05) and s["reject"]
+
+
+def test_lyap_method_wolf(tmp_path, capsys):
+    png = tmp_path / "w.png"
+    code, out, err = run(["lyap", HENON, "--column", "0", "--method", "wolf", "--json",
+                          "--plot", str(png)], capsys)
+    assert code == 0, err
+    d = json.loads(out)
+    assert d["method"] == "wolf" and {"n_replacements", "running", "exponent_bits"} <= set(d)
+    assert abs(d["exponent"] / 0.41922 - 1) < 0.05
+    assert png.exists()
+    code, _, err = run(["lyap", HENON, "--method", "wolf", "--fit", "1:5"], capsys)
+    assert code == 2 and "does not apply" in err

@@ -2,8 +2,8 @@
 import numpy as np
 import pytest
 
-from nolds_sc import datasets, lyap_kantz, lyap_rosenstein
-from nolds_sc.results import LyapunovResult
+from nolds_sc import datasets, lyap_kantz, lyap_rosenstein, lyap_wolf
+from nolds_sc.results import LyapunovResult, WolfResult
 
 X = datasets.henon(3000, random_state=0)[:, 0]
 
@@ -13,6 +13,7 @@ ESTIMATORS = {
                    LyapunovResult),
     "kantz": (lambda x, **kw: lyap_kantz(x, dim=2, theiler=3, max_steps=20, **kw),
               LyapunovResult),
+    "wolf": (lambda x, random_state=None: lyap_wolf(x, dim=2, theiler=3), WolfResult),
 }
 
 

@@ -1,0 +1,58 @@
+"""Wolf et al. (1985): known systems, negative controls, diagnostics (tier 4).
+
+Reference values: Sprott (2003), see ../shared/reference-values.md.
+"""
+import math
+
+import numpy as np
+import pytest
+
+from nolds_sc import datasets, lyap_wolf
+from nolds_sc.results import WolfResult
+
+
+def test_henon():
+    """N = 1e4: the issue's target is 5 %; the block interval is about +-3 %."""
+    res = lyap_wolf(datasets.henon(10_000, random_state=1)[:, 0], dim=2)
+    assert isinstance(res, WolfResult) and res.method == "wolf"
+    assert abs(res.exponent / 0.41922 - 1) < 0.05
+    assert res.exponent_bits == pytest.approx(res.exponent / math.log(2))
+    assert res.n_replacements > 0.8 * res.n_points and res.memory > 0.5
+
+
+def test_lorenz():
+    """Lorenz x, N = 1e5, dim 3, tau 17. Wolf's algorithm overestimates on flows when it replaces
+    often (docs/performance.md: +8 to +11 % at one mean period of evolution); tolerance 15 %."""
+    res = lyap_wolf(datasets.lorenz(100_000, random_state=2)[:, 0], dim=3, tau=17, dt=0.01)
+    assert abs(res.exponent / 0.9056 - 1) < 0.15
+    assert res.running.size == res.times.size == res.n_points
+    assert abs(res.running[-1] - res.exponent) < 1e-12
+
+
+def test_running_estimate_converges_for_henon():
+    res = lyap_wolf(datasets.henon(10_000, random_state=3)[:, 0], dim=2)
+    tail = res.running[len(res.running) // 2 :]
+    assert np.ptp(tail) < 0.05 * res.exponent
+
+
+@pytest.mark.parametrize("maker", [lambda r: r.normal(size=10_000),
+                                   lambda r: datasets.ar1(10_000, random_state=r)])
+def test_noise_is_not_reported_as_chaos(rng, maker):
+    res = lyap_wolf(maker(rng), dim=4)
+    assert math.isnan(res.exponent) and res.memory < 0.5
+    assert "no exponential divergence" in res.warnings[0]
+
+
+def test_sine_is_about_zero():
+    x = np.sin(np.arange(20_000) * 0.05 * math.sqrt(5))
+    res = lyap_wolf(x, dim=3, tau=15, dt=0.05)
+    assert abs(res.exponent) < 0.01
+
+
+def test_round_trip_and_bad_input():
+    res = lyap_wolf(datasets.henon(3000, random_state=2)[:, 0], dim=2)
+    assert WolfResult.from_dict(res.to_dict()).to_dict() == res.to_dict()
+    with pytest.raises(ValueError, match="scale_min < scale_max"):
+        lyap_wolf(datasets.henon(3000, random_state=2)[:, 0], dim=2, scale_min=1.0, scale_max=0.5)
+    with pytest.raises(ValueError, match="needs at least"):
+        lyap_wolf(np.arange(50.0), dim=2, evolve=5)
