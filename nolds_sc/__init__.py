@@ -9,6 +9,7 @@ nearest_neighbors  exact nearest neighbours with a Theiler window (nolds_sc.neig
 lyap_rosenstein    largest Lyapunov exponent, Rosenstein et al. 1993 (nolds_sc.rosenstein)
 lyap_kantz         largest Lyapunov exponent, Kantz 1994 (nolds_sc.kantz)
 lyap_wolf          largest Lyapunov exponent, Wolf et al. 1985 (nolds_sc.wolf)
+lyap_spectrum      all exponents from local linear maps, spurious ones flagged (nolds_sc.spectrum_lyap)
 mutual_information, autocorrelation, select_delay     choosing the delay (nolds_sc.delay)
 false_nearest_neighbors, cao, select_dimension        choosing the dimension (nolds_sc.fnn)
 choose_embedding   delay, dimension and Theiler window at once (nolds_sc.selection)
@@ -23,6 +24,7 @@ from .results import EstimateWarning, LyapunovResult, NoScalingRegionWarning
 from .delay import autocorrelation, mutual_information, select_delay
 from .fnn import cao, false_nearest_neighbors, select_dimension
 from .kantz import lyap_kantz
+from .spectrum_lyap import kaplan_yorke, lyap_spectrum
 from .wolf import lyap_wolf
 from .rosenstein import lyap_rosenstein, refit_rosenstein, rosenstein_min_length
 from .selection import choose_embedding
@@ -49,6 +51,8 @@ __all__ = [
     "lyap_rosenstein",
     "lyap_kantz",
     "lyap_wolf",
+    "lyap_spectrum",
+    "kaplan_yorke",
     "refit_rosenstein",
     "autocorrelation",
     "mutual_information",

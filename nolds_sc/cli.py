@@ -5,6 +5,7 @@ lyap        largest Lyapunov exponent (Rosenstein or Kantz) of one column, embed
             automatically
 delay       the delay from the mutual information (or the autocorrelation), with its curve
 dim         the embedding dimension from false nearest neighbours (or Cao's method)
+lyapspec    the Lyapunov spectrum, with spurious exponents flagged
 
 Errors in the input or the parameters print ``nolds-sc: error: <message>`` on stderr and return
 exit code 2, with no traceback. Input files are only read. Output files (--curve, --plot, ...)
@@ -109,6 +110,21 @@ def build_parser() -> argparse.ArgumentParser:
                    help="write the divergence curve (k, t, log divergence, pairs, in_fit)")
     _add_output(p, "write a figure of the curve and fit")
     p.set_defaults(func=_cmd_lyap)
+
+    p = sub.add_parser(
+        "lyapspec", help="the Lyapunov spectrum (local linear maps, QR), spurious ones flagged",
+        description="All exponents of an m-dimensional delay embedding from local linear maps "
+                    "(Eckmann et al. 1986, Sano & Sawada 1985), each with a 95 % interval, a "
+                    "spurious-exponent screen (time reversal and regularisation), the zero "
+                    "exponent of a flow and the Kaplan-Yorke dimension.")
+    _add_input(p)
+    p.add_argument("--dim", type=_auto_int, default=None, metavar="M|auto")
+    p.add_argument("--tau", type=_auto_int, default=None, metavar="T|auto")
+    p.add_argument("--theiler", type=_auto_int, default=None, metavar="W|auto")
+    p.add_argument("--neighbors", type=int, default=None, help="neighbours per local fit")
+    p.add_argument("--evolve", type=int, default=None, help="samples per local map (default tau)")
+    _add_output(p, "write a figure of the spectrum with its intervals")
+    p.set_defaults(func=_cmd_lyapspec)
 
     p = sub.add_parser(
         "delay", help="choose the delay (mutual information or autocorrelation)",
@@ -399,6 +415,47 @@ def _cmd_wolf(args, ts) -> int:
                  f"memory {res.memory:.2f}")
     lines.append(f"  params     dim={p['dim']} tau={p['tau']} theiler={p['theiler']} dt={_fmt(p['dt'], 6)} "
                  f"scales [{p['scale_min']:.3g}, {p['scale_max']:.3g}] max_angle={p['max_angle']:g}")
+    notes = payload["warnings"]
+    lines.append("  warnings" + ("" if notes else "   none"))
+    lines.extend(f"    - {w}" for w in notes)
+    outputs = {args.plot: _render(res)} if args.plot else {}
+    return _emit(args, payload, "\n".join(lines), outputs)
+
+
+def _cmd_lyapspec(args) -> int:
+    from .results import EstimateWarning
+    from .selection import choose_embedding
+    from .spectrum_lyap import lyap_spectrum
+
+    _check_outputs(args, [args.file])
+    ts = _read(args)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", EstimateWarning)
+        emb = choose_embedding(ts.data, tau=args.tau, dim=args.dim, theiler=args.theiler)
+        res = lyap_spectrum(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler,
+                            n_neighbors=args.neighbors, evolve=args.evolve)
+    d = res.to_dict()
+    params = dict(d["params"], column=ts.columns[0], dt_source=ts.dt_source,
+                  auto=list(emb.auto) + list(d["params"]["auto"]))
+    payload = {
+        "file": ts.path, "method": "local-linear-qr", "exponents": d["exponents"],
+        "ci95": d["ci95"], "exponents_bits": d["exponents_bits"], "spurious": d["spurious"],
+        "ridge_sensitivity": d["ridge_sensitivity"], "exponents_reversed": d["exponents_reversed"],
+        "zero": d["zero"], "kaplan_yorke": d["kaplan_yorke"], "params": params,
+        "n_points": d["n_points"], "selection": emb.to_dict(),
+        "warnings": list(ts.notes) + list(emb.warnings) + list(d["warnings"]),
+    }
+    lines = [f"Lyapunov spectrum of column {ts.columns[0]!r} in {ts.path} "
+             f"(dim={emb.dim}, tau={emb.tau}, evolve={res.params['evolve']})"]
+    for a, (lam, (lo, hi)) in enumerate(zip(res.exponents, res.ci95)):
+        tags = []
+        if res.spurious[a]:
+            tags.append("SPURIOUS / not determined")
+        if res.zero == a:
+            tags.append("zero exponent (flow direction)")
+        lines.append(f"  lambda_{a + 1}  {lam:+.4g} per time unit  [{lo:+.4g}, {hi:+.4g}]"
+                     + (f"  {'; '.join(tags)}" if tags else ""))
+    lines.append(f"  Kaplan-Yorke dimension {_fmt(res.kaplan_yorke)} (from the exponents not flagged)")
     notes = payload["warnings"]
     lines.append("  warnings" + ("" if notes else "   none"))
     lines.extend(f"    - {w}" for w in notes)

@@ -6,12 +6,14 @@ plot_delay        mutual information or autocorrelation against the lag, chosen 
 plot_dimension    false nearest neighbours or Cao's E1/E2 against the dimension
 plot_spacetime    space-time separation contours
 plot_running      running estimate of Wolf's algorithm
+plot_spectrum_lyap  the Lyapunov spectrum with intervals, spurious exponents marked
 """
 from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["plot", "plot_divergence", "plot_delay", "plot_dimension", "plot_spacetime", "plot_running"]
+__all__ = ["plot", "plot_divergence", "plot_delay", "plot_dimension", "plot_spacetime", "plot_running",
+           "plot_spectrum_lyap"]
 
 
 def _axes(ax):
@@ -80,6 +82,28 @@ def plot_running(result, ax=None, *, time_unit: str = "time units"):
     return ax
 
 
+def plot_spectrum_lyap(result, ax=None, *, time_unit: str = "time units"):
+    """Bar chart of a SpectrumResult: each exponent with its interval; spurious ones hatched."""
+    ax = _axes(ax)
+    idx = np.arange(1, result.exponents.size + 1)
+    lo = result.exponents - result.ci95[:, 0]
+    hi = result.ci95[:, 1] - result.exponents
+    colors = ["0.75" if s else "C0" for s in result.spurious]
+    bars = ax.bar(idx, result.exponents, color=colors, yerr=np.vstack([lo, hi]), capsize=4)
+    for bar, s in zip(bars, result.spurious):
+        if s:
+            bar.set_hatch("//")
+    if result.zero is not None:
+        ax.annotate("zero exponent", (result.zero + 1, 0), textcoords="offset points",
+                    xytext=(0, 12), ha="center", fontsize="small")
+    ax.axhline(0, color="k", lw=0.8)
+    ax.set_xticks(idx, [f"λ{i}" for i in idx])
+    ax.set_ylabel(f"exponent (nats per {time_unit})")
+    ax.set_title(f"Lyapunov spectrum (grey: spurious); Kaplan-Yorke {result.kaplan_yorke:.3g}")
+    ax.grid(True, axis="y", alpha=0.3)
+    return ax
+
+
 def plot(result, ax=None, **kwargs):
     """Plot any result object on `ax` (a new figure when None) and return the Axes."""
     from . import results as r
@@ -94,6 +118,8 @@ def plot(result, ax=None, **kwargs):
         return plot_spacetime(result, ax, **kwargs)
     if isinstance(result, r.WolfResult):
         return plot_running(result, ax, **kwargs)
+    if isinstance(result, r.SpectrumResult):
+        return plot_spectrum_lyap(result, ax, **kwargs)
     raise TypeError(f"no plot is defined for {type(result).__name__}")
 
 

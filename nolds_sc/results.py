@@ -601,3 +601,65 @@ class WolfResult(_Serializable):
         d["memory"] = _nan(d["memory"])
         d["warnings"] = tuple(d["warnings"])
         return cls(**d)
+
+
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
+class SpectrumResult(_Serializable):
+    """Lyapunov spectrum from local linear fits (Eckmann et al. 1986; Sano & Sawada 1985).
+
+    Attributes
+    ----------
+    exponents : ndarray
+        All m exponents, largest first, in nats per time unit.
+    ci95 : ndarray, shape (m, 2)
+        95 % interval per exponent (nats per time unit), from contiguous blocks of the QR chain.
+    exponents_reversed : ndarray
+        The spectrum of the time-reversed series (NaN when not computed).
+    spurious : ndarray of bool
+        True for exponents that fail both screens (no sign-reversed counterpart in the
+        time-reversed spectrum, and set by the fit's regularisation rather than the data).
+    ridge_sensitivity : ndarray
+        Relative change of each exponent when the regularisation grows 100-fold.
+    zero : int or None
+        Index of the exponent identified as the zero exponent of a flow (its interval contains
+        0 and it is the closest to 0), or None.
+    kaplan_yorke : float
+        Kaplan-Yorke dimension from the exponents not flagged spurious.
+    exponents_bits : ndarray
+        `exponents` in bits per time unit.
+    params : dict
+    n_points : int
+        Steps of the QR chain.
+    warnings : tuple of str
+    """
+
+    exponents: np.ndarray
+    ci95: np.ndarray
+    exponents_reversed: np.ndarray
+    spurious: np.ndarray
+    ridge_sensitivity: np.ndarray
+    zero: int | None
+    kaplan_yorke: float
+    exponents_bits: np.ndarray
+    params: dict
+    n_points: int
+    warnings: tuple[str, ...] = ()
+
+    _float_arrays = ("exponents", "ci95", "exponents_reversed", "exponents_bits",
+                     "ridge_sensitivity")
+
+    def __post_init__(self):
+        _arrays_to_readonly(self, ("exponents", "ci95", "exponents_reversed", "exponents_bits",
+                                   "ridge_sensitivity"))
+        _arrays_to_readonly(self, ("spurious",), bool)
+        object.__setattr__(self, "warnings", tuple(self.warnings))
+
+    @classmethod
+    def from_dict(cls, d: dict):
+        d = dict(d)
+        for key in cls._float_arrays:
+            d[key] = np.array([[_nan(v) for v in row] if isinstance(row, list) else _nan(row)
+                               for row in d[key]], float)
+        d["kaplan_yorke"] = _nan(d["kaplan_yorke"])
+        d["warnings"] = tuple(d["warnings"])
+        return cls(**d)

@@ -207,3 +207,13 @@ def test_lyap_method_wolf(tmp_path, capsys):
     assert png.exists()
     code, _, err = run(["lyap", HENON, "--method", "wolf", "--fit", "1:5"], capsys)
     assert code == 2 and "does not apply" in err
+
+
+def test_lyapspec_json(tmp_path, capsys):
+    png = tmp_path / "s.png"
+    code, out, err = run(["lyapspec", HENON, "--column", "0", "--json", "--plot", str(png)], capsys)
+    assert code == 0, err
+    d = json.loads(out)
+    assert set(d) >= {"exponents", "ci95", "spurious", "kaplan_yorke", "params", "warnings"}
+    assert len(d["exponents"]) == len(d["ci95"]) == len(d["spurious"]) == d["params"]["dim"] == 2
+    assert abs(d["exponents"][0] / 0.41922 - 1) < 0.05 and png.exists()

@@ -1,0 +1,193 @@
+"""The Lyapunov spectrum from a time series.
+
+lyap_spectrum     all m exponents from local linear maps and QR; intervals; time-reversal screen
+kaplan_yorke      Kaplan-Yorke (Lyapunov) dimension of a spectrum
+
+Algorithm (Eckmann, Kamphorst, Ruelle & Ciliberto 1986; Sano & Sawada 1985). Delay-embed in m
+dimensions. Along the trajectory, every `evolve` samples, fit the local linear map J_i with
+X[j+e] - X[i+e] ~ J_i (X[j] - X[i]) by least squares over the `n_neighbors` nearest neighbours
+j of X[i] (Theiler window excluded; differences centred, a small ridge keeps degenerate
+neighbourhoods solvable). The exponents are the average log-stretchings of the QR decomposition
+of the product of the J_i, divided by evolve * dt.
+
+Spurious exponents. Embedding in m dimensions produces m exponents although the dynamics may
+have fewer; the extra ones are artefacts of the fit (Sauer et al. 1998). Two tests, both of
+which a spurious exponent fails: (1) time reversal (Parlitz 1992): true exponents of an
+invertible system change sign when the series is reversed; lambda_i fails when no exponent of the
+reversed spectrum lies within tolerance of -lambda_i (the larger of the two intervals'
+half-widths and `sign_tol` |lambda_i|, at least 0.05 per sample). (2) regularisation: in
+directions the data do not span (the extra dimensions), the local fit is set by the ridge, not by
+the data; lambda_i fails when it changes by more than `sign_tol` (relative) as the ridge grows
+`RIDGE_FACTOR`-fold. Time reversal alone is not enough for dissipative flows: backwards, their
+strongly contracting direction becomes strongly expanding and the reversed fit underestimates it,
+so even the largest exponent of Lorenz can lack a counterpart; it passes test (2). The zero
+exponent of a flow is the non-spurious exponent closest to 0 whose interval contains 0.
+
+Negative exponents of flows are hard: the local maps see the contracting directions only down
+to the neighbourhood size, so the most negative exponents come out too small in magnitude.
+
+References
+----------
+J.-P. Eckmann, S. O. Kamphorst, D. Ruelle, S. Ciliberto, "Liapunov exponents from time series",
+Phys. Rev. A 34 (1986) 4971. M. Sano, Y. Sawada, "Measurement of the Lyapunov spectrum from a
+chaotic time series", Phys. Rev. Lett. 55 (1985) 1082. T. D. Sauer, J. A. Tempkin, J. A. Yorke,
+"Spurious Lyapunov exponents in attractor reconstruction", Phys. Rev. Lett. 81 (1998) 4341.
+"""
+from __future__ import annotations
+
+import math
+import warnings as _warnings
+
+import numpy as np
+
+from . import _kernels
+from ._validation import check_int, check_min_length, check_positive
+from .results import LN2, EstimateWarning, SpectrumResult
+from .rosenstein import _embed
+from .theiler import default_theiler
+
+__all__ = ["lyap_spectrum", "kaplan_yorke", "RIDGE_FACTOR"]
+
+#: The regularisation test repeats the fit with the ridge multiplied by this factor.
+RIDGE_FACTOR = 100.0
+#: Largest median relative residual of the local linear fits for a spectrum to be meaningful.
+MAX_RESIDUAL = 0.5
+
+
+def kaplan_yorke(exponents) -> float:
+    """Kaplan-Yorke dimension j + (l_1 + ... + l_j) / |l_{j+1}| (exponents sorted descending).
+
+    0 when the largest exponent is negative; the number of exponents when their sum stays >= 0.
+    """
+    lam = np.sort(np.asarray(exponents, float))[::-1]
+    lam = lam[np.isfinite(lam)]
+    if lam.size == 0 or lam[0] < 0:
+        return 0.0
+    csum = np.cumsum(lam)
+    j = int(np.flatnonzero(csum >= 0)[-1]) + 1
+    if j == lam.size:
+        return float(lam.size)
+    return float(j + csum[j - 1] / abs(lam[j]))
+
+
+def _spectrum(points, theiler, n_neighbors, evolve, ridge, n_blocks):
+    m = points.shape[0]
+    usable = m - evolve
+    cand = np.ascontiguousarray(points[:usable])
+    tree = _kernels.kdtree_build(cand, 16)
+    refs = np.arange(0, usable, evolve, dtype=np.int64)
+    idx, _ = _kernels.kdtree_knn_theiler(cand, refs, *tree, theiler, _kernels.EUCLIDEAN,
+                                         n_neighbors, np.inf, int(min(refs.size, 256)))
+    J, used, resid = _kernels.local_jacobians(points, refs, idx, evolve, ridge)
+    ok = used >= points.shape[1] + 1
+    logs = _kernels.qr_chain(np.ascontiguousarray(J[ok]))
+    logs = logs[np.all(np.isfinite(logs), axis=1)]
+    mean = logs.mean(axis=0)
+    parts = np.array_split(logs, n_blocks)
+    blocks = np.array([p.mean(axis=0) for p in parts if len(p)])
+    half = 1.96 * blocks.std(axis=0, ddof=1) / math.sqrt(len(blocks))
+    return mean, half, logs.shape[0], float(np.nanmedian(resid[ok]))
+
+
+def lyap_spectrum(x, *, dim: int, tau: int = 1, dt: float = 1.0, n_neighbors: int | None = None,
+                  theiler: int | None = None, evolve: int | None = None, ridge: float = 1e-6,
+                  reverse: bool = True, sign_tol: float = 0.25, n_blocks: int = 20) -> SpectrumResult:
+    """Lyapunov spectrum of a scalar (or multichannel) series from local linear maps.
+
+    Parameters
+    ----------
+    x : array_like, shape (n,) or (n, c)
+    dim, tau : int
+        Embedding dimension (the number of exponents) and delay (samples).
+    dt : float
+        Sampling interval (time units).
+    n_neighbors : int or None
+        Neighbours per local fit; None: max(2 dim + 2, 10); at least dim + 1.
+    theiler : int or None
+        Theiler window (samples); None: `default_theiler`.
+    evolve : int or None
+        Samples per local map; None: `tau`.
+    ridge : float
+        Relative ridge regularisation of the local least-squares fits.
+    reverse : bool
+        Also compute the spectrum of the time-reversed series and flag spurious exponents.
+    sign_tol : float
+        Relative tolerance of the time-reversal match.
+    n_blocks : int
+        Contiguous blocks of the QR chain for the intervals.
+
+    Returns
+    -------
+    SpectrumResult
+    """
+    dim = check_int(dim, "dim", minimum=1)
+    tau = check_int(tau, "tau", minimum=1)
+    dt = check_positive(dt, "dt")
+    raw, points, first = _embed(x, dim, tau)
+    n = raw.shape[0]
+    auto = []
+    if n_neighbors is None:
+        n_neighbors = max(2 * dim + 2, 10)
+        auto.append("n_neighbors")
+    n_neighbors = check_int(n_neighbors, "n_neighbors", minimum=dim + 1)
+    if theiler is None:
+        theiler = default_theiler(first)
+        auto.append("theiler")
+    theiler = check_int(theiler, "theiler", minimum=0)
+    if evolve is None:
+        evolve = tau
+        auto.append("evolve")
+    evolve = check_int(evolve, "evolve", minimum=1)
+    need = (dim - 1) * tau + evolve + 2 * (theiler + 1) + n_neighbors + 20 * evolve * n_blocks
+    check_min_length(n, need, f"dim={dim}, tau={tau}, evolve={evolve}, theiler={theiler}, "
+                     f"{n_blocks} blocks of 20 steps", "use a longer record or lower dim or evolve")
+    scale = 1.0 / (evolve * dt)
+    fwd, fwd_half, steps, residual = _spectrum(points, theiler, n_neighbors, evolve, ridge,
+                                               n_blocks)
+    lam = fwd * scale
+    ci = np.column_stack([lam - fwd_half * scale, lam + fwd_half * scale])
+    warn = []
+    # regularisation test: directions the neighbourhoods do not span are set by the ridge
+    stiff = _spectrum(points, theiler, n_neighbors, evolve, ridge * RIDGE_FACTOR, n_blocks)[0]
+    sensitivity = np.abs(stiff - fwd) / np.maximum(np.abs(fwd), 0.05)
+    rev = np.full(dim, np.nan)
+    unmatched = np.zeros(dim, bool)
+    if reverse:
+        _, rpoints, _ = _embed(np.ascontiguousarray(np.asarray(raw)[::-1]), dim, tau)
+        bwd, bwd_half, _, _ = _spectrum(rpoints, theiler, n_neighbors, evolve, ridge, n_blocks)
+        rev = bwd * scale
+        rhalf = bwd_half * scale
+        for a in range(dim):
+            gap = np.abs(rev + lam[a])
+            b = int(np.argmin(gap))
+            tol = max(fwd_half[a] * scale, rhalf[b], sign_tol * abs(lam[a]), 0.05 * scale)
+            unmatched[a] = gap[b] > tol
+    spurious = unmatched & (sensitivity > sign_tol) if reverse else sensitivity > sign_tol
+    if spurious.any():
+        warn.append(
+            f"{int(spurious.sum())} of {dim} exponents are not determined by the data: they change "
+            f"by more than {sign_tol:.0%} when the fit's regularisation grows {RIDGE_FACTOR:g}-fold"
+            + (" and have no sign-reversed counterpart in the time-reversed spectrum" if reverse else "")
+            + ". They are flagged spurious: artefacts of the embedding dimension or, for the most "
+            "negative exponents of dissipative flows, directions finer than the neighbourhoods")
+    if not residual <= MAX_RESIDUAL:
+        spurious[:] = True
+        warn.insert(0, f"the local linear maps do not describe the data (median relative residual "
+                    f"{residual:.2f} > {MAX_RESIDUAL}): there is no deterministic dynamics at the "
+                    "scale of the neighbourhoods (noise?), so no exponent is meaningful; all are "
+                    "flagged spurious")
+    zero = None
+    cands = [a for a in range(dim) if not spurious[a] and ci[a, 0] <= 0 <= ci[a, 1]]
+    if cands:
+        zero = min(cands, key=lambda a: abs(lam[a]))
+    true = lam[~spurious]
+    ky = kaplan_yorke(true) if true.size else float("nan")
+    for w in warn:
+        _warnings.warn(w, EstimateWarning, stacklevel=2)
+    params = dict(dim=dim, tau=tau, dt=dt, n_neighbors=n_neighbors, theiler=theiler,
+                  evolve=evolve, ridge=ridge, reverse=reverse, sign_tol=sign_tol,
+                  n_blocks=n_blocks, fit_residual=residual, auto=auto)
+    return SpectrumResult(exponents=lam, ci95=ci, exponents_reversed=rev, spurious=spurious,
+                          ridge_sensitivity=sensitivity,
+                          zero=zero, kaplan_yorke=ky, exponents_bits=lam / LN2, params=params,
+                          n_points=int(steps), warnings=tuple(warn))
