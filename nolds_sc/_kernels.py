@@ -245,6 +245,21 @@ def kdtree_nearest_theiler(points, perm, start, end, left, right, lo, hi, pp, th
     return nn, dist
 
 
+@njit(cache=True, inline="always")
+def _pair_acc(points, a, b, metric):
+    """Squared Euclidean or Chebyshev distance between rows a and b of points."""
+    acc = 0.0
+    for c in range(points.shape[1]):
+        t = points[a, c] - points[b, c]
+        if metric == EUCLIDEAN:
+            acc += t * t
+        else:
+            t = abs(t)
+            if t > acc:
+                acc = t
+    return acc
+
+
 @njit(parallel=True, cache=True)
 def divergence_blocks(points, nn, n_ref, max_steps, metric, block_edges):
     """Per-block sums of ln d(k) for reference points 0..n_ref-1 and their neighbours.
@@ -253,7 +268,6 @@ def divergence_blocks(points, nn, n_ref, max_steps, metric, block_edges):
     skipped at that k and not counted. Returns (sums, counts), each (n_blocks, max_steps + 1).
     """
     n_blocks = block_edges.shape[0] - 1
-    d = points.shape[1]
     sums = np.zeros((n_blocks, max_steps + 1))
     counts = np.zeros((n_blocks, max_steps + 1), np.int64)
     for b in prange(n_blocks):
@@ -262,15 +276,7 @@ def divergence_blocks(points, nn, n_ref, max_steps, metric, block_edges):
             if j < 0:
                 continue
             for k in range(max_steps + 1):
-                acc = 0.0
-                for c in range(d):
-                    t = points[i + k, c] - points[j + k, c]
-                    if metric == EUCLIDEAN:
-                        acc += t * t
-                    else:
-                        t = abs(t)
-                        if t > acc:
-                            acc = t
+                acc = _pair_acc(points, i + k, j + k, metric)
                 if acc > 0.0:
                     if metric == EUCLIDEAN:
                         sums[b, k] += 0.5 * math.log(acc)
@@ -398,7 +404,6 @@ def divergence_histograms(points, nn, n_ref, max_steps, metric, block_edges, lo,
     fastest index because ln d changes slowly along a pair, so consecutive writes are adjacent.
     """
     n_blocks = block_edges.shape[0] - 1
-    d = points.shape[1]
     hist = np.zeros((n_blocks, n_bins, max_steps + 1), np.int32)
     inv = 1.0 / width
     for b in prange(n_blocks):
@@ -407,15 +412,7 @@ def divergence_histograms(points, nn, n_ref, max_steps, metric, block_edges, lo,
             if j < 0:
                 continue
             for k in range(max_steps + 1):
-                acc = 0.0
-                for c in range(d):
-                    t = points[i + k, c] - points[j + k, c]
-                    if metric == EUCLIDEAN:
-                        acc += t * t
-                    else:
-                        t = abs(t)
-                        if t > acc:
-                            acc = t
+                acc = _pair_acc(points, i + k, j + k, metric)
                 if acc > 0.0:
                     v = 0.5 * math.log(acc) if metric == EUCLIDEAN else math.log(acc)
                     q = int(math.floor((v - lo) * inv))
@@ -642,15 +639,7 @@ def kantz_blocks(points, refs, idx, dist, max_steps, metric, radii, block_edges)
 
 @njit(cache=True)
 def _dist(points, a, b, metric):
-    acc = 0.0
-    for t in range(points.shape[1]):
-        u = points[a, t] - points[b, t]
-        if metric == EUCLIDEAN:
-            acc += u * u
-        else:
-            u = abs(u)
-            if u > acc:
-                acc = u
+    acc = _pair_acc(points, a, b, metric)
     return math.sqrt(acc) if metric == EUCLIDEAN else acc
 
 
@@ -840,5 +829,5 @@ def qr_chain(J):
                     Qn[b, a] = -Qn[b, a]
                 r = -r
             logs[t, a] = math.log(r) if r > 0 else -np.inf
-        Q = Qn
+        Q = np.ascontiguousarray(Qn)
     return logs

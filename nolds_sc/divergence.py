@@ -35,7 +35,34 @@ from .results import (
     NoScalingRegionWarning,
 )
 
-__all__ = ["saturation_level", "still_rising", "classify_curve", "half_slopes", "assemble_result"]
+__all__ = ["saturation_level", "still_rising", "classify_curve", "half_slopes", "assemble_result",
+           "default_windows"]
+
+
+def default_windows(first, n, theiler, max_steps, auto):
+    """Theiler window and initial max_steps of a divergence-curve estimator.
+
+    `first` is the (first) scalar channel, `n` its length. None means "choose": theiler =
+    `default_theiler(first)`; max_steps = max(20, 5 theiler, 5 mean periods (at most n/20)), a
+    start that the estimators double until the curve saturates. The names chosen are appended
+    to `auto`. Returns (theiler, max_steps).
+    """
+    import math
+
+    from ._validation import check_int
+    from .theiler import default_theiler, mean_period
+
+    if theiler is None:
+        theiler = default_theiler(first)
+        auto.append("theiler")
+    theiler = check_int(theiler, "theiler", minimum=0)
+    if max_steps is None:
+        auto.append("max_steps")
+        mp = mean_period(first)
+        steps = max(20, 5 * theiler, 5 * int(min(mp, n / 20)) if math.isfinite(mp) else 0)
+    else:
+        steps = check_int(max_steps, "max_steps", minimum=2)
+    return theiler, steps
 
 
 def saturation_level(points, theiler, metric, rng, n_pairs=4000):
@@ -110,6 +137,10 @@ _NO_REGION_MESSAGES = {
 
 
 def half_slopes(halves, a, b):
+    """Slopes over [a, b] of the two half-record curves. `halves` is None, a pair of curves, or
+    a callable steps -> pair of curves (computed only as far as the fit range needs)."""
+    if callable(halves):
+        halves = halves(b)
     if halves is None:
         return (float("nan"), float("nan"))
     k = np.arange(a, b + 1)

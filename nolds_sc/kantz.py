@@ -29,12 +29,11 @@ import numpy as np
 
 from . import _kernels
 from ._validation import as_rng, check_int, check_min_length, check_positive
-from .divergence import assemble_result, saturation_level, still_rising
+from .divergence import assemble_result, default_windows, saturation_level, still_rising
 from .fit import MeanBlocks
 from .neighbors import metric_code
 from .results import LN2, LyapunovResult
 from .rosenstein import MAX_AUTO_STEPS, MIN_REFERENCES, _embed
-from .theiler import default_theiler, mean_period
 
 __all__ = ["lyap_kantz", "kantz_min_length"]
 
@@ -100,16 +99,7 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
     raw, points, first = _embed(x, dim, tau)
     n = raw.shape[0]
     auto = []
-    if theiler is None:
-        theiler = default_theiler(first)
-        auto.append("theiler")
-    theiler = check_int(theiler, "theiler", minimum=0)
-    if max_steps is None:
-        auto.append("max_steps")
-        mp = mean_period(first)
-        steps = max(20, 5 * theiler, 5 * int(min(mp, n / 20)) if np.isfinite(mp) else 0)
-    else:
-        steps = check_int(max_steps, "max_steps", minimum=2)
+    theiler, steps = default_windows(first, n, theiler, max_steps, auto)
     if fit_range is not None:
         steps = max(steps, int(fit_range[1]))
     what = (f"dim={dim}, tau={tau}, max_steps={steps}{' (automatic)' if 'max_steps' in auto else ''}, "

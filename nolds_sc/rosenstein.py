@@ -23,11 +23,10 @@ import numpy as np
 from . import _kernels
 from ._validation import as_points, as_rng, as_series, check_int, check_min_length, check_positive
 from .embed import delay_embed, embed_multivariate
-from .divergence import assemble_result, saturation_level, still_rising
+from .divergence import assemble_result, default_windows, saturation_level, still_rising
 from .fit import MeanBlocks, MedianBlocks
 from .neighbors import metric_code
 from .results import LyapunovResult
-from .theiler import default_theiler, mean_period
 
 __all__ = ["lyap_rosenstein", "rosenstein_min_length", "refit_rosenstein", "MIN_REFERENCES"]
 
@@ -199,16 +198,7 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
     raw, points, first = _embed(x, dim, tau)
     n = raw.shape[0]
     auto = []
-    if theiler is None:
-        theiler = default_theiler(first)
-        auto.append("theiler")
-    theiler = check_int(theiler, "theiler", minimum=0)
-    if max_steps is None:
-        auto.append("max_steps")
-        mp = mean_period(first)
-        steps = max(20, 5 * theiler, 5 * int(min(mp, n / 20)) if np.isfinite(mp) else 0)
-    else:
-        steps = check_int(max_steps, "max_steps", minimum=2)
+    theiler, steps = default_windows(first, n, theiler, max_steps, auto)
     what = (f"dim={dim}, tau={tau}, max_steps={steps}{' (automatic)' if 'max_steps' in auto else ''}, "
             f"theiler={theiler}{' (automatic)' if 'theiler' in auto else ''}")
     check_min_length(n, rosenstein_min_length(dim=dim, tau=tau, theiler=theiler, max_steps=steps),
@@ -246,10 +236,14 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
             "later, not independent neighbours; increase theiler (the space-time separation plot "
             "shows how far)"
         )
-    halves = _half_curves(points, theiler, steps, code, statistic) if check_halves else None
-    if check_halves and halves is None:
-        notes.append("the record is too short to repeat the estimate on each half; the interval "
-                     "does not include the dependence on the record length")
+    halves = None
+    if check_halves:
+        if _half_curves(points, theiler, steps, code, statistic, dry_run=True) is None:
+            notes.append("the record is too short to repeat the estimate on each half; the "
+                         "interval does not include the dependence on the record length")
+        else:
+            def halves(last_step):
+                return _half_curves(points, theiler, last_step, code, statistic)
     if still_rising(y, sat):
         notes.append(
             f"the divergence curve has not saturated by max_steps={steps}: the scaling region may "
@@ -272,12 +266,15 @@ def _near_window_fraction(nn, theiler):
     return float(np.mean(np.abs(nn[i] - i) <= 2 * (theiler + 1)))
 
 
-def _half_curves(points, theiler, steps, code, statistic):
-    """Divergence curves of the first and the second half of the delay vectors (or None)."""
+def _half_curves(points, theiler, steps, code, statistic, dry_run=False):
+    """Divergence curves (k = 0..steps) of the first and the second half of the delay vectors,
+    or None when a half is too short. `dry_run` only checks the length."""
     m = points.shape[0]
     h = m // 2
     if h - steps < 2 * (theiler + 1) + MIN_REFERENCES:
         return None
+    if dry_run:
+        return ()
     out = []
     for part in (points[:h], points[h:]):
         _, blocks, _ = _divergence(np.ascontiguousarray(part), theiler, steps, code, statistic)
