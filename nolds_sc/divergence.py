@@ -35,6 +35,9 @@ from .results import (
     NoScalingRegionWarning,
 )
 
+#: A curve whose second half still rises by this much (nats) is followed further.
+STILL_RISING_NATS = 0.1
+
 __all__ = ["saturation_level", "still_rising", "classify_curve", "half_slopes", "assemble_result",
            "default_windows"]
 
@@ -45,7 +48,8 @@ def default_windows(first, n, theiler, max_steps, auto):
     `first` is the (first) scalar channel, `n` its length. None means "choose": theiler =
     `default_theiler(first)`; max_steps = max(20, 5 theiler, 5 mean periods (at most n/20)), a
     start that the estimators double until the curve saturates. The names chosen are appended
-    to `auto`. Returns (theiler, max_steps).
+    to `auto`. Returns (theiler, max_steps, min_steps): the automatic search does not call a
+    curve flat before min_steps = 20 mean periods (at most n/10).
     """
     import math
 
@@ -56,13 +60,14 @@ def default_windows(first, n, theiler, max_steps, auto):
         theiler = default_theiler(first)
         auto.append("theiler")
     theiler = check_int(theiler, "theiler", minimum=0)
+    mp = mean_period(first)
+    mp = min(mp, n / 20) if math.isfinite(mp) else 0.0
     if max_steps is None:
         auto.append("max_steps")
-        mp = mean_period(first)
-        steps = max(20, 5 * theiler, 5 * int(min(mp, n / 20)) if math.isfinite(mp) else 0)
+        steps = max(20, 5 * theiler, 5 * int(mp))
     else:
         steps = check_int(max_steps, "max_steps", minimum=2)
-    return theiler, steps
+    return theiler, steps, int(min(20 * mp, n / 10))
 
 
 def saturation_level(points, theiler, metric, rng, n_pairs=4000):
@@ -77,11 +82,13 @@ def saturation_level(points, theiler, metric, rng, n_pairs=4000):
     return float(np.mean(np.log(d))) if d.size else float("nan")
 
 
-def still_rising(y, sat_level):
+def still_rising(y, sat_level, min_steps=0):
     """True while the curve keeps climbing towards saturation: more steps would show more.
 
     The curve is done when its last fifth lies within 1 nat of the saturation level, or when its
-    second half rises by less than 0.5 nats (flat or bounded curves never saturate).
+    second half rises by less than `STILL_RISING_NATS` (flat or bounded curves never saturate;
+    slowly diverging ones, such as a weakly chaotic mechanism sampled finely, need many steps,
+    so no curve is called flat before `min_steps`).
     """
     finite = y[np.isfinite(y)]
     if finite.size < 8:
@@ -89,8 +96,10 @@ def still_rising(y, sat_level):
     tail = finite[-max(4, finite.size // 5):]
     if np.isfinite(sat_level) and tail.mean() >= sat_level - 1.0:
         return False
+    if y.size - 1 < min_steps:
+        return True  # too early to call a curve flat: slow divergence needs time to show
     half = finite[finite.size // 2:]
-    return bool(half.max() - half[0] >= 0.5)
+    return bool(half.max() - half[0] >= STILL_RISING_NATS)
 
 
 def classify_curve(y, sat, window):
@@ -195,6 +204,12 @@ def assemble_result(y, cnt, sat, *, dt, fit_range, n_boot, rng, detector, params
                     f"and {half[1] / dt:.4g} per time unit, further apart than the interval is "
                     "wide): the record may be non-stationary"
                 )
+    if divergence == "bounded" and np.isfinite(lo) and lo > 0:
+        # a slow rise that the interval says is real, but not straight: not "bounded" after all
+        divergence = "non-exponential"
+        warn[warn.index(_NO_REGION_MESSAGES["bounded"])] = _NO_REGION_MESSAGES["non-exponential"]
+        slope = lo = hi = float("nan")
+        region = False
     # 3. warnings about the quality of what was fitted
     if np.isfinite(sat) and np.isfinite(y[0]) and y[0] < sat - 25.0:
         warn.append(

@@ -99,7 +99,7 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
     raw, points, first = _embed(x, dim, tau)
     n = raw.shape[0]
     auto = []
-    theiler, steps = default_windows(first, n, theiler, max_steps, auto)
+    theiler, steps, min_steps = default_windows(first, n, theiler, max_steps, auto)
     if fit_range is not None:
         steps = max(steps, int(fit_range[1]))
     what = (f"dim={dim}, tau={tau}, max_steps={steps}{' (automatic)' if 'max_steps' in auto else ''}, "
@@ -108,7 +108,8 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
                      what, "use a longer record or lower dim, tau, max_steps or theiler")
     sat = saturation_level(points, theiler, code, rng)
     m = points.shape[0]
-    cap = m - 2 * (theiler + 1) - MIN_REFERENCES
+    # the automatic search keeps at least half of the delay vectors as reference points
+    cap = min(m // 2, m - 2 * (theiler + 1) - MIN_REFERENCES)
     radii_given = radii is not None
     while True:
         n_ref = m - steps
@@ -127,7 +128,7 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
         n_blocks = int(np.clip(refs.size // 50, 4, 64))
         blocks = _curves(points, refs, idx, dist, steps, code, r_arr, n_blocks)
         curves = [b.curve() for b in blocks]
-        if "max_steps" not in auto or not any(still_rising(y, sat) for y, _ in curves):
+        if "max_steps" not in auto or not any(still_rising(y, sat, min_steps) for y, _ in curves):
             break
         new = min(2 * steps, cap, MAX_AUTO_STEPS)
         if new <= steps:

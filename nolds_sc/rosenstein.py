@@ -27,6 +27,7 @@ from .divergence import assemble_result, default_windows, saturation_level, stil
 from .fit import MeanBlocks, MedianBlocks
 from .neighbors import metric_code
 from .results import LyapunovResult
+from .theiler import decorrelation_time
 
 __all__ = ["lyap_rosenstein", "rosenstein_min_length", "refit_rosenstein", "MIN_REFERENCES"]
 
@@ -198,7 +199,7 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
     raw, points, first = _embed(x, dim, tau)
     n = raw.shape[0]
     auto = []
-    theiler, steps = default_windows(first, n, theiler, max_steps, auto)
+    theiler, steps, min_steps = default_windows(first, n, theiler, max_steps, auto)
     what = (f"dim={dim}, tau={tau}, max_steps={steps}{' (automatic)' if 'max_steps' in auto else ''}, "
             f"theiler={theiler}{' (automatic)' if 'theiler' in auto else ''}")
     check_min_length(n, rosenstein_min_length(dim=dim, tau=tau, theiler=theiler, max_steps=steps),
@@ -217,11 +218,12 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
     sat = saturation_level(points, theiler, code, rng)
     m = points.shape[0]
     # largest max_steps that leaves enough reference points
-    cap = m - 2 * (theiler + 1) - MIN_REFERENCES
+    # the automatic search keeps at least half of the delay vectors as reference points
+    cap = min(m // 2, m - 2 * (theiler + 1) - MIN_REFERENCES)
     while True:
         n_ref, blocks, nn = _divergence(points, theiler, steps, code, statistic)
         y, cnt = blocks.curve()
-        if "max_steps" not in auto or not still_rising(y, sat):
+        if "max_steps" not in auto or not still_rising(y, sat, min_steps):
             break
         new = min(2 * steps, cap, MAX_AUTO_STEPS)
         if new <= steps:
@@ -229,7 +231,9 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
         steps = new
     notes = []
     near = _near_window_fraction(nn, theiler)
-    if near > 0.2:
+    if near > 0.2 and theiler < decorrelation_time(first):
+        # (a window as long as the decorrelation time is not too small: neighbours one period
+        # later on a periodic or oscillating record are genuine)
         notes.append(
             f"{near:.0%} of the nearest neighbours lie just outside the Theiler window "
             f"(|i - j| <= {2 * (theiler + 1)}): they are the same stretch of trajectory a few samples "

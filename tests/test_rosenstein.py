@@ -236,7 +236,8 @@ def test_exactly_repeating_record_is_flagged():
     t = np.arange(20_000) * 0.05
     x = np.sin(2 * np.pi * t / 3.1)  # exactly 62 samples per period: neighbours at rounding level
     res = lyap_rosenstein(x, dim=3, tau=15, dt=0.05)
-    assert res.divergence == "bounded"
+    assert res.divergence in ("bounded", "non-exponential")  # rounding grows, but not cleanly
+    assert not (res.exponent > 0.01)
     assert any("rounding-error distance" in w for w in res.warnings)
 
 
