@@ -7,7 +7,10 @@ import pytest
 
 from tests.conftest import ROOT
 
-PAGES = sorted(glob.glob(os.path.join(ROOT, "docs", "tutorials", "*.md")))
+# a page that carries "<!-- tested by tests/... -->" has a dedicated test (e.g. one that runs it
+# in a temporary directory) and is not run here a second time
+PAGES = sorted(p for p in glob.glob(os.path.join(ROOT, "docs", "tutorials", "*.md"))
+               if "<!-- tested by " not in open(p, encoding="utf-8").read())
 
 
 @pytest.mark.parametrize("page", PAGES, ids=[os.path.basename(p) for p in PAGES])
