@@ -15,6 +15,8 @@ false_nearest_neighbors, cao, select_dimension        choosing the dimension (no
 choose_embedding   delay, dimension and Theiler window at once (nolds_sc.selection)
 default_theiler, space_time_separation                the Theiler window (nolds_sc.theiler)
 surrogate_test, iaaft, prediction_error   is it distinguishable from linear noise? (nolds_sc.surrogates)
+power_spectrum, harmonics                 power spectra, peaks, broad-band class (nolds_sc.spectrum)
+poincare_section, stroboscopic_section, return_map   sections (nolds_sc.poincare)
 datasets           seeded Hénon, logistic, Lorenz, Rössler and AR(1) generators
 """
 from . import datasets
@@ -24,6 +26,8 @@ from .results import EstimateWarning, LyapunovResult, NoScalingRegionWarning
 from .delay import autocorrelation, mutual_information, select_delay
 from .fnn import cao, false_nearest_neighbors, select_dimension
 from .kantz import lyap_kantz
+from .poincare import poincare_section, return_map, stroboscopic_section
+from .spectrum import harmonics, power_spectrum
 from .spectrum_lyap import kaplan_yorke, lyap_spectrum
 from .wolf import lyap_wolf
 from .rosenstein import lyap_rosenstein, refit_rosenstein, rosenstein_min_length
@@ -63,6 +67,11 @@ __all__ = [
     "choose_embedding",
     "space_time_separation",
     "surrogate_test",
+    "power_spectrum",
+    "harmonics",
+    "poincare_section",
+    "stroboscopic_section",
+    "return_map",
     "iaaft",
     "prediction_error",
     "rosenstein_min_length",

@@ -6,6 +6,8 @@ lyap        largest Lyapunov exponent (Rosenstein or Kantz) of one column, embed
 delay       the delay from the mutual information (or the autocorrelation), with its curve
 dim         the embedding dimension from false nearest neighbours (or Cao's method)
 lyapspec    the Lyapunov spectrum, with spurious exponents flagged
+spectrum    power spectrum, peaks, broad-band class
+poincare    Poincaré (plane) or stroboscopic (period, phase column) section
 
 Errors in the input or the parameters print ``nolds-sc: error: <message>`` on stderr and return
 exit code 2, with no traceback. Input files are only read. Output files (--curve, --plot, ...)
@@ -125,6 +127,40 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--evolve", type=int, default=None, help="samples per local map (default tau)")
     _add_output(p, "write a figure of the spectrum with its intervals")
     p.set_defaults(func=_cmd_lyapspec)
+
+    p = sub.add_parser(
+        "spectrum", help="power spectrum with peaks and a broad-band measure",
+        description="One-sided power spectral density of one column (Welch or periodogram), its "
+                    "largest peaks, and whether it is periodic, quasi-periodic or broad-band.")
+    _add_input(p)
+    p.add_argument("--method", choices=("welch", "periodogram"), default="welch")
+    p.add_argument("--nperseg", type=int, default=None, help="Welch segment length (samples)")
+    p.add_argument("--peaks", type=int, default=10, help="number of peaks listed (default 10)")
+    _add_output(p, "write a figure of the spectrum with its peaks")
+    p.set_defaults(func=_cmd_spectrum)
+
+    p = sub.add_parser(
+        "poincare", help="Poincaré or stroboscopic section",
+        description="Points where the trajectory of the chosen columns crosses a section: a "
+                    "plane through one coordinate (--plane J:VALUE), once per period "
+                    "(--period P), or at the crossings of an angle column (--phase-column C).")
+    p.add_argument("file", metavar="FILE")
+    p.add_argument("--columns", default=None,
+                   help="comma-separated state columns (default: every non-time column)")
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--time-column", type=_column, default=None)
+    g.add_argument("--dt", type=float, default=None)
+    how = p.add_mutually_exclusive_group(required=True)
+    how.add_argument("--plane", default=None, metavar="J:VALUE",
+                     help="section p_J = VALUE (J = 0-based index into --columns)")
+    how.add_argument("--period", type=float, default=None, help="stroboscopic, every P time units")
+    how.add_argument("--phase-column", type=_column, default=None,
+                     help="stroboscopic, where this angle column (radians) passes --phase0 + 2 pi k")
+    p.add_argument("--phase0", type=float, default=0.0)
+    p.add_argument("--direction", type=int, choices=(1, -1, 0), default=1)
+    p.add_argument("--interpolation", choices=("cubic", "linear"), default="cubic")
+    _add_output(p, "write a figure of the section")
+    p.set_defaults(func=_cmd_poincare)
 
     p = sub.add_parser(
         "delay", help="choose the delay (mutual information or autocorrelation)",
@@ -461,6 +497,71 @@ def _cmd_lyapspec(args) -> int:
     lines.extend(f"    - {w}" for w in notes)
     outputs = {args.plot: _render(res)} if args.plot else {}
     return _emit(args, payload, "\n".join(lines), outputs)
+
+
+def _cmd_spectrum(args) -> int:
+    from .spectrum import power_spectrum
+
+    _check_outputs(args, [args.file])
+    ts = _read(args)
+    res = power_spectrum(ts.data, dt=ts.dt, method=args.method, nperseg=args.nperseg,
+                         n_peaks=args.peaks)
+    d = res.to_dict()
+    payload = {"file": ts.path, "column": ts.columns[0], "method": res.method,
+               "frequency": d["frequency"], "power": d["power"],
+               "peaks": [{"frequency": q["frequency"], "power": q["power"],
+                          "fraction": q["fraction"], "line": q["line"]} for q in res.peaks],
+               "broadband": d["broadband"], "params": {**d["params"], "dt_source": ts.dt_source},
+               "warnings": list(ts.notes) + list(d["warnings"])}
+    b = res.broadband
+    lines = [f"Power spectrum of column {ts.columns[0]!r} in {ts.path} ({res.method}, "
+             f"resolution {res.params['resolution']:.4g} cycles per time unit)",
+             f"  class      {b['class']}: {100 * b['fraction_outside_lines']:.1f} % of the power "
+             f"outside spectral lines, flatness {b['flatness']:.3g}"]
+    for q in res.peaks[:args.peaks]:
+        lines.append(f"  peak       {q['frequency']:.5g} cycles per time unit, {100 * q['fraction']:.1f} % "
+                     f"of the power{' (line)' if q['line'] else ''}")
+    outputs = {args.plot: _render(res)} if args.plot else {}
+    return _emit(args, payload, "\n".join(lines), outputs)
+
+
+def _cmd_poincare(args) -> int:
+    from .io import list_columns, read_series
+    from .poincare import poincare_section, stroboscopic_section
+
+    _check_outputs(args, [args.file])
+    if args.columns:
+        cols = [_column(c.strip()) for c in args.columns.split(",") if c.strip()]
+    else:
+        names, tcol = list_columns(args.file)
+        exclude = {tcol, args.time_column, args.phase_column} - {None}
+        cols = [n for n in names if n not in exclude] or names
+    ts = read_series(args.file, column=cols, time_column=args.time_column, dt=args.dt)
+    pts = ts.data.reshape(len(ts), -1)
+    if args.plane:
+        try:
+            j, value = args.plane.split(":")
+            j, value = int(j), float(value)
+        except ValueError:
+            raise CLIError(f"--plane expects J:VALUE (index and number), got {args.plane!r}") from None
+        res = poincare_section(pts, plane=(j, value), direction=args.direction, dt=ts.dt,
+                               t0=ts.t0, interpolation=args.interpolation)
+    elif args.period is not None:
+        res = stroboscopic_section(ts.time, pts, period=args.period, phase0=args.phase0,
+                                   interpolation=args.interpolation)
+    else:
+        ph = read_series(args.file, column=args.phase_column, time_column=args.time_column,
+                         dt=args.dt).data
+        res = stroboscopic_section(ts.time, pts, phase=ph, phase0=args.phase0,
+                                   interpolation=args.interpolation)
+    payload = {"file": ts.path, "columns": list(ts.columns), "kind": res.kind,
+               "n_points": res.n_points, "times": res.times.tolist(), "points": res.points.tolist(),
+               "params": res.params, "warnings": list(ts.notes) + list(res.warnings)}
+    text = (f"{res.kind.capitalize()} section of {', '.join(ts.columns)} in {ts.path}: "
+            f"{res.n_points} points" + "".join(f"\n  warning    {w}" for w in payload["warnings"]))
+    labels = (list(ts.columns) + [""])[:2]
+    outputs = {args.plot: _render(res, labels=tuple(labels))} if args.plot else {}
+    return _emit(args, payload, text, outputs)
 
 
 def _cmd_delay(args) -> int:

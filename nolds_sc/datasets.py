@@ -5,6 +5,7 @@ logistic   logistic map x -> r x (1 - x), r = 4: exponent ln 2 per iteration
 lorenz     Lorenz flow (10, 28, 8/3): exponents 0.9056, 0, -14.5723 per time unit
 rossler    Rössler flow (0.2, 0.2, 5.7): exponents 0.0714, 0, -5.3943 per time unit
 ar1        AR(1) red noise x[t] = phi x[t-1] + e[t] (a negative control: no exponent)
+duffing    forced double-well Duffing oscillator x'' + delta x' - x + x^3 = gamma cos(omega t)
 
 Every generator takes ``random_state`` (None, int or numpy Generator) for the initial condition
 (and the noise), discards a transient, and returns float64 arrays: maps (n, dim), flows
@@ -18,7 +19,7 @@ from numba import njit
 
 from ._validation import as_rng, check_int, check_positive
 
-__all__ = ["henon", "logistic", "lorenz", "rossler", "ar1", "REFERENCE_EXPONENTS"]
+__all__ = ["henon", "logistic", "lorenz", "rossler", "ar1", "duffing", "REFERENCE_EXPONENTS"]
 
 #: Published largest exponents (nats per iteration or per time unit), Sprott (2003).
 REFERENCE_EXPONENTS = {
@@ -157,3 +158,49 @@ def ar1(n: int, *, phi: float = 0.9, sigma: float = 1.0, random_state=None):
     for i in range(1, n):
         x[i] = phi * x[i - 1] + e[i]
     return x
+
+
+@njit(cache=True)
+def _duffing(n, dt, substeps, x, v, t, delta, gamma, omega, discard):
+    h = dt / substeps
+    out = np.empty((n, 3))
+    for i in range(discard + n):
+        for _ in range(substeps):
+            # classical RK4 on (x, v) with explicit time dependence
+            a1 = -delta * v + x - x**3 + gamma * np.cos(omega * t)
+            x2, v2 = x + 0.5 * h * v, v + 0.5 * h * a1
+            a2 = -delta * v2 + x2 - x2**3 + gamma * np.cos(omega * (t + 0.5 * h))
+            x3, v3 = x + 0.5 * h * v2, v + 0.5 * h * a2
+            a3 = -delta * v3 + x3 - x3**3 + gamma * np.cos(omega * (t + 0.5 * h))
+            x4, v4 = x + h * v3, v + h * a3
+            a4 = -delta * v4 + x4 - x4**3 + gamma * np.cos(omega * (t + h))
+            x += h / 6.0 * (v + 2 * v2 + 2 * v3 + v4)
+            v += h / 6.0 * (a1 + 2 * a2 + 2 * a3 + a4)
+            t += h
+        if i >= discard:
+            out[i - discard, 0] = x
+            out[i - discard, 1] = v
+            out[i - discard, 2] = t
+    return out
+
+
+def duffing(n: int, *, dt: float = 0.05, delta: float = 0.3, gamma: float = 0.5,
+            omega: float = 1.2, discard_periods: int = 200, substeps: int = 10,
+            random_state=None):
+    """Forced Duffing oscillator x'' + delta x' - x + x^3 = gamma cos(omega t), shape (n, 3).
+
+    Columns: x, x' and the time t (the forcing phase is omega t mod 2 pi). The first
+    `discard_periods` forcing periods are integrated and dropped.
+    With delta = 0.3 and omega = 1.2 the response is period-1 at gamma = 0.2 and chaotic at
+    gamma = 0.5 (Guckenheimer & Holmes, *Nonlinear Oscillations*, 1983, sect. 2.2; both are
+    checked in the tests).
+    """
+    n = check_int(n, "n", minimum=1)
+    dt = check_positive(dt, "dt")
+    rng = as_rng(random_state)
+    x0, v0 = rng.uniform(-0.5, 0.5, size=2)
+    period = 2 * np.pi / check_positive(omega, "omega")
+    discard = int(round(discard_periods * period / dt))
+    out = _duffing(n, dt, check_int(substeps, "substeps", minimum=1), float(x0), float(v0), 0.0,
+                   float(delta), float(gamma), float(omega), discard)
+    return out

@@ -1,6 +1,7 @@
 """Reading records (the only module that imports pandas).
 
 read_series    read one or several columns of a CSV, whitespace text (.txt/.dat) or .npy file
+list_columns   the column names of a file and which one is the time column
 TimeSeries     what read_series returns: the values, their column names and the sampling interval
 TIME_COLUMN_NAMES  names recognised as a time column when none is given
 
@@ -21,7 +22,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-__all__ = ["read_series", "TimeSeries", "TIME_COLUMN_NAMES"]
+__all__ = ["read_series", "list_columns", "TimeSeries", "TIME_COLUMN_NAMES"]
 
 #: Column names (case-insensitive, units in brackets ignored) taken as the time column.
 TIME_COLUMN_NAMES = ("t", "time", "time_s", "t_s")
@@ -348,3 +349,18 @@ def read_series(path, column=None, time_column=None, dt=None) -> TimeSeries:
     data = cols[0] if single else np.column_stack(cols)
     return TimeSeries(data=data, columns=tuple(names[i] for i in idxs), dt=float(dt),
                       dt_source=source, time_column=tname, t0=t0, path=path, notes=tuple(notes))
+
+
+def list_columns(path) -> tuple[list[str], str | None]:
+    """(names of the columns of `path`, name of the detected time column or None)."""
+    path = os.fspath(path)
+    if not os.path.exists(path):
+        raise FileNotFoundError(f"{path}: no such file")
+    if path.lower().endswith(".npy"):
+        arr = np.load(path, mmap_mode="r", allow_pickle=False)
+        names = [str(i) for i in range(1 if arr.ndim == 1 else arr.shape[1])]
+    else:
+        df, header = _read_table(path)
+        names = list(df.columns) if header else [str(i) for i in range(df.shape[1])]
+    tcol = next((n for n in names if _norm(n) in TIME_COLUMN_NAMES), None)
+    return names, tcol

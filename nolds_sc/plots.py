@@ -7,13 +7,15 @@ plot_dimension    false nearest neighbours or Cao's E1/E2 against the dimension
 plot_spacetime    space-time separation contours
 plot_running      running estimate of Wolf's algorithm
 plot_spectrum_lyap  the Lyapunov spectrum with intervals, spurious exponents marked
+plot_power_spectrum the PSD with its peaks
+plot_section      Poincaré / stroboscopic section points, or a first-return map
 """
 from __future__ import annotations
 
 import numpy as np
 
 __all__ = ["plot", "plot_divergence", "plot_delay", "plot_dimension", "plot_spacetime", "plot_running",
-           "plot_spectrum_lyap"]
+           "plot_spectrum_lyap", "plot_power_spectrum", "plot_section"]
 
 
 def _axes(ax):
@@ -104,6 +106,43 @@ def plot_spectrum_lyap(result, ax=None, *, time_unit: str = "time units"):
     return ax
 
 
+def plot_power_spectrum(result, ax=None, *, freq_unit: str = "cycles per time unit",
+                        n_marked: int = 5):
+    """PSD on a log scale with the strongest peaks marked (lines filled, bumps open)."""
+    ax = _axes(ax)
+    f, p = result.frequency[1:], result.power[1:]
+    ax.semilogy(f, np.maximum(p, np.finfo(float).tiny), color="C0", lw=1.0, label="PSD")
+    for q in result.peaks[:n_marked]:
+        ax.plot(q["frequency"], q["power"], "v" if q["line"] else "o", color="C3",
+                mfc="C3" if q["line"] else "none", ms=7)
+        ax.annotate(f"{q['frequency']:.4g}", (q["frequency"], q["power"]), textcoords="offset points",
+                    xytext=(4, 4), fontsize="x-small")
+    b = result.broadband
+    ax.set_title(f"Power spectrum ({result.method}): {b['class']}, "
+                 f"{100 * b['fraction_outside_lines']:.0f} % outside lines, flatness {b['flatness']:.2g}")
+    ax.set_xlabel(f"frequency ({freq_unit})")
+    ax.set_ylabel("power spectral density")
+    ax.grid(True, which="both", alpha=0.3)
+    return ax
+
+
+def plot_section(result, ax=None, *, labels=("coordinate 0", "coordinate 1")):
+    """Points of a Poincaré or stroboscopic section (first two coordinates)."""
+    ax = _axes(ax)
+    pts = result.points
+    if pts.shape[1] >= 2:
+        ax.plot(pts[:, 0], pts[:, 1], ".", ms=3, color="C0")
+        ax.set_xlabel(labels[0])
+        ax.set_ylabel(labels[1])
+    else:
+        ax.plot(pts[:-1, 0], pts[1:, 0], ".", ms=3, color="C0")
+        ax.set_xlabel(f"{labels[0]} at crossing n")
+        ax.set_ylabel(f"{labels[0]} at crossing n + 1 (first-return map)")
+    ax.set_title(f"{result.kind.capitalize()} section: {result.n_points} points")
+    ax.grid(True, alpha=0.3)
+    return ax
+
+
 def plot(result, ax=None, **kwargs):
     """Plot any result object on `ax` (a new figure when None) and return the Axes."""
     from . import results as r
@@ -120,6 +159,10 @@ def plot(result, ax=None, **kwargs):
         return plot_running(result, ax, **kwargs)
     if isinstance(result, r.SpectrumResult):
         return plot_spectrum_lyap(result, ax, **kwargs)
+    if isinstance(result, r.PowerSpectrum):
+        return plot_power_spectrum(result, ax, **kwargs)
+    if isinstance(result, r.PoincareResult):
+        return plot_section(result, ax, **kwargs)
     raise TypeError(f"no plot is defined for {type(result).__name__}")
 
 

@@ -663,3 +663,77 @@ class SpectrumResult(_Serializable):
         d["kaplan_yorke"] = _nan(d["kaplan_yorke"])
         d["warnings"] = tuple(d["warnings"])
         return cls(**d)
+
+
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
+class PowerSpectrum(_Serializable):
+    """One-sided power spectral density of a record.
+
+    Attributes
+    ----------
+    frequency : ndarray
+        Frequencies in cycles per time unit (Hz for a time column in seconds).
+    power : ndarray
+        Power spectral density, (units of x)^2 per (cycle per time unit); its integral over
+        frequency is the variance of x (Parseval).
+    method : str
+        ``"welch"`` or ``"periodogram"``.
+    peaks : tuple of dict
+        The largest spectral peaks, strongest first: ``frequency``, ``power``, ``fraction`` (the
+        share of the total power within the peak's +- `peak_width` bins), ``contrast`` (peak over
+        the median of its surroundings) and ``line`` (contrast >= 100).
+    broadband : dict
+        ``flatness`` (geometric / arithmetic mean of the PSD, 0 for a line spectrum, 1 for
+        white noise), ``fraction_outside_lines`` (share of the power not in spectral lines),
+        and ``class``: ``"periodic"``, ``"quasi-periodic"`` or ``"broadband"``.
+    params : dict
+    warnings : tuple of str
+    """
+
+    frequency: np.ndarray
+    power: np.ndarray
+    method: str
+    peaks: tuple
+    broadband: dict
+    params: dict
+    warnings: tuple[str, ...] = ()
+
+    _float_arrays = ("frequency", "power")
+
+    def __post_init__(self):
+        _arrays_to_readonly(self, ("frequency", "power"))
+        object.__setattr__(self, "peaks", tuple(dict(p) for p in self.peaks))
+        object.__setattr__(self, "warnings", tuple(self.warnings))
+
+
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
+class PoincareResult(_Serializable):
+    """Points where a trajectory crosses a section.
+
+    Attributes
+    ----------
+    times : ndarray
+        Crossing times (time units), interpolated between samples.
+    points : ndarray, shape (n_points, d)
+        The state at each crossing, interpolated.
+    kind : str
+        ``"plane"`` or ``"stroboscopic"``.
+    params : dict
+    warnings : tuple of str
+    """
+
+    times: np.ndarray
+    points: np.ndarray
+    kind: str
+    params: dict
+    warnings: tuple[str, ...] = ()
+
+    _float_arrays = ("times", "points")
+
+    def __post_init__(self):
+        _arrays_to_readonly(self, ("times", "points"))
+        object.__setattr__(self, "warnings", tuple(self.warnings))
+
+    @property
+    def n_points(self) -> int:
+        return int(self.times.size)

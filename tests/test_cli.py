@@ -217,3 +217,43 @@ def test_lyapspec_json(tmp_path, capsys):
     assert set(d) >= {"exponents", "ci95", "spurious", "kaplan_yorke", "params", "warnings"}
     assert len(d["exponents"]) == len(d["ci95"]) == len(d["spurious"]) == d["params"]["dim"] == 2
     assert abs(d["exponents"][0] / 0.41922 - 1) < 0.05 and png.exists()
+
+
+def test_spectrum_json(tmp_path, capsys):
+    png = tmp_path / "psd.png"
+    code, out, err = run(["spectrum", LORENZ, "--column", "x", "--json", "--plot", str(png)], capsys)
+    assert code == 0, err
+    d = json.loads(out)
+    assert set(d) >= {"frequency", "power", "peaks", "broadband"}
+    assert len(d["frequency"]) == len(d["power"]) and d["peaks"]
+    assert set(d["peaks"][0]) >= {"frequency", "power"}
+    assert d["broadband"]["class"] == "broadband" and png.exists()
+
+
+def _duffing_csv(tmp_path, gamma):
+    from nolds_sc import datasets
+
+    X = datasets.duffing(12_000, gamma=gamma, random_state=1)
+    p = tmp_path / f"duffing_{gamma}.csv"
+    p.write_text("t,x,v,phase\n" + "".join(f"{t:.6f},{x:.9g},{v:.9g},{1.2 * t:.9g}\n" for x, v, t in X))
+    return str(p)
+
+
+def test_poincare_json_by_phase_period_and_plane(tmp_path, capsys):
+    path = _duffing_csv(tmp_path, 0.2)  # period-1: one point per forcing period
+    code, out, err = run(["poincare", path, "--columns", "x,v", "--phase-column", "phase", "--json"], capsys)
+    assert code == 0, err
+    d = json.loads(out)
+    assert set(d) >= {"n_points", "times", "points"} and d["n_points"] > 50
+    pts = np.array(d["points"])
+    assert np.ptp(pts, axis=0).max() < 1e-4
+    code, out, _ = run(["poincare", path, "--columns", "x,v", "--period", str(2 * math.pi / 1.2), "--json"], capsys)
+    assert json.loads(out)["n_points"] > 50
+    code, out, _ = run(["poincare", path, "--columns", "x,v", "--plane", "1:0", "--json"], capsys)
+    assert code == 0 and json.loads(out)["kind"] == "plane"
+
+
+def test_poincare_bad_plane(tmp_path, capsys):
+    path = _duffing_csv(tmp_path, 0.2)
+    code, _, err = run(["poincare", path, "--plane", "x=0"], capsys)
+    assert code == 2 and "J:VALUE" in err
