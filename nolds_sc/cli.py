@@ -8,6 +8,8 @@ dim         the embedding dimension from false nearest neighbours (or Cao's meth
 lyapspec    the Lyapunov spectrum, with spurious exponents flagged
 spectrum    power spectrum, peaks, broad-band class
 poincare    Poincaré (plane) or stroboscopic (period, phase column) section
+report      the whole analysis as figures, summary.json and index.html
+plot        one figure of a record (phase portrait, series, spectrum, section)
 
 Errors in the input or the parameters print ``nolds-sc: error: <message>`` on stderr and return
 exit code 2, with no traceback. Input files are only read. Output files (--curve, --plot, ...)
@@ -24,6 +26,8 @@ import os
 import sys
 import tempfile
 import warnings
+
+import numpy as np
 
 __all__ = ["main", "build_parser"]
 
@@ -127,6 +131,41 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--evolve", type=int, default=None, help="samples per local map (default tau)")
     _add_output(p, "write a figure of the spectrum with its intervals")
     p.set_defaults(func=_cmd_lyapspec)
+
+    p = sub.add_parser(
+        "report", help="the whole analysis: figures, summary.json and index.html in a directory",
+        description="Embedding choice, Rosenstein, Kantz and Wolf exponents with intervals, the "
+                    "Lyapunov spectrum, a surrogate test, the power spectrum, a Poincaré section "
+                    "and the phase portrait of one column, written to DIR as PNG figures, "
+                    "summary.json and index.html. Progress goes to stderr.")
+    _add_input(p)
+    p.add_argument("-o", "--output", required=True, metavar="DIR", help="output directory")
+    sec = p.add_mutually_exclusive_group()
+    sec.add_argument("--phase-column", type=_column, default=None,
+                     help="angle column (radians) for a stroboscopic section, e.g. the crank angle")
+    sec.add_argument("--period", type=float, default=None,
+                     help="forcing period (time units) for a stroboscopic section")
+    p.add_argument("--surrogates", type=int, default=19, metavar="N",
+                   help="IAAFT surrogates for the nonlinearity test (0 to skip; default 19)")
+    p.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    p.set_defaults(func=_cmd_report)
+
+    p = sub.add_parser(
+        "plot", help="a figure of a record: phase portrait, time series, spectrum, section",
+        description="Draw one figure of FILE: a 3-D or 2-D phase portrait (delay coordinates of "
+                    "--column, or up to three --columns), the time series, its power spectrum "
+                    "or a Poincaré section through the mean of the first coordinate.")
+    p.add_argument("file", metavar="FILE")
+    p.add_argument("--kind", choices=("phase3d", "phase2d", "series", "spectrum", "section"),
+                   default="phase3d")
+    p.add_argument("--column", type=_column, default=None)
+    p.add_argument("--columns", default=None, help="comma-separated columns for a phase portrait")
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--time-column", type=_column, default=None)
+    g.add_argument("--dt", type=float, default=None)
+    p.add_argument("--tau", type=_auto_int, default=None, metavar="T|auto")
+    p.add_argument("-o", "--output", required=True, metavar="OUT.png")
+    p.set_defaults(func=_cmd_plot)
 
     p = sub.add_parser(
         "spectrum", help="power spectrum with peaks and a broad-band measure",
@@ -497,6 +536,101 @@ def _cmd_lyapspec(args) -> int:
     lines.extend(f"    - {w}" for w in notes)
     outputs = {args.plot: _render(res)} if args.plot else {}
     return _emit(args, payload, "\n".join(lines), outputs)
+
+
+def _cmd_report(args) -> int:
+    import time
+
+    from .io import read_series
+    from .report import STAGES, build_report
+
+    ts = _read(args)
+    phase = None
+    if args.phase_column is not None:
+        phase = read_series(args.file, column=args.phase_column, time_column=args.time_column,
+                            dt=args.dt).data
+    if args.surrogates < 0:
+        raise CLIError(f"--surrogates must be 0 or more, got {args.surrogates}")
+    out_dir = args.output
+    if os.path.exists(out_dir) and not os.path.isdir(out_dir):
+        raise CLIError(f"-o {out_dir} exists and is not a directory")
+    t0 = time.perf_counter()
+
+    def progress(stage):
+        if not args.quiet:
+            k = STAGES.index(stage) + 1 if stage in STAGES else 0
+            print(f"nolds-sc report: [{k}/{len(STAGES)}] {stage} "
+                  f"({time.perf_counter() - t0:.1f} s)", file=sys.stderr, flush=True)
+
+    files, summary = build_report(ts, phase=phase, period=args.period, surrogates=args.surrogates,
+                                  progress=progress)
+    os.makedirs(out_dir, exist_ok=True)
+    _write_all({os.path.join(out_dir, name): data for name, data in files.items()})
+    if not args.quiet:
+        print(f"nolds-sc report: done in {time.perf_counter() - t0:.1f} s", file=sys.stderr)
+    ros = summary["exponents"]["rosenstein"]
+    print(f"wrote {len(files)} files to {out_dir}/ (open {os.path.join(out_dir, 'index.html')}); "
+          f"Rosenstein exponent {_fmt(ros['exponent'])} per time unit")
+    return 0
+
+
+def _cmd_plot(args) -> int:
+    import matplotlib
+
+    matplotlib.use("Agg", force=True)
+    import matplotlib.pyplot as plt
+
+    from . import plots
+    from .io import read_series
+
+    for path in (args.file,):
+        if os.path.exists(args.output) and os.path.exists(path) and os.path.samefile(args.output, path):
+            raise CLIError(f"-o {args.output} is the input file; choose another output path")
+    cols = [_column(c.strip()) for c in args.columns.split(",")] if args.columns else None
+    ts = read_series(args.file, column=cols if cols else args.column,
+                     time_column=args.time_column, dt=args.dt)
+    x = ts.data
+    tau = args.tau
+    if tau is None and x.ndim == 1 and args.kind in ("phase3d", "phase2d", "section"):
+        from .selection import choose_embedding
+
+        tau = choose_embedding(x, dim=3).tau
+    if args.kind in ("phase3d", "phase2d"):
+        ax = plots.plot_phase_portrait(x, dim=3 if args.kind == "phase3d" else 2, tau=tau or 1,
+                                       labels=list(ts.columns) if x.ndim == 2 else None)
+        data = _png_of(ax.figure)
+    elif args.kind == "series":
+        if x.ndim != 1:
+            raise CLIError("--kind series takes one --column")
+        data = _render_fn(plots.plot_series, ts.time, x, ylabel=ts.columns[0])
+    elif args.kind == "spectrum":
+        from .spectrum import power_spectrum
+
+        data = _render(power_spectrum(x if x.ndim == 1 else x[:, 0], dt=ts.dt))
+    else:
+        from .embed import delay_embed
+        from .poincare import poincare_section
+
+        pts = x if x.ndim == 2 else np.asarray(delay_embed(x, 2, tau or 1))
+        data = _render(poincare_section(pts, plane=(0, float(pts[:, 0].mean())), dt=ts.dt))
+    plt.close("all")
+    _write_all({args.output: data})
+    print(f"wrote {args.output}")
+    return 0
+
+
+def _png_of(fig) -> bytes:
+    buf = _io.BytesIO()
+    fig.savefig(buf, format="png", dpi=110)
+    return buf.getvalue()
+
+
+def _render_fn(fn, *a, **kw) -> bytes:
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7.5, 4.8), layout="constrained")
+    fn(*a, ax=ax, **kw)
+    return _png_of(fig)
 
 
 def _cmd_spectrum(args) -> int:

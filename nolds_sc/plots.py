@@ -9,13 +9,16 @@ plot_running      running estimate of Wolf's algorithm
 plot_spectrum_lyap  the Lyapunov spectrum with intervals, spurious exponents marked
 plot_power_spectrum the PSD with its peaks
 plot_section      Poincaré / stroboscopic section points, or a first-return map
+plot_phase_portrait  2-D / 3-D phase portrait from delay coordinates or columns
+plot_series       the record against time, with optional markers
 """
 from __future__ import annotations
 
 import numpy as np
 
 __all__ = ["plot", "plot_divergence", "plot_delay", "plot_dimension", "plot_spacetime", "plot_running",
-           "plot_spectrum_lyap", "plot_power_spectrum", "plot_section"]
+           "plot_spectrum_lyap", "plot_power_spectrum", "plot_section",
+           "plot_phase_portrait", "plot_series"]
 
 
 def _axes(ax):
@@ -139,6 +142,54 @@ def plot_section(result, ax=None, *, labels=("coordinate 0", "coordinate 1")):
         ax.set_xlabel(f"{labels[0]} at crossing n")
         ax.set_ylabel(f"{labels[0]} at crossing n + 1 (first-return map)")
     ax.set_title(f"{result.kind.capitalize()} section: {result.n_points} points")
+    ax.grid(True, alpha=0.3)
+    return ax
+
+
+def plot_phase_portrait(x, *, dim: int = 3, tau: int = 1, ax=None, labels=None,
+                        max_points: int = 50_000, title: str | None = None):
+    """2-D or 3-D phase portrait: delay coordinates of a series (n,), or up to three columns
+    of an (n, c) array (then `tau` is ignored). Long records are thinned to `max_points`."""
+    import matplotlib.pyplot as plt
+
+    x = np.asarray(x, float)
+    if x.ndim == 1:
+        from .embed import delay_embed
+
+        pts = np.asarray(delay_embed(x, dim, tau))
+        labels = labels or [f"x(t + {k * tau} dt)" if k else "x(t)" for k in range(dim)]
+    else:
+        pts = x[:, :dim]
+        labels = labels or [f"column {k}" for k in range(pts.shape[1])]
+    step = max(1, pts.shape[0] // max_points)
+    pts = pts[::step]
+    if pts.shape[1] >= 3:
+        if ax is None:
+            fig = plt.figure(figsize=(6.5, 5.5), layout="constrained")
+            ax = fig.add_subplot(projection="3d")
+        ax.plot(pts[:, 0], pts[:, 1], pts[:, 2], lw=0.3, color="C0")
+        ax.set_zlabel(labels[2])
+    else:
+        ax = _axes(ax)
+        ax.plot(pts[:, 0], pts[:, 1], lw=0.3, color="C0")
+    ax.set_xlabel(labels[0])
+    ax.set_ylabel(labels[1])
+    ax.set_title(title or "Phase portrait")
+    return ax
+
+
+def plot_series(t, x, *, ax=None, markers=None, marker_label="markers", ylabel="x",
+                time_unit: str = "time units", title: str | None = None):
+    """The record against time, with optional vertical markers (impacts, section times)."""
+    ax = _axes(ax)
+    ax.plot(t, x, lw=0.6, color="C0")
+    if markers is not None and len(markers):
+        for i, m in enumerate(np.asarray(markers)):
+            ax.axvline(m, color="C3", lw=0.5, alpha=0.5, label=marker_label if i == 0 else None)
+        ax.legend(fontsize="small")
+    ax.set_xlabel(f"time ({time_unit})")
+    ax.set_ylabel(ylabel)
+    ax.set_title(title or "Time series")
     ax.grid(True, alpha=0.3)
     return ax
 

@@ -44,7 +44,6 @@ def test_stroboscopic_by_period_and_by_phase_agree():
 def _duffing_section(gamma):
     """Stroboscopic section of x'' + 0.3 x' - x + x^3 = gamma cos(1.2 t), once per period."""
     X = datasets.duffing(40_000, gamma=gamma, random_state=1)
-    period = 2 * math.pi / 1.2
     return stroboscopic_section(X[:, 2], X[:, :2], phase=1.2 * X[:, 2])
 
 

@@ -1,0 +1,201 @@
+"""One-command analysis report of a record.
+
+build_report   run the whole analysis and return the figures, the summary and the HTML page
+
+Stages: the embedding (mutual information, false nearest neighbours, Theiler window), the
+largest exponent by Rosenstein, Kantz and Wolf with intervals, the Lyapunov spectrum with its
+screen, a surrogate test (19 IAAFT surrogates, nonlinear prediction error), the power spectrum,
+a Poincaré section (through the mean of the first delay coordinate, or stroboscopic by a phase
+column or a period) and the phase portrait. Nothing is written here: the CLI writes the files
+(whole or not at all). `progress(stage)` is called before each stage.
+"""
+from __future__ import annotations
+
+import html
+import io as _io
+import json
+import math
+import warnings
+
+import numpy as np
+
+__all__ = ["build_report"]
+
+STAGES = ("embedding", "rosenstein", "kantz", "wolf", "lyapunov spectrum", "surrogates",
+          "power spectrum", "section", "figures")
+
+
+def _png(fig) -> bytes:
+    import matplotlib.pyplot as plt
+
+    buf = _io.BytesIO()
+    fig.savefig(buf, format="png", dpi=100)
+    plt.close(fig)
+    return buf.getvalue()
+
+
+def _fig(plotter, *args, **kwargs):
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7.5, 4.6), layout="constrained")
+    plotter(*args, ax=ax, **kwargs)
+    return _png(fig)
+
+
+def _num(v):
+    return None if v is None or (isinstance(v, float) and not math.isfinite(v)) else v
+
+
+def build_report(ts, *, phase=None, period=None, surrogates: int = 19, progress=lambda s: None):
+    """Analyse the TimeSeries `ts` (one column) and return (files, summary).
+
+    `files` maps file names to bytes (PNG figures, summary.json, index.html); `summary` is the
+    dict written as summary.json. `phase` (an angle series) or `period` choose a stroboscopic
+    section; otherwise a plane section of the delay embedding is used.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg", force=True)
+    import matplotlib.pyplot as plt
+
+    from . import plots
+    from .kantz import lyap_kantz
+    from .poincare import poincare_section, stroboscopic_section
+    from .results import EstimateWarning
+    from .rosenstein import lyap_rosenstein
+    from .selection import choose_embedding
+    from .spectrum import power_spectrum
+    from .spectrum_lyap import lyap_spectrum
+    from .surrogates import surrogate_test
+    from .wolf import lyap_wolf
+
+    x, dt = np.asarray(ts.data, float), ts.dt
+    files, summary = {}, {"file": ts.path, "column": ts.columns[0], "n_samples": int(x.size),
+                          "dt": dt, "dt_source": ts.dt_source, "notes": list(ts.notes)}
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", EstimateWarning)
+        progress("embedding")
+        emb = choose_embedding(x)
+        summary["embedding"] = emb.to_dict()
+        kw = dict(dim=emb.dim, tau=emb.tau, theiler=emb.theiler, dt=dt)
+        progress("rosenstein")
+        ros = lyap_rosenstein(x, **kw)
+        progress("kantz")
+        kan = lyap_kantz(x, **kw)
+        progress("wolf")
+        wol = lyap_wolf(x, **kw)
+        summary["exponents"] = {
+            r.method: {"exponent": _num(r.exponent), "exponent_bits": _num(r.exponent_bits),
+                       "ci95": [_num(v) for v in r.ci95], "warnings": list(r.warnings)}
+            for r in (ros, kan, wol)}
+        summary["exponents"]["rosenstein"]["divergence"] = ros.divergence
+        summary["exponents"]["rosenstein"]["fit_range"] = ros.fit.range
+        progress("lyapunov spectrum")
+        spec = lyap_spectrum(x, **kw)
+        summary["spectrum"] = {"exponents": spec.exponents.tolist(), "ci95": spec.ci95.tolist(),
+                               "spurious": spec.spurious.tolist(), "zero": spec.zero,
+                               "kaplan_yorke": _num(spec.kaplan_yorke),
+                               "warnings": list(spec.warnings)}
+        if surrogates:
+            progress("surrogates")
+            sur = surrogate_test(x[: min(x.size, 20_000)], dim=emb.dim, tau=emb.tau,
+                                 theiler=emb.theiler, n_surrogates=surrogates)
+            summary["surrogates"] = {"n": sur.n, "statistic": sur.statistic,
+                                     "p_value": sur.p_value, "reject": sur.reject,
+                                     "statistic_data": _num(sur.statistic_data),
+                                     "statistic_surrogates": sur.statistic_surrogates.tolist(),
+                                     "samples_used": int(min(x.size, 20_000))}
+        progress("power spectrum")
+        psd = power_spectrum(x, dt=dt)
+        summary["power_spectrum"] = {"broadband": psd.broadband,
+                                     "peaks": [{"frequency": q["frequency"], "power": q["power"],
+                                                "line": q["line"]} for q in psd.peaks[:5]]}
+        progress("section")
+        from .embed import delay_embed
+
+        pts = np.asarray(delay_embed(x, max(2, min(emb.dim, 3)), emb.tau))
+        if phase is not None or period is not None:
+            t = ts.time[: pts.shape[0]]
+            sec = stroboscopic_section(t, pts, phase=None if phase is None else phase[: pts.shape[0]],
+                                       period=period)
+        else:
+            sec = poincare_section(pts, plane=(0, float(pts[:, 0].mean())), dt=dt, t0=ts.t0)
+        summary["section"] = {"kind": sec.kind, "n_points": sec.n_points, "params": sec.params}
+    progress("figures")
+    files["series.png"] = _fig(plots.plot_series, ts.time, x, ylabel=ts.columns[0],
+                               markers=sec.times[:200] if sec.n_points < 200 else None,
+                               marker_label="section crossings")
+    files["delay.png"] = _fig(plots.plot_delay, emb.delay, dt=dt) if emb.delay else None
+    files["dimension.png"] = _fig(plots.plot_dimension, emb.dimension) if emb.dimension else None
+    files["rosenstein.png"] = _fig(plots.plot_divergence, ros)
+    files["kantz.png"] = _fig(plots.plot_divergence, kan)
+    files["wolf.png"] = _fig(plots.plot_running, wol)
+    files["lyapunov_spectrum.png"] = _fig(plots.plot_spectrum_lyap, spec)
+    files["power_spectrum.png"] = _fig(plots.plot_power_spectrum, psd)
+    files["section.png"] = _fig(plots.plot_section, sec, labels=("x(t)", f"x(t + {emb.tau} dt)"))
+    ax = plots.plot_phase_portrait(x, dim=3, tau=emb.tau, title=f"Phase portrait (tau = {emb.tau})")
+    files["phase3d.png"] = _png(ax.figure)
+    plt.close("all")
+    files = {k: v for k, v in files.items() if v is not None}
+    summary["figures"] = sorted(files)
+    files["summary.json"] = json.dumps(summary, indent=2, allow_nan=False).encode()
+    files["index.html"] = _html(summary, [f for f in summary["figures"]]).encode()
+    return files, summary
+
+
+def _html(s, figures):
+    e = html.escape
+    ex = s["exponents"]
+
+    def fmt(v, d=4):
+        return "n/a" if v is None else f"{v:.{d}g}"
+
+    rows = "".join(
+        f"<tr><td>{e(m)}</td><td>{fmt(r['exponent'])}</td><td>[{fmt(r['ci95'][0])}, "
+        f"{fmt(r['ci95'][1])}]</td><td>{fmt(r['exponent_bits'])}</td>"
+        f"<td>{e('; '.join(r['warnings'])) or 'none'}</td></tr>" for m, r in ex.items())
+    sp = s["spectrum"]
+    spec_rows = "".join(
+        f"<tr><td>&lambda;<sub>{i + 1}</sub></td><td>{fmt(v)}</td><td>[{fmt(c[0])}, {fmt(c[1])}]</td>"
+        f"<td>{'spurious / not determined' if sp['spurious'][i] else ''}"
+        f"{' zero exponent' if sp['zero'] == i else ''}</td></tr>"
+        for i, (v, c) in enumerate(zip(sp["exponents"], sp["ci95"])))
+    emb = s["embedding"]
+    sur = s.get("surrogates")
+    sur_text = ("not run" if sur is None else
+                f"{sur['n']} IAAFT surrogates, statistic {e(sur['statistic'])}: p = {sur['p_value']:.3g} "
+                f"&rarr; linear-noise null {'<b>rejected</b>' if sur['reject'] else '<b>not rejected</b>'}")
+    imgs = "".join(f'<figure><img src="{e(f)}" alt="{e(f)}"><figcaption>{e(f)}</figcaption></figure>'
+                   for f in figures)
+    pb = s["power_spectrum"]["broadband"]
+    return f"""<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8">
+<title>nolds-sc report: {e(s['column'])} in {e(s['file'])}</title>
+<style>body{{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em}}
+table{{border-collapse:collapse;margin:1em 0}}td,th{{border:1px solid #ccc;padding:4px 8px;text-align:left}}
+figure{{display:inline-block;margin:0.5em;vertical-align:top}}img{{max-width:520px;border:1px solid #ddd}}</style>
+</head><body data-images-loaded="0">
+<h1>Analysis of column <code>{e(s['column'])}</code> in <code>{e(s['file'])}</code></h1>
+<p>{s['n_samples']:,} samples, dt = {s['dt']:.6g} ({e(s['dt_source'])}).
+Embedding: tau = {emb['tau']} samples, dim = {emb['dim']}, Theiler window = {emb['theiler']} samples
+(chosen automatically: {e(', '.join(emb['auto'])) or 'none'}).</p>
+<h2>Largest Lyapunov exponent (nats per time unit)</h2>
+<table><tr><th>method</th><th>exponent</th><th>95 % interval</th><th>bits per time unit</th><th>warnings</th></tr>{rows}</table>
+<p>Surrogate test: {sur_text}.</p>
+<h2>Lyapunov spectrum</h2>
+<table><tr><th></th><th>exponent</th><th>95 % interval</th><th></th></tr>{spec_rows}</table>
+<p>Kaplan-Yorke dimension: {fmt(sp['kaplan_yorke'])}.</p>
+<h2>Power spectrum</h2><p>Class: <b>{e(pb['class'])}</b>; {100 * pb['fraction_outside_lines']:.1f} % of the power outside spectral lines.</p>
+<h2>Figures</h2>{imgs}
+<script>
+(function () {{
+  var imgs = document.images, done = 0, ok = 0;
+  function one() {{ done++; if (done === imgs.length) {{
+    for (var i = 0; i < imgs.length; i++) if (imgs[i].naturalWidth > 0) ok++;
+    document.body.setAttribute("data-images-loaded", String(ok)); }} }}
+  for (var i = 0; i < imgs.length; i++) {{
+    if (imgs[i].complete) one(); else {{ imgs[i].onload = one; imgs[i].onerror = one; }} }}
+}})();
+</script>
+</body></html>
+"""

@@ -1,0 +1,87 @@
+"""The report: every file, non-blank figures, summary.json equal to the library's numbers, and the
+HTML page loading in a headless browser with all its images."""
+import json
+import os
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+from nolds_sc import choose_embedding, lyap_kantz, lyap_rosenstein, read_series
+from nolds_sc.cli import main
+from tests.conftest import DATA
+
+LORENZ = os.path.join(DATA, "lorenz.csv")
+FIGURES = {"series.png", "delay.png", "dimension.png", "rosenstein.png", "kantz.png", "wolf.png",
+           "lyapunov_spectrum.png", "power_spectrum.png", "section.png", "phase3d.png"}
+
+
+@pytest.fixture(scope="module")
+def report_dir(tmp_path_factory):
+    out = tmp_path_factory.mktemp("report") / "rep"
+    assert main(["report", LORENZ, "--column", "x", "-o", str(out), "--quiet",
+                 "--surrogates", "19"]) == 0
+    return out
+
+
+def test_every_file_is_there(report_dir):
+    assert set(os.listdir(report_dir)) == FIGURES | {"summary.json", "index.html"}
+
+
+def test_figures_are_not_blank(report_dir):
+    import matplotlib.image as mpimg
+
+    for name in FIGURES:
+        img = mpimg.imread(report_dir / name)
+        assert img.shape[0] > 200 and img.shape[1] > 200, name
+        assert img[..., :3].std() > 0.05, f"{name} looks blank"
+
+
+def test_summary_matches_the_library(report_dir):
+    s = json.loads((report_dir / "summary.json").read_text())
+    ts = read_series(LORENZ, column="x")
+    emb = choose_embedding(ts.data)
+    assert (s["embedding"]["tau"], s["embedding"]["dim"], s["embedding"]["theiler"]) == (emb.tau, emb.dim, emb.theiler)
+    kw = dict(dim=emb.dim, tau=emb.tau, theiler=emb.theiler, dt=ts.dt)
+    assert s["exponents"]["rosenstein"]["exponent"] == lyap_rosenstein(ts.data, **kw).exponent
+    assert s["exponents"]["kantz"]["exponent"] == lyap_kantz(ts.data, **kw).exponent
+    assert s["surrogates"]["reject"] and s["surrogates"]["n"] == 19
+    assert s["figures"] == sorted(FIGURES)
+
+
+def _browser():
+    for name in ("chromium", "chromium-browser", "google-chrome"):
+        path = shutil.which(name)
+        if path:
+            return path
+    return None
+
+
+@pytest.mark.skipif(_browser() is None, reason="no headless browser: install Debian's chromium "
+                    "(apt-get install chromium) to run this test; .ci/run does")
+def test_html_loads_in_a_headless_browser_with_all_images(report_dir, tmp_path):
+    cmd = [_browser(), "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+           "--no-first-run", "--disable-background-networking", "--disable-component-update",
+           "--disable-sync", f"--user-data-dir={tmp_path / 'profile'}", "--enable-logging=stderr",
+           "--virtual-time-budget=10000", "--dump-dom", (report_dir / "index.html").as_uri()]
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert f'data-images-loaded="{len(FIGURES)}"' in proc.stdout
+    assert "Uncaught" not in proc.stderr
+    assert "Largest Lyapunov exponent" in proc.stdout
+
+
+def test_report_bad_input(tmp_path, capsys):
+    p = tmp_path / "e.csv"
+    p.write_text("")
+    assert main(["report", str(p), "-o", str(tmp_path / "out")]) == 2
+    assert not (tmp_path / "out").exists()
+    assert "empty" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("kind", ["phase3d", "phase2d", "series", "spectrum", "section"])
+def test_plot_command(tmp_path, kind):
+    out = tmp_path / f"{kind}.png"
+    assert main(["plot", LORENZ, "--column", "x", "--kind", kind, "-o", str(out)]) == 0
+    assert out.read_bytes()[:4] == b"\x89PNG"
