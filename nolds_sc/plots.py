@@ -11,6 +11,7 @@ plot_power_spectrum the PSD with its peaks
 plot_section      Poincaré / stroboscopic section points, or a first-return map
 plot_phase_portrait  2-D / 3-D phase portrait from delay coordinates or columns
 plot_series       the record against time, with optional markers
+plot_surrogates   surrogate statistics against the data's
 """
 from __future__ import annotations
 
@@ -18,7 +19,7 @@ import numpy as np
 
 __all__ = ["plot", "plot_divergence", "plot_delay", "plot_dimension", "plot_spacetime", "plot_running",
            "plot_spectrum_lyap", "plot_power_spectrum", "plot_section",
-           "plot_phase_portrait", "plot_series"]
+           "plot_phase_portrait", "plot_series", "plot_surrogates"]
 
 
 def _axes(ax):
@@ -103,6 +104,7 @@ def plot_spectrum_lyap(result, ax=None, *, time_unit: str = "time units"):
                     xytext=(0, 12), ha="center", fontsize="small")
     ax.axhline(0, color="k", lw=0.8)
     ax.set_xticks(idx, [f"λ{i}" for i in idx])
+    ax.set_xlabel("exponent index")
     ax.set_ylabel(f"exponent (nats per {time_unit})")
     ax.set_title(f"Lyapunov spectrum (grey: spurious); Kaplan-Yorke {result.kaplan_yorke:.3g}")
     ax.grid(True, axis="y", alpha=0.3)
@@ -194,6 +196,22 @@ def plot_series(t, x, *, ax=None, markers=None, marker_label="markers", ylabel="
     return ax
 
 
+def plot_surrogates(result, ax=None):
+    """Statistic of the surrogates (histogram) against that of the data (line), with p."""
+    ax = _axes(ax)
+    vals = result.statistic_surrogates[np.isfinite(result.statistic_surrogates)]
+    if vals.size:
+        ax.hist(vals, bins=max(5, vals.size // 3), color="0.7", label=f"{result.n} surrogates")
+    if np.isfinite(result.statistic_data):
+        ax.axvline(result.statistic_data, color="C3", lw=2, label="data")
+    ax.set_xlabel(result.statistic.replace("_", " "))
+    ax.set_ylabel("count")
+    verdict = "rejected" if result.reject else "not rejected"
+    ax.set_title(f"Surrogate test ({result.kind}): p = {result.p_value:.3g}, linear null {verdict}")
+    ax.legend(fontsize="small")
+    return ax
+
+
 def plot(result, ax=None, **kwargs):
     """Plot any result object on `ax` (a new figure when None) and return the Axes."""
     from . import results as r
@@ -214,6 +232,8 @@ def plot(result, ax=None, **kwargs):
         return plot_power_spectrum(result, ax, **kwargs)
     if isinstance(result, r.PoincareResult):
         return plot_section(result, ax, **kwargs)
+    if isinstance(result, r.SurrogateResult):
+        return plot_surrogates(result, ax, **kwargs)
     raise TypeError(f"no plot is defined for {type(result).__name__}")
 
 

@@ -132,6 +132,7 @@ def build_report(ts, *, phase=None, period=None, surrogates: int = 19, progress=
     files["wolf.png"] = _fig(plots.plot_running, wol)
     files["lyapunov_spectrum.png"] = _fig(plots.plot_spectrum_lyap, spec)
     files["power_spectrum.png"] = _fig(plots.plot_power_spectrum, psd)
+    files["surrogates.png"] = _fig(plots.plot_surrogates, sur) if surrogates else None
     files["section.png"] = _fig(plots.plot_section, sec, labels=("x(t)", f"x(t + {emb.tau} dt)"))
     ax = plots.plot_phase_portrait(x, dim=3, tau=emb.tau, title=f"Phase portrait (tau = {emb.tau})")
     files["phase3d.png"] = _png(ax.figure)

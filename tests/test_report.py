@@ -14,7 +14,8 @@ from tests.conftest import DATA
 
 LORENZ = os.path.join(DATA, "lorenz.csv")
 FIGURES = {"series.png", "delay.png", "dimension.png", "rosenstein.png", "kantz.png", "wolf.png",
-           "lyapunov_spectrum.png", "power_spectrum.png", "section.png", "phase3d.png"}
+           "lyapunov_spectrum.png", "power_spectrum.png", "section.png", "phase3d.png",
+           "surrogates.png"}
 
 
 @pytest.fixture(scope="module")
