@@ -5,7 +5,6 @@ import os
 import shutil
 import subprocess
 
-import numpy as np
 import pytest
 
 from nolds_sc import choose_embedding, lyap_kantz, lyap_rosenstein, read_series

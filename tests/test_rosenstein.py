@@ -109,7 +109,7 @@ def test_deterministic_for_a_fixed_seed(henon_x):
 def test_result_is_frozen_and_round_trips(henon_x):
     res = lyap_rosenstein(henon_x, dim=2)
     assert isinstance(res, LyapunovResult)
-    with pytest.raises(Exception):
+    with pytest.raises(AttributeError):  # frozen dataclass: FrozenInstanceError
         res.exponent = 1.0
     assert not res.curve.log_divergence.flags.writeable
     back = LyapunovResult.from_dict(res.to_dict())
