@@ -129,8 +129,9 @@ def classify_curve(y, sat, window):
 _NO_REGION_MESSAGES = {
     "bounded": (
         "no exponential divergence: the neighbour distances stay bounded (the exponent shown is "
-        "the overall slope over k = 1..max_steps); consistent with periodic motion, largest "
-        "exponent about 0 or negative"
+        "the overall slope over k = 1..max_steps); consistent with periodic motion (largest "
+        "exponent about 0 or negative), or with an embedding too small to unfold the dynamics "
+        "(a high-dimensional system seen through one coordinate): try a larger dim"
     ),
     "immediate": (
         "no scaling region: neighbours separate to the attractor size as soon as their delay "
