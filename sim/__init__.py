@@ -1,4 +1,18 @@
-"""sim: simulator of the flexible slider-crank hit by an elastic sphere (filled by a later issue).
+"""sim: simulator of the flexible slider-crank hit by an elastic sphere (model-spec.md).
+
+Index
+-----
+SimParams, aluminum, steel, preset    parameter sets (sim.params)
+simulate(params, *, t_end, dt_out, transient)   uniformly sampled record + impact log
+write_csv(record, path)               plain CSV, first column t_s (the contract with nolds_sc)
+lyapunov(params, ...)                 the model's own largest Lyapunov exponent (spec 5.5)
 
 ``sim`` never imports ``nolds_sc``; the CSV schema written by ``sim.write_csv`` is the contract.
 """
+from .io import CSV_COLUMNS, write_csv
+from .params import SimParams, aluminum, preset, steel, validate
+from .results import ImpactLog, LyapunovResult, SimRecord
+from .simulate import simulate
+
+__all__ = ["SimParams", "aluminum", "steel", "preset", "validate", "simulate", "write_csv",
+           "CSV_COLUMNS", "ImpactLog", "SimRecord", "LyapunovResult"]

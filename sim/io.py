@@ -1,0 +1,75 @@
+"""CSV output: the contract between ``sim`` and the analysis package.
+
+Index
+-----
+write_csv(record, path, ...)   plain CSV, one header row, first column t_s (uniform), atomic write
+CSV_COLUMNS                    default columns with their units in the names
+
+Format: comma-separated, one header row, no comment lines; ``t_s`` first and uniformly
+sampled; other columns in SI units named ``<quantity>_<unit>``. ``x_c5_m``/``y_c5_m`` are the
+mass centre of the recorded link (link 5 unless ``record.link`` says otherwise).
+"""
+from __future__ import annotations
+
+import math
+import os
+import tempfile
+
+import numpy as np
+
+from .results import SimRecord
+
+__all__ = ["write_csv", "CSV_COLUMNS"]
+
+CSV_COLUMNS = ("t_s", "x_c5_m", "y_c5_m", "theta1_rad", "omega1_rad_s", "x_slider_m")
+_FIELDS = {"t_s": "t_s", "x_c5_m": "x_c5_m", "y_c5_m": "y_c5_m", "theta1_rad": "theta1_rad",
+           "omega1_rad_s": "omega1_rad_s", "x_slider_m": "x_slider_m"}
+
+
+def _time_decimals(dt: float) -> int:
+    for d in range(0, 10):
+        if abs(round(dt, d) - dt) < 1e-12:
+            return d
+    return 10
+
+
+def write_csv(record: SimRecord, path, *, columns=CSV_COLUMNS, digits: int = 7) -> None:
+    """Write ``record`` as CSV to ``path``, whole or not at all.
+
+    Parameters
+    ----------
+    record : SimRecord
+    path : str or os.PathLike
+    columns : sequence of str
+        Subset of :data:`CSV_COLUMNS`; ``t_s`` is always written first.
+    digits : int
+        Significant digits of the data columns (``t_s`` gets as many decimals as ``dt_s`` needs).
+
+    Notes
+    -----
+    The file is written to a temporary file in the same directory and moved into place with
+    ``os.replace``, so a reader never sees a partial file.
+    """
+    cols = ["t_s"] + [c for c in columns if c != "t_s"]
+    for c in cols:
+        if c not in _FIELDS:
+            raise ValueError(f"unknown column {c!r}; choose from {CSV_COLUMNS}")
+    if not (isinstance(digits, int) and 3 <= digits <= 17):
+        raise ValueError(f"digits = {digits!r}; need an integer in [3, 17]")
+    data = np.column_stack([getattr(record, _FIELDS[c]) for c in cols])
+    dec = _time_decimals(record.dt_s)
+    fmt = [f"%.{dec}f"] + [f"%.{digits}g"] * (len(cols) - 1)
+    path = os.fspath(path)
+    directory = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(prefix=".tmp_", suffix=".csv", dir=directory)
+    try:
+        with os.fdopen(fd, "w", newline="\n") as fh:
+            fh.write(",".join(cols) + "\n")
+            np.savetxt(fh, data, fmt=fmt, delimiter=",")
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise
