@@ -10,9 +10,10 @@ lyapunov(params, ...)                 the model's own largest Lyapunov exponent 
 ``sim`` never imports ``nolds_sc``; the CSV schema written by ``sim.write_csv`` is the contract.
 """
 from .io import CSV_COLUMNS, write_csv
+from .lyapunov import lyapunov
 from .params import SimParams, aluminum, preset, steel, validate
 from .results import ImpactLog, LyapunovResult, SimRecord
 from .simulate import simulate
 
-__all__ = ["SimParams", "aluminum", "steel", "preset", "validate", "simulate", "write_csv",
+__all__ = ["SimParams", "aluminum", "steel", "preset", "validate", "simulate", "write_csv", "lyapunov",
            "CSV_COLUMNS", "ImpactLog", "SimRecord", "LyapunovResult"]

@@ -3,6 +3,7 @@
 Index
 -----
 write_csv(record, path, ...)   plain CSV, one header row, first column t_s (uniform), atomic write
+write_impacts_csv(log, path)   the impact log as CSV (one row per impact), atomic write
 CSV_COLUMNS                    default columns with their units in the names
 
 Format: comma-separated, one header row, no comment lines; ``t_s`` first and uniformly
@@ -17,9 +18,9 @@ import tempfile
 
 import numpy as np
 
-from .results import SimRecord
+from .results import ImpactLog, SimRecord
 
-__all__ = ["write_csv", "CSV_COLUMNS"]
+__all__ = ["write_csv", "write_impacts_csv", "CSV_COLUMNS"]
 
 CSV_COLUMNS = ("t_s", "x_c5_m", "y_c5_m", "theta1_rad", "omega1_rad_s", "x_slider_m")
 _FIELDS = {"t_s": "t_s", "x_c5_m": "x_c5_m", "y_c5_m": "y_c5_m", "theta1_rad": "theta1_rad",
@@ -59,6 +60,10 @@ def write_csv(record: SimRecord, path, *, columns=CSV_COLUMNS, digits: int = 7) 
     data = np.column_stack([getattr(record, _FIELDS[c]) for c in cols])
     dec = _time_decimals(record.dt_s)
     fmt = [f"%.{dec}f"] + [f"%.{digits}g"] * (len(cols) - 1)
+    _atomic_savetxt(path, cols, data, fmt)
+
+
+def _atomic_savetxt(path, cols, data, fmt) -> None:
     path = os.fspath(path)
     directory = os.path.dirname(os.path.abspath(path))
     fd, tmp = tempfile.mkstemp(prefix=".tmp_", suffix=".csv", dir=directory)
@@ -73,3 +78,10 @@ def write_csv(record: SimRecord, path, *, columns=CSV_COLUMNS, digits: int = 7) 
         except OSError:
             pass
         raise
+
+
+def write_impacts_csv(log: ImpactLog, path) -> None:
+    """Write an :class:`~sim.results.ImpactLog` as CSV (columns named with their units)."""
+    cols = list(log.__dataclass_fields__)
+    data = np.column_stack([getattr(log, c) for c in cols]) if len(log) else np.zeros((0, len(cols)))
+    _atomic_savetxt(path, cols, data, "%.12g")
