@@ -132,6 +132,9 @@ def _atomic_write_text(path: str, text: str) -> None:
     d = os.path.dirname(os.path.abspath(path))
     fd, tmp = tempfile.mkstemp(prefix=".tmp_", dir=d)
     try:
+        mask = os.umask(0)
+        os.umask(mask)
+        os.chmod(tmp, 0o666 & ~mask)
         with os.fdopen(fd, "w") as fh:
             fh.write(text)
         os.replace(tmp, path)
@@ -159,7 +162,8 @@ def _cmd_run(ns) -> int:
     _check_out_dir(ns.output)
     if ns.impacts:
         _check_out_dir(ns.impacts)
-    transient = ns.transient if ns.transient is not None else 100 * p.drop_period_s
+    transient = (ns.transient if ns.transient is not None
+                 else math.ceil(100 * p.drop_period_s / ns.dt_out) * ns.dt_out)
     if not (ns.t_end > transient):
         raise _Error(f"--t-end {ns.t_end} s must exceed the transient {transient:.4g} s "
                      "(set --transient)")
@@ -170,7 +174,7 @@ def _cmd_run(ns) -> int:
     bar = _Bar("sc-sim run", not ns.quiet and ns.t_end >= 20.0)
     rec = simulate(p, t_end=ns.t_end, dt_out=ns.dt_out, transient=transient, rtol=ns.rtol,
                    atol=ns.atol, progress=bar)
-    write_csv(rec, ns.output, columns=cols, digits=ns.digits)
+    write_csv(rec, ns.output, columns=cols, digits=ns.digits, decimals=ns.decimals)
     if ns.impacts:
         write_impacts_csv(rec.impacts, ns.impacts)
     if not ns.quiet:
@@ -228,13 +232,17 @@ def _build() -> argparse.ArgumentParser:
     run.add_argument("--dt-out", type=float, default=1e-3, metavar="S",
                      help="sampling interval [s] (default: 0.001)")
     run.add_argument("--transient", type=float, default=None, metavar="S",
-                     help="discarded initial time [s] (default: 100 revolutions, 200 pi/omega0)")
+                     help="discarded initial time [s] (default: 100 revolutions, 200 pi/omega0, "
+                     "rounded up to a multiple of --dt-out)")
     run.add_argument("-o", "--output", required=True, help="output CSV path")
     run.add_argument("--columns", default=None,
                      help="comma-separated columns (default: all: t_s,x_c5_m,y_c5_m,"
                      "theta1_rad,omega1_rad_s,x_slider_m)")
     run.add_argument("--digits", type=int, default=7,
                      help="significant digits of the data columns (default: 7)")
+    run.add_argument("--decimals", type=int, default=None,
+                     help="fixed decimals of the data columns instead of --digits "
+                     "(e.g. 6 = 1 micrometre in m columns)")
     run.add_argument("--impacts", default=None, metavar="PATH",
                      help="also write the impact log (recorded window) as CSV")
     run.set_defaults(func=_cmd_run)
@@ -245,8 +253,8 @@ def _build() -> argparse.ArgumentParser:
                     help="renormalisations, one per impact (default: 2000)")
     ly.add_argument("--transient-revolutions", type=int, default=100,
                     help="nominal revolutions discarded first (default: 100)")
-    ly.add_argument("--delta0", type=float, default=1e-8,
-                    help="separation in (q, qdot/omega0) [rad] (default: 1e-8)")
+    ly.add_argument("--delta0", type=float, default=1e-6,
+                    help="separation in (q, qdot/omega0) [rad] (default: 1e-6)")
     ly.add_argument("--seed", type=int, default=0, help="seed of the initial direction (default: 0)")
     ly.add_argument("--json", action="store_true", help="print the result as JSON")
     ly.add_argument("--curve", default=None, metavar="PATH",

@@ -34,7 +34,8 @@ def _time_decimals(dt: float) -> int:
     return 10
 
 
-def write_csv(record: SimRecord, path, *, columns=CSV_COLUMNS, digits: int = 7) -> None:
+def write_csv(record: SimRecord, path, *, columns=CSV_COLUMNS, digits: int = 7,
+              decimals: int | None = None) -> None:
     """Write ``record`` as CSV to ``path``, whole or not at all.
 
     Parameters
@@ -44,7 +45,11 @@ def write_csv(record: SimRecord, path, *, columns=CSV_COLUMNS, digits: int = 7) 
     columns : sequence of str
         Subset of :data:`CSV_COLUMNS`; ``t_s`` is always written first.
     digits : int
-        Significant digits of the data columns (``t_s`` gets as many decimals as ``dt_s`` needs).
+        Significant digits of the data columns (``t_s`` gets as many decimals as ``dt_s`` and
+        the first sample time need, so the printed times stay exactly uniform).
+    decimals : int, optional
+        Fixed number of decimals for the data columns instead of ``digits`` (smaller files:
+        6 decimals is 1 micrometre for the ``_m`` columns).
 
     Notes
     -----
@@ -57,10 +62,20 @@ def write_csv(record: SimRecord, path, *, columns=CSV_COLUMNS, digits: int = 7) 
             raise ValueError(f"unknown column {c!r}; choose from {CSV_COLUMNS}")
     if not (isinstance(digits, int) and 3 <= digits <= 17):
         raise ValueError(f"digits = {digits!r}; need an integer in [3, 17]")
+    if decimals is not None and not (isinstance(decimals, int) and 0 <= decimals <= 15):
+        raise ValueError(f"decimals = {decimals!r}; need an integer in [0, 15] or None")
     data = np.column_stack([getattr(record, _FIELDS[c]) for c in cols])
-    dec = _time_decimals(record.dt_s)
-    fmt = [f"%.{dec}f"] + [f"%.{digits}g"] * (len(cols) - 1)
+    t0 = float(record.t_s[0]) if len(record) else 0.0
+    dec = max(_time_decimals(record.dt_s), _time_decimals(t0))
+    body = f"%.{decimals}f" if decimals is not None else f"%.{digits}g"
+    fmt = [f"%.{dec}f"] + [body] * (len(cols) - 1)
     _atomic_savetxt(path, cols, data, fmt)
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
 
 
 def _atomic_savetxt(path, cols, data, fmt) -> None:
@@ -68,6 +83,7 @@ def _atomic_savetxt(path, cols, data, fmt) -> None:
     directory = os.path.dirname(os.path.abspath(path))
     fd, tmp = tempfile.mkstemp(prefix=".tmp_", suffix=".csv", dir=directory)
     try:
+        os.chmod(tmp, 0o666 & ~_umask())
         with os.fdopen(fd, "w", newline="\n") as fh:
             fh.write(",".join(cols) + "\n")
             np.savetxt(fh, data, fmt=fmt, delimiter=",")

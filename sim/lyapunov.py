@@ -68,7 +68,7 @@ def _next_impact(tr: Trajectory, horizon: float):
 
 
 def lyapunov(params: SimParams, *, revolutions: int = 2000, transient_revolutions: int = 100,
-             delta0: float = 1e-8, margin: float = 0.05, discard: int = 10, rtol: float = 1e-9, atol: float = 1e-11,
+             delta0: float = 1e-6, margin: float = 0.05, discard: int | None = None, rtol: float = 1e-9, atol: float = 1e-11,
              seed: int = 0, progress: Callable[[float], None] | None = None) -> LyapunovResult:
     """Largest Lyapunov exponent of the simulated model, by two trajectories (spec 5.5).
 
@@ -83,9 +83,14 @@ def lyapunov(params: SimParams, *, revolutions: int = 2000, transient_revolution
         Nominal revolutions (2 pi/omega0 each) integrated before the pair is started.
     delta0 : float
         Separation in z = (q_ind, qdot_ind/omega0) (rad), restored after each renormalisation.
-    discard : int
+        Default 1e-6, not the spec's 1e-8: at rtol = 1e-9 the two trajectories' independent
+        integration errors reach a few 1e-8 per revolution, so delta0 = 1e-8 measures
+        integrator noise (it gave 2.5 instead of 1.6 nats/s for aluminium at 30 rad/s), while
+        1e-6 and 1e-5 give the same per-revolution stretches (linear regime).
+    discard : int, optional
         Renormalisations at the start that only align the separation with the leading
         direction; they are done but left out of the estimate (and of the curve).
+        Default ``min(10, revolutions // 4)``; the value used is in ``settings``.
     margin : float
         Renormalise ``margin * 2 pi/omega0`` seconds after the later of the two impacts.
     rtol, atol : float
@@ -111,6 +116,8 @@ def lyapunov(params: SimParams, *, revolutions: int = 2000, transient_revolution
         raise ValueError(f"transient_revolutions = {transient_revolutions!r}; need an integer >= 0")
     if not (0 < delta0 < 1e-3):
         raise ValueError(f"delta0 = {delta0!r}; need 0 < delta0 < 1e-3")
+    if discard is None:
+        discard = min(10, revolutions // 4)
     if not (isinstance(discard, int) and 0 <= discard < revolutions // 2):
         raise ValueError(f"discard = {discard!r}; need an integer in [0, revolutions/2)")
     if not (0 < margin < 0.5):
