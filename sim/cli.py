@@ -213,7 +213,8 @@ def _cmd_lyap(ns) -> int:
             f"= {res.exponent_per_revolution:.4f} nats/revolution\n"
             f"spread (half range, last half) {res.spread:.4f} nats/s "
             f"({100 * res.spread / abs(res.exponent) if res.exponent else math.inf:.1f} %); "
-            f"std {res.spread_std:.4f}; converged to 5 %: {res.converged}\n"
+            f"std {res.spread_std:.4f}; batch-means standard error {res.stderr:.4f}; "
+            f"converged to 5 %: {res.converged}\n"
             f"{res.n_renormalisations} renormalisations, {res.skipped} skipped, mean revolution "
             f"{res.mean_revolution_s:.5f} s, {res.wall_s:.1f} s wall\n")
     return 0

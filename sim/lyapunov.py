@@ -68,7 +68,8 @@ def _next_impact(tr: Trajectory, horizon: float):
 
 
 def lyapunov(params: SimParams, *, revolutions: int = 2000, transient_revolutions: int = 100,
-             delta0: float = 1e-6, margin: float = 0.05, discard: int | None = None, rtol: float = 1e-9, atol: float = 1e-11,
+             delta0: float = 1e-6, margin: float = 0.05, discard: int | None = None,
+             rtol: float = 1e-9, atol: float = 1e-11,
              seed: int = 0, progress: Callable[[float], None] | None = None) -> LyapunovResult:
     """Largest Lyapunov exponent of the simulated model, by two trajectories (spec 5.5).
 
@@ -105,7 +106,8 @@ def lyapunov(params: SimParams, *, revolutions: int = 2000, transient_revolution
     LyapunovResult
         ``exponent`` (nats/s), ``exponent_bits`` (bits/s), ``exponent_per_revolution``
         (nats per mean revolution), ``spread`` (half range of the running estimate over the
-        last half of the renormalisations), the running-estimate curve and the settings.
+        last half of the renormalisations), ``stderr`` (batch means over 10 blocks), the
+        running-estimate curve and the settings (``stderr`` is nan below 20 renormalisations).
     """
     if params.allow_reimpact:
         raise ValueError("lyapunov needs allow_reimpact=False (the sphere states would have to "
@@ -211,7 +213,8 @@ def lyapunov(params: SimParams, *, revolutions: int = 2000, transient_revolution
             for j in range(pert.sph.shape[0]):
                 if pert.sph[j, kn.SP_STATUS] != 0.0:
                     sid = int(pert.sph[j, kn.SP_ID])
-                    pert.sph[j, kn.SP_T0] = sr[sid] + (pert.sph[j, kn.SP_T0] - sr[sid]) * (delta0 / d)
+                    off = pert.sph[j, kn.SP_T0] - sr[sid]
+                    pert.sph[j, kn.SP_T0] = sr[sid] + off * (delta0 / d)
         if progress is not None and k % 10 == 0:
             progress(k / revolutions)
     if progress is not None:
@@ -224,17 +227,26 @@ def lyapunov(params: SimParams, *, revolutions: int = 2000, transient_revolution
     lam = float(running[-1])
     half = running[running.size // 2:]
     spread = 0.5 * float(half.max() - half.min())
+    # batch-means standard error: 10 consecutive blocks of renormalisations
+    stderr = math.nan
+    if t_arr.size >= 20:
+        edges = np.linspace(0, t_arr.size, 11).astype(int)
+        t_prev = np.concatenate([[t0], t_arr])
+        blocks = np.array([l_arr[a:b].sum() / (t_prev[b] - t_prev[a]) for a, b in
+                           zip(edges[:-1], edges[1:])])
+        stderr = float(np.std(blocks, ddof=1) / np.sqrt(blocks.size))
     t_rev = 2 * math.pi * (ref.t - t0) / (ref.y[0] - th0)
     for a in (t_arr, l_arr, running):
         a.setflags(write=False)
     return LyapunovResult(
         exponent=lam, exponent_bits=lam / math.log(2.0), exponent_per_revolution=lam * t_rev,
-        spread=spread, spread_std=float(np.std(half)),
+        spread=spread, spread_std=float(np.std(half)), stderr=stderr,
         converged=bool(spread <= 0.05 * abs(lam)), t_s=t_arr, log_stretch=l_arr,
         running=running, mean_revolution_s=float(t_rev), n_renormalisations=int(t_arr.size),
         skipped=skipped, delta0=delta0, params=params,
         settings=dict(revolutions=revolutions, transient_revolutions=transient_revolutions,
-                      delta0=delta0, margin=margin, discard=discard, rtol=rtol, atol=atol, seed=seed,
+                      delta0=delta0, margin=margin, discard=discard, rtol=rtol, atol=atol,
+                      seed=seed,
                       coordinates="z = (theta1..theta_n, thetadot1..thetadot_n / omega0)"
                       + (" + omega0 * sphere release times" if crank else "")),
         wall_s=time.perf_counter() - t_wall)

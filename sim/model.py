@@ -159,12 +159,13 @@ def rigid_state(p: SimParams, theta1: float, omega1: float) -> np.ndarray:
     return np.concatenate([q, qd])
 
 
-def bending_modes(p: SimParams, *, kt: float | None = None) -> np.ndarray:
+def bending_modes(p: SimParams, *, kt: float | None = None, shapes: bool = False):
     """Bending frequencies (rad/s) of the rod with the crank locked at theta1 = pi/2.
 
     Linearised about the straight chain (all rod angles equal) with g = 0; the crank
     coordinate is dropped and the slider constraint enforced on its null space
-    (model-spec section 5.6). Ascending.
+    (model-spec section 5.6). Ascending. With ``shapes=True`` returns ``(omega, S)``, S of
+    shape (n, n - 1): the rod-angle increments of each mode (columns, unit norm), on G's null space.
     """
     import scipy.linalg as sla
 
@@ -186,9 +187,13 @@ def bending_modes(p: SimParams, *, kt: float | None = None) -> np.ndarray:
     K *= kt
     G = (mm.aC * mm.sig * np.cos(q0))[1:]
     Z = sla.null_space(G[None, :])
-    w2 = sla.eigh(Z.T @ K @ Z, Z.T @ M @ Z, eigvals_only=True)
-    w2 = np.clip(w2, 0.0, None)
-    return np.sqrt(np.sort(w2))
+    w2, V = sla.eigh(Z.T @ K @ Z, Z.T @ M @ Z)
+    order = np.argsort(w2)
+    omega = np.sqrt(np.clip(w2[order], 0.0, None))
+    if not shapes:
+        return omega
+    S = Z @ V[:, order]
+    return omega, S / np.linalg.norm(S, axis=0)
 
 
 def _raw_model(p: SimParams) -> Model:

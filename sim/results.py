@@ -130,6 +130,7 @@ class LyapunovResult:
     exponent_per_revolution : float, nats per mean crank revolution
     spread : float, nats/s; half the range of the running estimate over the last half of the run
     spread_std : float, nats/s; standard deviation of the running estimate over the last half
+    stderr : float, nats/s; batch-means standard error (10 consecutive blocks of renormalisations)
     converged : bool, spread <= 5 % of |exponent|
     t_s : renormalisation times (s); log_stretch : ln(d_k / delta0) at each
     running : running estimate (nats/s) after each renormalisation (the convergence curve)
@@ -144,6 +145,7 @@ class LyapunovResult:
     exponent_per_revolution: float
     spread: float
     spread_std: float
+    stderr: float
     converged: bool
     t_s: np.ndarray
     log_stretch: np.ndarray
@@ -163,9 +165,11 @@ class LyapunovResult:
             "exponent_per_revolution": self.exponent_per_revolution,
             "spread": self.spread,
             "spread_std": self.spread_std,
+            "stderr": None if self.stderr != self.stderr else self.stderr,  # nan -> null
             "converged": bool(self.converged),
             "units": {"exponent": "nats/s", "exponent_bits": "bits/s",
-                      "exponent_per_revolution": "nats/revolution", "spread": "nats/s"},
+                      "exponent_per_revolution": "nats/revolution", "spread": "nats/s",
+                      "stderr": "nats/s"},
             "mean_revolution_s": self.mean_revolution_s,
             "n_renormalisations": self.n_renormalisations,
             "skipped": self.skipped,

@@ -137,6 +137,14 @@ def test_determinism():
     assert np.array_equal(a.x_c5_m, b.x_c5_m)
 
 
+def test_contact_point_lies_on_the_drop_line_and_the_rod(run_al30):
+    p = run_al30.params
+    imp = run_al30.impacts_all
+    np.testing.assert_allclose(imp.x_contact_m, p.drop_point[0], rtol=1e-12)
+    assert np.all((imp.d_m >= 0) & (imp.d_m <= p.l_m * (1 + 1e-9)))
+    assert np.all((imp.link >= 2) & (imp.link <= p.n_segments + 1))
+
+
 def test_first_impact_time_and_uniform_samples(run_al30):
     # spec 3.6: the first sphere is timed to hit at t = 0.004 s (reference computation: 0.0035 s)
     imp = run_al30.impacts_all
