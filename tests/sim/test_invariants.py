@@ -50,6 +50,19 @@ def test_work_energy_balance(run_al30):
     assert np.max(np.abs(resid)) < 1e-7 * scale, (np.max(np.abs(resid)), scale)
 
 
+def test_work_energy_balance_with_joint_damping():
+    # spec 1.5/5.2: dE/dt = motor power - c_t qdot^T K qdot; the damping work is integrated
+    # alongside the state and must close the balance too
+    p = sim.aluminum(30.0, zeta=0.02)
+    r = sim.simulate(p, t_end=1.0, dt_out=1e-3, all_states=True)
+    E = energy(build_model(p), r.states)
+    imp = r.impacts_all
+    jumps = np.array([imp.dT_mech_J[imp.t_s <= t].sum() for t in r.t_s])
+    assert r.work_damping_J[-1] < 0
+    resid = (E - E[0]) - r.work_motor_J - r.work_damping_J - jumps
+    assert np.max(np.abs(resid)) < 1e-7 * np.max(np.abs(r.work_motor_J))
+
+
 def test_constraint_residual(run_al30):
     # spec 5.3: |phi| < 1e-9 m and |G qdot| < 1e-8 m/s everywhere
     phi, gv = constraint(build_model(run_al30.params), run_al30.states)
@@ -114,7 +127,8 @@ def test_lumped_sphere_effective_mass():
     assert 1 / (n30 @ W @ n30) == pytest.approx(0.0207, abs=5e-5)
     r = sim.simulate(sim.aluminum(sphere_model="lumped"), t_end=1.0, dt_out=1e-2)
     _check_impacts(r.impacts_all, 0.5)
-    assert np.all((1 / r.impacts_all.w_sphere_1_kg > 0.0176) & (1 / r.impacts_all.w_sphere_1_kg < 0.03))
+    m_eff = 1 / r.impacts_all.w_sphere_1_kg
+    assert np.all((m_eff > 0.0176) & (m_eff < 0.03))
 
 
 def test_friction_dissipates_and_obeys_coulomb():

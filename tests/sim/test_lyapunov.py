@@ -31,3 +31,14 @@ def test_crank_schedule_is_not_chaotic():
 def test_lyapunov_rejects_reimpacts():
     with pytest.raises(ValueError, match="allow_reimpact"):
         sim.lyapunov(sim.aluminum(allow_reimpact=True), revolutions=20)
+
+
+def test_stretches_do_not_depend_on_delta0_in_the_linear_regime():
+    # Same reference trajectory, two separations 10x apart: in the linear regime the
+    # per-renormalisation stretches ln(d_k/delta0) must agree (measured: to ~0.02 over the first
+    # 16 renormalisations); integrator noise (a few 1e-8 per revolution at rtol 1e-9) would make
+    # them differ by O(1) at delta0 = 1e-8, which is why the default is 1e-6.
+    p = sim.aluminum(30.0)
+    a = sim.lyapunov(p, revolutions=22, transient_revolutions=20, delta0=1e-6, discard=10)
+    b = sim.lyapunov(p, revolutions=22, transient_revolutions=20, delta0=1e-5, discard=10)
+    np.testing.assert_allclose(a.log_stretch[:10], b.log_stretch[:10], atol=0.05)
