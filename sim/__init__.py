@@ -15,5 +15,6 @@ from .params import SimParams, aluminum, preset, steel, validate
 from .results import ImpactLog, LyapunovResult, SimRecord
 from .simulate import simulate
 
-__all__ = ["SimParams", "aluminum", "steel", "preset", "validate", "simulate", "write_csv", "lyapunov",
+__all__ = ["SimParams", "aluminum", "steel", "preset", "validate", "simulate", "write_csv",
+           "lyapunov",
            "CSV_COLUMNS", "ImpactLog", "SimRecord", "LyapunovResult"]

@@ -43,7 +43,8 @@ N_IP = 4
 FS_T, FS_H, FS_TPROJ = 0, 1, 2
 N_FS = 3
 # ---- counters cnt ----
-CNT_NEXTK, CNT_NIMP, CNT_NSAMP, CNT_NFEV, CNT_NSTEP, CNT_NREJ, CNT_ISAMP, CNT_NSKIP = 0, 1, 2, 3, 4, 5, 6, 7
+CNT_NEXTK, CNT_NIMP, CNT_NSAMP, CNT_NFEV = 0, 1, 2, 3
+CNT_NSTEP, CNT_NREJ, CNT_ISAMP, CNT_NSKIP = 4, 5, 6, 7
 N_CNT = 8
 # ---- sphere table sph (MAXS rows) ----
 SP_T0, SP_X0, SP_Y0, SP_VX, SP_VY, SP_STATUS, SP_ID, SP_NIMP = 0, 1, 2, 3, 4, 5, 6, 7
@@ -229,7 +230,7 @@ def sphere_gap(q, t, sph, j, fp, N):
 
 @njit(cache=True)
 def impact(y, t, sph, j, A, Iv, sig, aC, fp, ip, logrow, ws):
-    """Apply the impact of sphere j at time t to y (in place). Returns 1 if applied, 0 if skipped."""
+    """Apply the impact of sphere j at time t to y (in place); 1 if applied, 0 if skipped."""
     N = Iv.shape[0]
     g = fp[FP_G]
     e = fp[FP_E]

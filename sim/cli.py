@@ -24,7 +24,8 @@ __all__ = ["main"]
 _D = SimParams()
 # flag, field, type, unit, help, default text
 _PARAM_FLAGS = [
-    ("--M0", "M0_N_m", float, "N m", "motor stall torque; torque M0 (1 - omega1/omega0)", _D.M0_N_m),
+    ("--M0", "M0_N_m", float, "N m", "motor stall torque; torque M0 (1 - omega1/omega0)",
+     _D.M0_N_m),
     ("--E", "E_Pa", float, "Pa", "Young's modulus", "70e9 (aluminum) / 200e9 (steel)"),
     ("--rho", "rho_kg_m3", float, "kg/m^3", "density", "2700 (aluminum) / 7850 (steel)"),
     ("--n-segments", "n_segments", int, "-", "number n of rigid rod segments", _D.n_segments),
@@ -178,7 +179,8 @@ def _cmd_run(ns) -> int:
     if ns.impacts:
         write_impacts_csv(rec.impacts, ns.impacts)
     if not ns.quiet:
-        sys.stderr.write(f"sc-sim: wrote {len(rec)} samples ({rec.t_s[0]:.4g}..{rec.t_s[-1]:.4g} s) "
+        sys.stderr.write(f"sc-sim: wrote {len(rec)} samples "
+                         f"({rec.t_s[0]:.4g}..{rec.t_s[-1]:.4g} s) "
                          f"to {ns.output}; {len(rec.impacts)} impacts; "
                          f"{(ns.t_end) / rec.wall_s:.2f} simulated s per wall s\n")
     return 0
@@ -256,7 +258,8 @@ def _build() -> argparse.ArgumentParser:
                     help="nominal revolutions discarded first (default: 100)")
     ly.add_argument("--delta0", type=float, default=1e-6,
                     help="separation in (q, qdot/omega0) [rad] (default: 1e-6)")
-    ly.add_argument("--seed", type=int, default=0, help="seed of the initial direction (default: 0)")
+    ly.add_argument("--seed", type=int, default=0,
+                    help="seed of the initial direction (default: 0)")
     ly.add_argument("--json", action="store_true", help="print the result as JSON")
     ly.add_argument("--curve", default=None, metavar="PATH",
                     help="write the convergence curve (running estimate) as CSV")

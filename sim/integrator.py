@@ -5,11 +5,11 @@ Index
 Trajectory(params, ...)     state (q, qdot, work), time, step size, spheres in flight
 Trajectory.advance(t_end)   integrate to t_end (optionally sampling, or stopping after an impact)
 Trajectory.copy()           independent copy (for two-trajectory Lyapunov estimates)
-initial_state(params)       the spec 3.6 initial condition (undeformed rod, theta1 = theta1* - omega0 t_imp0)
+initial_state(params)       the spec 3.6 initial condition (undeformed rod,
+                            theta1 = theta1* - omega0 t_imp0)
 """
 from __future__ import annotations
 
-import math
 
 import numpy as np
 
@@ -156,11 +156,13 @@ class Trajectory:
             if st == kn.ST_LOGFULL:
                 continue
             if st == kn.ST_NOSLOT:
-                raise RuntimeError("more than %d spheres in flight; the drop schedule piles spheres "
+                raise RuntimeError("more than %d spheres in flight; the drop schedule piles "
+                                   "spheres "
                                    "up (is the crank stalled?)" % kn.MAXS)
             if st == kn.ST_HMIN:
                 raise RuntimeError(f"step size underflow at t = {self.t:.9g} s; the motion is not "
                                    "resolvable (check the parameters)")
             break
         impacts = np.concatenate(logs) if logs else np.zeros((0, kn.N_LOG))
-        return ("impact" if st == kn.ST_IMPACT else "done"), impacts, samples[:self.cnt[kn.CNT_NSAMP]]
+        status = "impact" if st == kn.ST_IMPACT else "done"
+        return status, impacts, samples[:self.cnt[kn.CNT_NSAMP]]

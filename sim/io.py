@@ -12,7 +12,6 @@ mass centre of the recorded link (link 5 unless ``record.link`` says otherwise).
 """
 from __future__ import annotations
 
-import math
 import os
 import tempfile
 
@@ -99,5 +98,8 @@ def _atomic_savetxt(path, cols, data, fmt) -> None:
 def write_impacts_csv(log: ImpactLog, path) -> None:
     """Write an :class:`~sim.results.ImpactLog` as CSV (columns named with their units)."""
     cols = list(log.__dataclass_fields__)
-    data = np.column_stack([getattr(log, c) for c in cols]) if len(log) else np.zeros((0, len(cols)))
+    if len(log):
+        data = np.column_stack([getattr(log, c) for c in cols])
+    else:
+        data = np.zeros((0, len(cols)))
     _atomic_savetxt(path, cols, data, "%.12g")

@@ -44,7 +44,8 @@ class Model:
     params: SimParams
 
 
-def point_coeffs(p: SimParams, kind: str, link: int | None = None, d: float | None = None) -> np.ndarray:
+def point_coeffs(p: SimParams, kind: str, link: int | None = None,
+                 d: float | None = None) -> np.ndarray:
     """Coefficients a_P (m) of point P: r_P = sum_k a_Pk e_k(q_k).
 
     kind: "crank_cm", "cm" (CM of rod link ``link``, paper numbering 2..n+1),

@@ -40,7 +40,8 @@ class SimParams:
     L1_m : float
         Crank length (m). Paper: 0.12 m.
     h_m, b_m : float
-        In-plane thickness (bending direction) and out-of-plane width of the bar (m) [chosen 1/8" x 1"].
+        In-plane thickness (bending direction) and out-of-plane width of the bar (m)
+        [chosen 1/8" x 1"].
     crank_mass_kg : float or None
         Crank mass (kg); None means the same bar, rho * b * h * L1 [chosen].
     m_slider_kg : float
@@ -257,7 +258,8 @@ def validate(p: SimParams) -> None:
         raise ValueError(f"rod length n*l = {p.L2_m:.4g} m must exceed 1.5 * crank length "
                          f"L1 = {p.L1_m:.4g} m for a working slider-crank")
     if not (2 <= p.impact_link <= p.n_segments + 1):
-        raise ValueError(f"impact_link = {p.impact_link!r}; links are numbered 2..{p.n_segments + 1}")
+        raise ValueError(f"impact_link = {p.impact_link!r}; links are numbered "
+                         f"2..{p.n_segments + 1}")
     if not (0.0 <= p.distance_m <= p.l_m):
         raise ValueError(f"impact_distance_m = {p.distance_m!r}; it must lie in [0, l = {p.l_m}]")
     if p.allow_reimpact and p.sphere_model != "rigid":

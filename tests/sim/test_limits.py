@@ -132,12 +132,16 @@ def test_convergence_in_n_without_impacts():
 @pytest.mark.slow
 def test_convergence_in_n_with_impacts():
     # spec 5.8 with the impacts on (beam rule): the record's statistics agree across n = 7, 9, 11.
-    # The motion is chaotic, so a finite record's statistics fluctuate; the tolerance (3 %) is
-    # several times the run-to-run scatter of the std at n = 7 over 60 s (measured: < 1 %).
+    # The motion is chaotic, so finite-record statistics scatter; measured over 60 s (after a
+    # 10 s transient): n = 7 with two first-impact times differs by < 0.1 % in these numbers,
+    # and n = 9, 11 differ from n = 7 by < 0.2 % (x mean/std, y std, mean crank speed) and
+    # 2e-5 m (y mean). Tolerances: 1 % and 1e-4 m. Takes about 3 minutes.
     stats = []
     for n in (7, 9, 11):
         p = _params_n(n, kt_rule="beam")
         r = sim.simulate(p, t_end=70.0, dt_out=2e-3, transient=10.0, link=_midlink(n))
-        stats.append([r.x_c5_m.mean(), r.x_c5_m.std(), r.y_c5_m.mean() + 0.1, r.y_c5_m.std()])
+        stats.append([r.x_c5_m.mean(), r.x_c5_m.std(), r.y_c5_m.std(), r.omega1_rad_s.mean(),
+                      r.y_c5_m.mean()])
     stats = np.array(stats)
-    np.testing.assert_allclose(stats[1:], stats[[0, 0]], rtol=0.03)
+    np.testing.assert_allclose(stats[1:, :4], stats[[0, 0], :4], rtol=0.01)
+    np.testing.assert_allclose(stats[1:, 4], stats[0, 4], atol=1e-4)
