@@ -217,8 +217,7 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
         statistic = "median" if n_ref_guess / (theiler + 1) >= MEDIAN_MIN_INDEPENDENT else "mean"
     sat = saturation_level(points, theiler, code, rng)
     m = points.shape[0]
-    # largest max_steps that leaves enough reference points
-    # the automatic search keeps at least half of the delay vectors as reference points
+    # the automatic max_steps search keeps at least half of the delay vectors as references
     cap = min(m // 2, m - 2 * (theiler + 1) - MIN_REFERENCES)
     while True:
         n_ref, blocks, nn = _divergence(points, theiler, steps, code, statistic)
