@@ -176,6 +176,26 @@ def _point_distance(q, pts, row, bound, metric):
     return acc
 
 
+@njit(cache=True, inline="always")
+def _push_children(q, lo, hi, left, right, node, stack, bounds, top, metric):
+    """Push both children of `node` with their box distances, the nearer one on top."""
+    lc = left[node]
+    rc = right[node]
+    bl = _box_distance(q, lo, hi, lc, metric)
+    br = _box_distance(q, lo, hi, rc, metric)
+    if bl <= br:
+        stack[top + 1] = rc
+        bounds[top + 1] = br
+        stack[top + 2] = lc
+        bounds[top + 2] = bl
+    else:
+        stack[top + 1] = lc
+        bounds[top + 1] = bl
+        stack[top + 2] = rc
+        bounds[top + 2] = br
+    return top + 2
+
+
 @njit(parallel=True, cache=True)
 def kdtree_nearest_theiler(points, perm, start, end, left, right, lo, hi, pp, theiler, metric,
                            n_chunks):
@@ -224,21 +244,7 @@ def kdtree_nearest_theiler(points, perm, start, end, left, right, lo, hi, pp, th
                             best = dd
                             bestj = j
                 else:
-                    lc = left[node]
-                    rc = right[node]
-                    bl = _box_distance(q, lo, hi, lc, metric)
-                    br = _box_distance(q, lo, hi, rc, metric)
-                    if bl <= br:
-                        stack[top + 1] = rc
-                        bounds[top + 1] = br
-                        stack[top + 2] = lc
-                        bounds[top + 2] = bl
-                    else:
-                        stack[top + 1] = lc
-                        bounds[top + 1] = bl
-                        stack[top + 2] = rc
-                        bounds[top + 2] = br
-                    top += 2
+                    top = _push_children(q, lo, hi, left, right, node, stack, bounds, top, metric)
             nn[i] = bestj
             if bestj >= 0:
                 dist[i] = math.sqrt(best) if metric == EUCLIDEAN else best
@@ -530,21 +536,7 @@ def knn_query(points, i, perm, start, end, left, right, lo, hi, pp, theiler, met
                 elif acc < hd[0] or (acc == hd[0] and j < hj[0]):
                     _heap_replace_top(hd, hj, size, acc, j)
         else:
-            lc = left[node]
-            rc = right[node]
-            bl = _box_distance(points[i], lo, hi, lc, metric)
-            br = _box_distance(points[i], lo, hi, rc, metric)
-            if bl <= br:
-                stack[top + 1] = rc
-                bounds[top + 1] = br
-                stack[top + 2] = lc
-                bounds[top + 2] = bl
-            else:
-                stack[top + 1] = lc
-                bounds[top + 1] = bl
-                stack[top + 2] = rc
-                bounds[top + 2] = br
-            top += 2
+            top = _push_children(points[i], lo, hi, left, right, node, stack, bounds, top, metric)
     for s in range(k):
         out_idx[s] = -1
         out_dist[s] = np.inf
