@@ -14,7 +14,6 @@ import json
 import math
 import os
 import sys
-import tempfile
 import time
 
 from .params import SimParams, preset
@@ -129,24 +128,6 @@ class _Bar:
         sys.stderr.flush()
 
 
-def _atomic_write_text(path: str, text: str) -> None:
-    d = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(prefix=".tmp_", dir=d)
-    try:
-        mask = os.umask(0)
-        os.umask(mask)
-        os.chmod(tmp, 0o666 & ~mask)
-        with os.fdopen(fd, "w") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
-
-
 def _check_out_dir(path: str) -> None:
     d = os.path.dirname(os.path.abspath(path))
     if not os.path.isdir(d):
@@ -202,9 +183,11 @@ def _cmd_lyap(ns) -> int:
     except RuntimeError as exc:
         raise _Error(str(exc)) from None
     if ns.curve:
+        from .io import atomic_write
+
         lines = ["t_s,running_exponent_nats_s,log_stretch"] + [
             f"{t:.9g},{r:.9g},{s:.9g}" for t, r, s in zip(res.t_s, res.running, res.log_stretch)]
-        _atomic_write_text(ns.curve, "\n".join(lines) + "\n")
+        atomic_write(ns.curve, lambda fh: fh.write("\n".join(lines) + "\n"))
     if ns.json:
         sys.stdout.write(json.dumps(res.to_dict(), indent=2) + "\n")
     else:

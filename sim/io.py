@@ -77,15 +77,16 @@ def _umask() -> int:
     return mask
 
 
-def _atomic_savetxt(path, cols, data, fmt) -> None:
+def atomic_write(path, write, suffix: str = "") -> None:
+    """Write a text file whole or not at all: `write(fh)` fills a temporary file beside `path`,
+    which then replaces it (normal permissions); on any error the temporary file is removed."""
     path = os.fspath(path)
     directory = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(prefix=".tmp_", suffix=".csv", dir=directory)
+    fd, tmp = tempfile.mkstemp(prefix=".tmp_", suffix=suffix, dir=directory)
     try:
         os.chmod(tmp, 0o666 & ~_umask())
         with os.fdopen(fd, "w", newline="\n") as fh:
-            fh.write(",".join(cols) + "\n")
-            np.savetxt(fh, data, fmt=fmt, delimiter=",")
+            write(fh)
         os.replace(tmp, path)
     except BaseException:
         try:
@@ -93,6 +94,14 @@ def _atomic_savetxt(path, cols, data, fmt) -> None:
         except OSError:
             pass
         raise
+
+
+def _atomic_savetxt(path, cols, data, fmt) -> None:
+    def write(fh):
+        fh.write(",".join(cols) + "\n")
+        np.savetxt(fh, data, fmt=fmt, delimiter=",")
+
+    atomic_write(path, write, suffix=".csv")
 
 
 def write_impacts_csv(log: ImpactLog, path) -> None:
