@@ -78,6 +78,17 @@ def _add_input(p):
                    help="sampling interval in time units (default: from the time column, else 1)")
 
 
+def _add_embedding(p, names=("dim", "tau", "theiler")):
+    """--dim / --tau / --theiler, each an integer or "auto" (the default: chosen from the data)."""
+    helps = {"dim": ("M|auto", "embedding dimension (default: auto, false nearest neighbours)"),
+             "tau": ("T|auto", "delay in samples (default: auto, mutual information)"),
+             "theiler": ("W|auto", "Theiler window in samples (default: auto, the larger of the "
+                                   "mean period and the 1/e autocorrelation time)")}
+    for name in names:
+        metavar, text = helps[name]
+        p.add_argument(f"--{name}", type=_auto_int, default=None, metavar=metavar, help=text)
+
+
 def _add_output(p, plot_help):
     p.add_argument("--json", action="store_true", help="print one JSON object instead of text")
     p.add_argument("--plot", metavar="OUT.png", default=None, help=plot_help)
@@ -95,12 +106,7 @@ def build_parser() -> argparse.ArgumentParser:
                     "an automatically chosen fit range, a 95 % interval and warnings.",
         epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
     _add_input(p)
-    p.add_argument("--dim", type=_auto_int, default=None, metavar="M|auto",
-                   help="embedding dimension (default: auto, false nearest neighbours)")
-    p.add_argument("--tau", type=_auto_int, default=None, metavar="T|auto",
-                   help="delay in samples (default: auto, mutual information)")
-    p.add_argument("--theiler", type=_auto_int, default=None, metavar="W|auto",
-                   help="Theiler window in samples (default: auto, see below)")
+    _add_embedding(p)
     p.add_argument("--max-steps", type=int, default=None,
                    help="steps to follow neighbours (default: until the curve saturates)")
     p.add_argument("--fit", type=_fit_range, default=None, metavar="K0:K1",
@@ -124,9 +130,7 @@ def build_parser() -> argparse.ArgumentParser:
                     "spurious-exponent screen (time reversal and regularisation), the zero "
                     "exponent of a flow and the Kaplan-Yorke dimension.")
     _add_input(p)
-    p.add_argument("--dim", type=_auto_int, default=None, metavar="M|auto")
-    p.add_argument("--tau", type=_auto_int, default=None, metavar="T|auto")
-    p.add_argument("--theiler", type=_auto_int, default=None, metavar="W|auto")
+    _add_embedding(p)
     p.add_argument("--neighbors", type=int, default=None, help="neighbours per local fit")
     p.add_argument("--evolve", type=int, default=None, help="samples per local map (default tau)")
     _add_output(p, "write a figure of the spectrum with its intervals")
@@ -163,7 +167,7 @@ def build_parser() -> argparse.ArgumentParser:
     g = p.add_mutually_exclusive_group()
     g.add_argument("--time-column", type=_column, default=None)
     g.add_argument("--dt", type=float, default=None)
-    p.add_argument("--tau", type=_auto_int, default=None, metavar="T|auto")
+    _add_embedding(p, ("tau",))
     p.add_argument("-o", "--output", required=True, metavar="OUT.png")
     p.set_defaults(func=_cmd_plot)
 
@@ -222,9 +226,7 @@ def build_parser() -> argparse.ArgumentParser:
                     "column against the embedding dimension, and the dimension chosen.")
     _add_input(p)
     p.add_argument("--method", choices=("fnn", "cao"), default="fnn")
-    p.add_argument("--tau", type=_auto_int, default=None, metavar="T|auto",
-                   help="delay in samples (default: auto, as for lyap)")
-    p.add_argument("--theiler", type=_auto_int, default=None, metavar="W|auto")
+    _add_embedding(p, ("tau", "theiler"))
     p.add_argument("--max-dim", type=int, default=10, help="largest dimension tested (default 10)")
     p.add_argument("--rtol", type=float, default=10.0, help="FNN criterion 1 (default 10)")
     p.add_argument("--atol", type=float, default=2.0, help="FNN criterion 2 (default 2)")
