@@ -52,6 +52,16 @@ def _neighbors(points, theiler, metric):
     return _kernels.kdtree_nearest_theiler(points, *tree, theiler, metric, int(min(points.shape[0], 256)))
 
 
+def _pairs(ch, m, tau, n_rows, theiler, metric):
+    """Nearest neighbours in m delays per channel: their distances (pairs at distance 0 left
+    out) and the largest difference of the coordinate the next delay would add."""
+    nn, dist = _neighbors(_embed(ch, m, tau, n_rows), theiler, metric)
+    ok = (nn >= 0) & (dist > 0)
+    i = np.flatnonzero(ok)
+    added = np.abs(ch[i + m * tau] - ch[nn[ok] + m * tau]).max(axis=1)
+    return dist[ok], added
+
+
 def _prepare(x, tau, dims, theiler, extra):
     ch = _channels(x)
     tau = check_int(tau, "tau", minimum=1)
@@ -105,20 +115,14 @@ def false_nearest_neighbors(x, *, tau: int = 1, dims=range(1, 11), rtol: float =
     r_a = float(np.sqrt(np.mean(ch.var(axis=0))))
     f1, f2, fc, npairs = [], [], [], []
     for m in dims:
-        pts = _embed(ch, m, tau, n_rows)
-        nn, dist = _neighbors(pts, theiler, _kernels.EUCLIDEAN)
-        ok = (nn >= 0) & (dist > 0)
-        i = np.flatnonzero(ok)
-        j = nn[ok]
-        r = dist[ok]
-        added = np.abs(ch[i + m * tau] - ch[j + m * tau]).max(axis=1)
+        r, added = _pairs(ch, m, tau, n_rows, theiler, _kernels.EUCLIDEAN)
         crit1 = added / r > rtol
         crit2 = np.sqrt(r * r + added * added) / r_a > atol
-        n = max(i.size, 1)
+        n = max(r.size, 1)
         f1.append(crit1.sum() / n)
         f2.append(crit2.sum() / n)
         fc.append((crit1 | crit2).sum() / n)
-        npairs.append(i.size)
+        npairs.append(r.size)
     return FNNResult(dims=dims, fraction_rtol=f1, fraction_atol=f2, fraction=fc, n_pairs=npairs,
                      params=dict(tau=tau, rtol=float(rtol), atol=float(atol), theiler=theiler,
                                  auto=["theiler"] if auto else [], n_samples=int(ch.shape[0]),
@@ -141,13 +145,8 @@ def cao(x, *, tau: int = 1, dims=range(1, 11), theiler: int | None = None) -> Ca
     needed = sorted(set(dims.tolist()) | {d + 1 for d in dims.tolist()})
     E, Es = {}, {}
     for d in needed:
-        pts = _embed(ch, d, tau, n_rows)
-        nn, dist = _neighbors(pts, theiler, _kernels.CHEBYSHEV)
-        ok = (nn >= 0) & (dist > 0)
-        i = np.flatnonzero(ok)
-        j = nn[ok]
-        added = np.abs(ch[i + d * tau] - ch[j + d * tau]).max(axis=1)
-        E[d] = float(np.mean(np.maximum(dist[ok], added) / dist[ok]))
+        r, added = _pairs(ch, d, tau, n_rows, theiler, _kernels.CHEBYSHEV)
+        E[d] = float(np.mean(np.maximum(r, added) / r))
         Es[d] = float(np.mean(added))
     e1 = [E[d + 1] / E[d] for d in dims]
     e2 = [Es[d + 1] / Es[d] if Es[d] > 0 else np.nan for d in dims]
