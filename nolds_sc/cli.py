@@ -672,8 +672,11 @@ def _cmd_poincare(args) -> int:
         names, tcol = list_columns(args.file)
         exclude = {tcol, args.time_column, args.phase_column} - {None}
         cols = [n for n in names if n not in exclude] or names
-    ts = read_series(args.file, column=cols, time_column=args.time_column, dt=args.dt)
-    pts = ts.data.reshape(len(ts), -1)
+    extra = [] if args.phase_column is None else [args.phase_column]
+    ts = read_series(args.file, column=cols + extra, time_column=args.time_column, dt=args.dt)
+    data = ts.data.reshape(len(ts), -1)
+    pts, ph = data[:, : len(cols)], data[:, len(cols)] if extra else None
+    columns = ts.columns[: len(cols)]
     if args.plane:
         try:
             j, value = args.plane.split(":")
@@ -686,16 +689,14 @@ def _cmd_poincare(args) -> int:
         res = stroboscopic_section(ts.time, pts, period=args.period, phase0=args.phase0,
                                    interpolation=args.interpolation)
     else:
-        ph = read_series(args.file, column=args.phase_column, time_column=args.time_column,
-                         dt=args.dt).data
         res = stroboscopic_section(ts.time, pts, phase=ph, phase0=args.phase0,
                                    interpolation=args.interpolation)
-    payload = {"file": ts.path, "columns": list(ts.columns), "kind": res.kind,
+    payload = {"file": ts.path, "columns": list(columns), "kind": res.kind,
                "n_points": res.n_points, "times": res.times.tolist(), "points": res.points.tolist(),
                "params": res.params, "warnings": list(ts.notes) + list(res.warnings)}
-    text = (f"{res.kind.capitalize()} section of {', '.join(ts.columns)} in {ts.path}: "
+    text = (f"{res.kind.capitalize()} section of {', '.join(columns)} in {ts.path}: "
             f"{res.n_points} points" + "".join(f"\n  warning    {w}" for w in payload["warnings"]))
-    labels = (list(ts.columns) + [""])[:2]
+    labels = (list(columns) + [""])[:2]
     outputs = {args.plot: _render(res, labels=tuple(labels))} if args.plot else {}
     return _emit(args, payload, text, outputs)
 
