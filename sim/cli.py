@@ -2,7 +2,8 @@
 
 Index
 -----
-main(argv=None) -> int    ``sc-sim run ...`` (simulate, write CSV) and ``sc-sim lyap ...``
+main(argv=None) -> int    ``sc-sim run ...`` (simulate, write CSV), ``sc-sim lyap ...`` (ground
+                          truth) and ``sc-sim sweep ...`` (both over a grid, see sim.sweep)
 
 Errors in the parameters end with ``sc-sim: error: <message>`` on stderr and exit code 2;
 output files are written whole or not at all.
@@ -205,6 +206,75 @@ def _cmd_lyap(ns) -> int:
     return 0
 
 
+def _grid_values(text: str):
+    """``name=a,b,c`` or ``name=start:stop:num`` (num values, both ends included)."""
+    name, sep, values = text.partition("=")
+    if not sep or not name or not values:
+        raise argparse.ArgumentTypeError(f"expected NAME=VALUES, got {text!r}")
+    if values.count(":") == 2 and "," not in values:
+        a, b, num = values.split(":")
+        try:
+            a, b, num = float(a), float(b), int(num)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected START:STOP:NUM, got {values!r}") from None
+        if num < 1:
+            raise argparse.ArgumentTypeError(f"NUM must be >= 1 in {text!r}")
+        vals = [a + (b - a) * i / (num - 1) for i in range(num)] if num > 1 else [a]
+        return name, [round(v, 12) for v in vals]
+    out = []
+    for v in values.split(","):
+        try:
+            out.append(float(v) if v.replace(".", "", 1).replace("e", "", 1).replace("-", "")
+                       .isdigit() else v)
+        except ValueError:
+            out.append(v)
+    return name, out
+
+
+def _cmd_sweep(ns) -> int:
+    from .sweep import SweepSettings, expand_grid, plot_sweep, sweep
+
+    base = {"material": ns.material, "omega0_rad_s": ns.omega0}
+    base.update({f: getattr(ns, f) for _, f, *_ in _PARAM_FLAGS if getattr(ns, f) is not None})
+    grid = dict(ns.grid or [])
+    points = [{**base, **pt} for pt in expand_grid(grid)] if grid else [base]
+    if ns.plot:
+        _check_out_dir(ns.plot)
+    _check_out_dir(ns.output)
+    methods = tuple(m for m in (ns.analyze or "").split(",") if m)
+    settings = SweepSettings(
+        revolutions=ns.revolutions, min_revolutions=min(ns.min_revolutions, ns.revolutions),
+        target_spread=None if ns.target_spread <= 0 else ns.target_spread,
+        transient_revolutions=ns.transient_revolutions, delta0=ns.delta0, rtol=ns.rtol,
+        atol=ns.atol, seed=ns.seed, analyze=methods,
+        analyze_columns=tuple(ns.analyze_columns.split(",")),
+        record_revolutions=ns.record_revolutions, dt_out=ns.dt_out, surrogates=ns.surrogates,
+        records_dir=ns.records_dir)
+    bar = _Bar(f"sc-sim sweep ({len(points)} points)", not ns.quiet)
+    failed = []
+
+    def progress(done, total, row):
+        if row.get("status") != "ok":
+            failed.append(row)
+            if not ns.quiet:
+                sys.stderr.write(f"\nsc-sim sweep: point {row.get('key')} failed: "
+                                 f"{row.get('error')}\n")
+        bar(done / total)
+
+    t0 = time.perf_counter()
+    rows = sweep(points, ns.output, settings, workers=ns.workers, scheduler=ns.scheduler,
+                 progress=progress)
+    if ns.plot:
+        plot_sweep(rows, ns.plot)
+    n_ok = sum(r.get("status") == "ok" for r in rows)
+    n_conv = sum(bool(r.get("gt_converged")) for r in rows)
+    sys.stdout.write(f"sc-sim sweep: {len(rows)} points, {n_ok} ok, {len(rows) - n_ok} failed, "
+                     f"{n_conv} converged to the target; table {ns.output}"
+                     + (f", figure {ns.plot}" if ns.plot else "")
+                     + f"; {time.perf_counter() - t0:.1f} s wall\n")
+    return 0 if n_ok == len(rows) else 1
+
+
 def _build() -> argparse.ArgumentParser:
     ap = _Parser(prog="sc-sim", description="Flexible slider-crank hit by falling elastic "
                  "spheres (model-spec.md): simulate link-5 records and the model's own "
@@ -247,6 +317,53 @@ def _build() -> argparse.ArgumentParser:
     ly.add_argument("--curve", default=None, metavar="PATH",
                     help="write the convergence curve (running estimate) as CSV")
     ly.set_defaults(func=_cmd_lyap)
+    sw = sub.add_parser(
+        "sweep", help="ground truth (and estimates from the records) over a parameter grid",
+        description="Run sim.lyapunov (and optionally nolds-sc on each point's record) over a "
+        "grid, on all local cores or a Dask cluster, writing one tidy table. Re-running the "
+        "same command resumes: finished points are reused, failed ones retried. Exit code 1 "
+        "if any point failed (its row holds the error).",
+        epilog="example: sc-sim sweep --grid material=aluminum,steel --grid omega0=20:40:21 "
+        "-o sweep.csv --plot sweep.png")
+    _add_params(sw)
+    sw.add_argument("--grid", action="append", type=_grid_values, metavar="NAME=VALUES",
+                    help="a varied parameter: NAME=a,b,c or NAME=START:STOP:NUM (repeatable; "
+                    "NAME is a SimParams field, material, omega0 or M0); the other parameters "
+                    "come from the options above")
+    sw.add_argument("-o", "--output", required=True, help="table path (.csv or .parquet)")
+    sw.add_argument("--plot", default=None, metavar="PNG",
+                    help="also draw the ground truth against omega0")
+    sw.add_argument("--revolutions", type=int, default=8000,
+                    help="maximum renormalisations per point (default: 8000)")
+    sw.add_argument("--min-revolutions", type=int, default=2000,
+                    help="renormalisations before a point may stop (default: 2000)")
+    sw.add_argument("--target-spread", type=float, default=0.05,
+                    help="stop a point when its spread over the last half is at most this "
+                    "fraction of the exponent (default: 0.05; 0: always run --revolutions)")
+    sw.add_argument("--transient-revolutions", type=int, default=100,
+                    help="nominal revolutions discarded first (default: 100)")
+    sw.add_argument("--delta0", type=float, default=1e-6,
+                    help="separation in (q, qdot/omega0) [rad] (default: 1e-6)")
+    sw.add_argument("--seed", type=int, default=0, help="seed of the initial direction")
+    sw.add_argument("--workers", type=int, default=None,
+                    help="local worker processes (default: all cores)")
+    sw.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                    help="dask.distributed scheduler address (e.g. tcp://host:8786): run the "
+                    "points on that cluster instead of local processes")
+    sw.add_argument("--analyze", default="", metavar="METHODS",
+                    help="also simulate a record per point and run nolds-sc lyap on it with "
+                    "these methods (comma-separated: rosenstein,kantz,wolf; default: none)")
+    sw.add_argument("--analyze-columns", default="y_c5_m",
+                    help="record columns analysed (default: y_c5_m)")
+    sw.add_argument("--record-revolutions", type=int, default=500,
+                    help="length of the analysed record in revolutions (default: 500)")
+    sw.add_argument("--dt-out", type=float, default=0.008, metavar="S",
+                    help="sampling interval of the analysed record [s] (default: 0.008)")
+    sw.add_argument("--surrogates", type=int, default=0,
+                    help="IAAFT surrogates for the verdict of rosenstein/kantz (default: 0)")
+    sw.add_argument("--records-dir", default=None,
+                    help="keep the analysed records in this directory (default: deleted)")
+    sw.set_defaults(func=_cmd_sweep)
     return ap
 
 

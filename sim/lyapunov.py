@@ -70,7 +70,8 @@ def _next_impact(tr: Trajectory, horizon: float):
 def lyapunov(params: SimParams, *, revolutions: int = 2000, transient_revolutions: int = 100,
              delta0: float = 1e-6, margin: float = 0.05, discard: int | None = None,
              rtol: float = 1e-9, atol: float = 1e-11,
-             seed: int = 0, progress: Callable[[float], None] | None = None) -> LyapunovResult:
+             seed: int = 0, progress: Callable[[float], None] | None = None,
+             target_spread: float | None = None, min_revolutions: int = 2000) -> LyapunovResult:
     """Largest Lyapunov exponent of the simulated model, by two trajectories (spec 5.5).
 
     Parameters
@@ -99,7 +100,15 @@ def lyapunov(params: SimParams, *, revolutions: int = 2000, transient_revolution
     seed : int
         Seed of the initial perturbation direction (``numpy.random.default_rng``).
     progress : callable, optional
-        Called with the completed fraction.
+        Called with the completed fraction (of ``revolutions``, the maximum when stopping early).
+    target_spread : float, optional
+        Stop early, as soon as the spread over the last half of the running estimate is at
+        most ``target_spread * |exponent|`` (0.05 is the +-5 % convergence of spec 4.1);
+        checked every 100 renormalisations from ``min_revolutions`` on. ``revolutions`` is
+        then the maximum; ``converged`` says whether the target was reached. None (default):
+        always run ``revolutions``.
+    min_revolutions : int
+        Renormalisations before an early stop may happen (default 2000, spec 4.1's minimum).
 
     Returns
     -------
@@ -122,6 +131,10 @@ def lyapunov(params: SimParams, *, revolutions: int = 2000, transient_revolution
         discard = min(10, revolutions // 4)
     if not (isinstance(discard, int) and 0 <= discard < revolutions // 2):
         raise ValueError(f"discard = {discard!r}; need an integer in [0, revolutions/2)")
+    if target_spread is not None and not (0 < target_spread < 1):
+        raise ValueError(f"target_spread = {target_spread!r}; need 0 < target_spread < 1")
+    if not (isinstance(min_revolutions, int) and min_revolutions >= 20):
+        raise ValueError(f"min_revolutions = {min_revolutions!r}; need an integer >= 20")
     if not (0 < margin < 0.5):
         raise ValueError(f"margin = {margin!r}; need 0 < margin < 0.5 (fraction of a revolution)")
     t_wall = time.perf_counter()
@@ -217,6 +230,10 @@ def lyapunov(params: SimParams, *, revolutions: int = 2000, transient_revolution
                     pert.sph[j, kn.SP_T0] = sr[sid] + off * (delta0 / d)
         if progress is not None and k % 10 == 0:
             progress(k / revolutions)
+        if target_spread is not None and k + 1 >= min_revolutions and (k + 1) % 100 == 0:
+            lam_k, spread_k = _spread(times, logs, t0)
+            if spread_k <= target_spread * abs(lam_k):
+                break
     if progress is not None:
         progress(1.0)
     t_arr = np.asarray(times)
@@ -241,15 +258,22 @@ def lyapunov(params: SimParams, *, revolutions: int = 2000, transient_revolution
     return LyapunovResult(
         exponent=lam, exponent_bits=lam / math.log(2.0), exponent_per_revolution=lam * t_rev,
         spread=spread, spread_std=float(np.std(half)), stderr=stderr,
-        converged=bool(spread <= 0.05 * abs(lam)), t_s=t_arr, log_stretch=l_arr,
+        converged=bool(spread <= (target_spread or 0.05) * abs(lam)), t_s=t_arr, log_stretch=l_arr,
         running=running, mean_revolution_s=float(t_rev), n_renormalisations=int(t_arr.size),
         skipped=skipped, delta0=delta0, params=params,
         settings=dict(revolutions=revolutions, transient_revolutions=transient_revolutions,
                       delta0=delta0, margin=margin, discard=discard, rtol=rtol, atol=atol,
-                      seed=seed,
+                      seed=seed, target_spread=target_spread, min_revolutions=min_revolutions,
                       coordinates="z = (theta1..theta_n, thetadot1..thetadot_n / omega0)"
                       + (" + omega0 * sphere release times" if crank else "")),
         wall_s=time.perf_counter() - t_wall)
+
+
+def _spread(times: list, logs: list, t0: float) -> tuple[float, float]:
+    """(running estimate at the end, half range of the running estimate over the last half)."""
+    running = np.cumsum(logs) / (np.asarray(times) - t0)
+    half = running[running.size // 2:]
+    return float(running[-1]), 0.5 * float(half.max() - half.min())
 
 
 def _shift_newest_sphere(pert: Trajectory, ref: Trajectory, dt: float) -> None:

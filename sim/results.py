@@ -131,7 +131,7 @@ class LyapunovResult:
     spread : float, nats/s; half the range of the running estimate over the last half of the run
     spread_std : float, nats/s; standard deviation of the running estimate over the last half
     stderr : float, nats/s; batch-means standard error (10 consecutive blocks of renormalisations)
-    converged : bool, spread <= 5 % of |exponent|
+    converged : bool, spread <= 5 % of |exponent| (or the target_spread asked of lyapunov)
     t_s : renormalisation times (s); log_stretch : ln(d_k / delta0) at each
     running : running estimate (nats/s) after each renormalisation (the convergence curve)
     mean_revolution_s : mean crank revolution time over the run (s)

@@ -1,0 +1,511 @@
+"""Parameter sweeps of the simulator: ground truth (and optional data-based estimates) per point.
+
+Index
+-----
+expand_grid(spec)                    the Cartesian product of {parameter: values} as a list of points
+SweepSettings                        ground-truth, record and analysis settings (frozen)
+point_key(point, settings)           stable identifier of a point under given settings (for resume)
+run_point(point, settings) -> dict   one table row; never raises (a failure is a row with its error)
+sweep(points, out, settings, ...)    run all points on local processes or a Dask cluster, resumable
+write_table(rows, path)              CSV (or Parquet, if pyarrow is installed), written whole
+plot_sweep(rows, path)               ground truth against omega0 (or another parameter)
+
+A point is a dict of SimParams fields (``omega0_rad_s``, ``kt_rule``, ...) plus ``material`` (the
+preset, default aluminum); short names ``omega0`` and ``M0`` are accepted. Each point's ground
+truth is ``sim.lyapunov`` run until its spread over the last half is at most
+``target_spread`` (5 % by default, the convergence of spec 4.1) or ``revolutions`` is reached.
+
+Engine: ``workers`` local processes (default: all cores), or, given ``scheduler`` (a
+dask.distributed address such as ``tcp://10.0.0.5:8786``), the cluster's workers through
+``Client.get_executor()``: the same concurrent.futures interface, so nothing else changes.
+
+Resume: every finished point is appended (by this process, one JSON line) to
+``<out>.journal.jsonl`` as it arrives. Re-running the same sweep reads the journal and the
+finished table, reuses every point whose key (parameters + ground-truth settings) is there with
+status ``ok``, and runs the rest (failed points are retried). The table is written only at the
+end, whole; the journal is then removed.
+
+Data-based estimates (``analyze``) go through the CSV contract: the point's record is written
+with ``sim.write_csv`` and analysed by the ``nolds-sc lyap --json`` command in a subprocess
+(``sim`` never imports ``nolds_sc``).
+"""
+from __future__ import annotations
+
+import concurrent.futures as cf
+import dataclasses
+import hashlib
+import io
+import itertools
+import json
+import math
+import multiprocessing
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+import traceback
+from dataclasses import dataclass
+from typing import Callable, Iterable, Mapping, Sequence
+
+from .io import atomic_write
+from .params import SimParams
+
+__all__ = ["expand_grid", "SweepSettings", "point_key", "run_point", "sweep", "write_table",
+           "read_table", "plot_sweep", "ALIASES"]
+
+ALIASES = {"omega0": "omega0_rad_s", "M0": "M0_N_m", "E": "E_Pa", "rho": "rho_kg_m3",
+           "e": "e_restitution", "kt": "kt_rule", "sphere": "sphere_model"}
+_FIELDS = {f.name: f for f in dataclasses.fields(SimParams)}
+_METHODS = ("rosenstein", "kantz", "wolf")
+
+
+def _canonical(name: str) -> str:
+    name = ALIASES.get(name, name.replace("-", "_"))
+    if name != "material" and name not in _FIELDS:
+        raise ValueError(f"unknown sweep parameter {name!r}; use a SimParams field "
+                         f"({', '.join(sorted(_FIELDS))}) or one of {sorted(ALIASES)}")
+    return name
+
+
+def expand_grid(spec: Mapping[str, Sequence]) -> list[dict]:
+    """Every combination of the values in ``spec`` ({name: values}), in row-major order."""
+    names = [_canonical(k) for k in spec]
+    if len(set(names)) != len(names):
+        raise ValueError(f"a parameter appears twice in the grid: {list(spec)}")
+    values = []
+    for k, v in spec.items():
+        v = list(v) if not isinstance(v, (str, bytes)) else [v]
+        if not v:
+            raise ValueError(f"grid parameter {k!r} has no values")
+        values.append(v)
+    return [dict(zip(names, combo)) for combo in itertools.product(*values)]
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class SweepSettings:
+    """How each point is computed. Ground-truth fields enter the point key; the rest do not
+    (changing the analysis reuses nothing: it is part of the key too, see ``point_key``).
+
+    revolutions, min_revolutions, target_spread : maximum and minimum renormalisations, and the
+        relative spread (half range over the last half) at which a point stops early.
+    transient_revolutions, delta0, rtol, atol, seed : as in ``sim.lyapunov``.
+    analyze : methods of ``nolds-sc lyap`` run on the point's record ((): ground truth only).
+    analyze_columns : record columns analysed (each with every method).
+    record_revolutions, dt_out : length (nominal revolutions after 100 transient ones) and
+        sampling interval (s) of the analysed record.
+    surrogates : IAAFT surrogates for the Rosenstein/Kantz verdict (0: none).
+    records_dir : keep the analysed records there (default: temporary, deleted).
+    """
+
+    revolutions: int = 8000
+    min_revolutions: int = 2000
+    target_spread: float | None = 0.05
+    transient_revolutions: int = 100
+    delta0: float = 1e-6
+    rtol: float = 1e-9
+    atol: float = 1e-11
+    seed: int = 0
+    analyze: tuple[str, ...] = ()
+    analyze_columns: tuple[str, ...] = ("y_c5_m",)
+    record_revolutions: int = 500
+    dt_out: float = 0.008
+    surrogates: int = 0
+    records_dir: str | None = None
+
+    def __post_init__(self):
+        bad = [m for m in self.analyze if m not in _METHODS]
+        if bad:
+            raise ValueError(f"unknown analysis method(s) {bad}; choose from {_METHODS}")
+        if self.min_revolutions > self.revolutions:
+            raise ValueError(f"min_revolutions {self.min_revolutions} > revolutions "
+                             f"{self.revolutions}")
+
+    def key_fields(self) -> dict:
+        d = dataclasses.asdict(self)
+        d.pop("records_dir")
+        d["analyze"] = list(d["analyze"])
+        d["analyze_columns"] = list(d["analyze_columns"])
+        return d
+
+
+def params_of(point: Mapping) -> SimParams:
+    """The SimParams of a point (preset ``material`` with the other entries changed)."""
+    from .params import preset, validate
+
+    changes = {_canonical(k): v for k, v in point.items()}
+    material = changes.pop("material", "aluminum")
+    omega0 = float(changes.pop("omega0_rad_s", 30.0))
+    for name, value in list(changes.items()):  # values from a CSV or the command line are text
+        typ = _FIELDS[name].type
+        if isinstance(value, str) and typ in ("float", "float | None"):
+            changes[name] = float(value)
+        elif isinstance(value, str) and typ == "int":
+            changes[name] = int(value)
+        elif isinstance(value, str) and typ == "bool":
+            changes[name] = value.lower() in ("1", "true", "yes")
+    p = preset(material, omega0, **changes)
+    validate(p)
+    return p
+
+
+def point_key(point: Mapping, settings: SweepSettings) -> str:
+    """12 hex digits identifying the point's parameters and the settings it was computed with."""
+    p = params_of(point).to_dict()
+    blob = json.dumps({"params": p, "settings": settings.key_fields()}, sort_keys=True,
+                      default=str)
+    return hashlib.sha1(blob.encode()).hexdigest()[:12]
+
+
+def _analyse(csv_path: str, column: str, method: str, surrogates: int) -> dict:
+    """Columns ``<column>_<method>_*`` from ``nolds-sc lyap --json`` on the record."""
+    pre = f"{column}_{method}_"
+    cmd = [sys.executable, "-m", "nolds_sc", "lyap", csv_path, "--column", column,
+           "--method", method, "--json"]
+    if surrogates and method != "wolf":
+        cmd += ["--surrogates", str(surrogates)]
+    try:
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=3600)
+    except (OSError, subprocess.TimeoutExpired) as exc:
+        return {pre + "error": f"{type(exc).__name__}: {exc}"}
+    if proc.returncode != 0:
+        msg = (proc.stderr.strip().splitlines() or [f"exit code {proc.returncode}"])[-1]
+        return {pre + "error": msg}
+    d = json.loads(proc.stdout)
+    lo, hi = d.get("ci95") or (None, None)
+    row = {pre + "exponent_nats_s": d.get("exponent"), pre + "ci_low": lo, pre + "ci_high": hi,
+           pre + "dim": d["params"].get("dim"), pre + "tau": d["params"].get("tau"),
+           pre + "divergence": d.get("divergence", "n/a"),
+           pre + "n_warnings": len(d.get("warnings", [])), pre + "error": ""}
+    if "surrogates" in d:
+        row[pre + "surrogate_p"] = d["surrogates"]["p_value"]
+        row[pre + "surrogate_reject"] = d["surrogates"]["reject"]
+    return row
+
+
+def run_point(point: Mapping, settings: SweepSettings) -> dict:
+    """Compute one point: a dict of its parameters, ground truth, estimates and status.
+
+    Never raises for a failing point: ``status`` is "error" and ``error`` holds the message.
+    """
+    from .lyapunov import lyapunov
+
+    t_wall = time.perf_counter()
+    row: dict = {"key": "", **{_canonical(k): v for k, v in point.items()},
+                 "status": "ok", "error": ""}
+    try:
+        row["key"] = point_key(point, settings)
+        p = params_of(point)
+        res = lyapunov(p, revolutions=settings.revolutions,
+                       min_revolutions=settings.min_revolutions,
+                       target_spread=settings.target_spread,
+                       transient_revolutions=settings.transient_revolutions,
+                       delta0=settings.delta0, rtol=settings.rtol, atol=settings.atol,
+                       seed=settings.seed)
+        row.update(gt_exponent_nats_s=res.exponent, gt_exponent_bits_s=res.exponent_bits,
+                   gt_exponent_per_revolution=res.exponent_per_revolution,
+                   gt_spread_nats_s=res.spread,
+                   gt_spread_rel=res.spread / abs(res.exponent) if res.exponent else math.inf,
+                   gt_stderr_nats_s=res.stderr, gt_converged=res.converged,
+                   gt_renormalisations=res.n_renormalisations, gt_skipped=res.skipped,
+                   mean_revolution_s=res.mean_revolution_s, gt_wall_s=res.wall_s)
+        if settings.analyze:
+            row.update(_record_and_analyse(p, row["key"], settings))
+    except Exception as exc:  # one failing point must not stop the sweep
+        row["status"] = "error"
+        tb = traceback.extract_tb(exc.__traceback__)
+        where = f" ({os.path.basename(tb[-1].filename)}:{tb[-1].lineno})" if tb else ""
+        row["error"] = f"{type(exc).__name__}: {exc}{where}"
+    row["wall_s"] = time.perf_counter() - t_wall
+    return row
+
+
+def _record_and_analyse(p: SimParams, key: str, settings: SweepSettings) -> dict:
+    from .io import write_csv
+    from .simulate import simulate
+
+    T = p.drop_period_s
+    transient = math.ceil(100 * T / settings.dt_out) * settings.dt_out
+    rec = simulate(p, t_end=transient + settings.record_revolutions * T,
+                   dt_out=settings.dt_out, transient=transient)
+    tmp = None
+    directory = settings.records_dir
+    if directory is None:
+        directory = tmp = tempfile.mkdtemp(prefix="sc-sim-sweep-")
+    try:
+        path = os.path.join(directory, f"{p.material}_w{p.omega0_rad_s:g}_{key}.csv")
+        write_csv(rec, path, columns=("t_s",) + tuple(settings.analyze_columns))
+        out = {"record": path if tmp is None else ""}
+        for col in settings.analyze_columns:
+            for method in settings.analyze:
+                out.update(_analyse(path, col, method, settings.surrogates))
+        return out
+    finally:
+        if tmp is not None:
+            shutil.rmtree(tmp, ignore_errors=True)
+
+
+# ---- engine ----
+
+class _Inline:
+    """A one-worker executor that runs each task when its result is asked for (no pickling)."""
+
+    def __init__(self):
+        self.futures = []
+
+    def submit(self, fn, *args):
+        f = cf.Future()
+        f.set_running_or_notify_cancel()
+        try:
+            f.set_result(fn(*args))
+        except BaseException as exc:  # noqa: BLE001 - handed to the caller via the future
+            f.set_exception(exc)
+        return f
+
+    def shutdown(self, wait=True, cancel_futures=False):
+        pass
+
+
+def open_executor(workers: int | None = None, scheduler: str | None = None):
+    """(executor, close) for local processes, one inline worker, or a Dask scheduler address."""
+    if scheduler is not None:
+        try:
+            from dask.distributed import Client
+        except ImportError:
+            raise ValueError("a scheduler address needs dask.distributed: "
+                             "pip install 'dask[distributed]'") from None
+        client = Client(scheduler, set_as_default=False, timeout="30s")
+        return client.get_executor(), client.close
+    n = os.cpu_count() or 1 if workers is None else int(workers)
+    if n < 1:
+        raise ValueError(f"workers = {workers!r}; need at least 1")
+    if n == 1:
+        ex = _Inline()
+        return ex, ex.shutdown
+    ex = cf.ProcessPoolExecutor(max_workers=n, mp_context=multiprocessing.get_context("spawn"))
+    return ex, lambda: ex.shutdown(wait=True, cancel_futures=True)
+
+
+def _journal_path(out: str) -> str:
+    return out + ".journal.jsonl"
+
+
+def _load_done(out: str) -> dict[str, dict]:
+    done: dict[str, dict] = {}
+    if os.path.exists(out):
+        try:
+            for r in read_table(out):
+                if r.get("status") == "ok" and r.get("key"):
+                    done[r["key"]] = r
+        except (OSError, ValueError):
+            pass  # an unreadable old table: recompute
+    jp = _journal_path(out)
+    if os.path.exists(jp):
+        with open(jp, encoding="utf-8") as fh:
+            for line in fh:
+                try:
+                    r = json.loads(line)
+                except json.JSONDecodeError:  # a line cut by an interruption
+                    continue
+                if r.get("status") == "ok" and r.get("key"):
+                    done[r["key"]] = r
+    return done
+
+
+def sweep(points: Iterable[Mapping], out: str, settings: SweepSettings = SweepSettings(), *,
+          workers: int | None = None, scheduler: str | None = None,
+          progress: Callable[[int, int, dict], None] | None = None) -> list[dict]:
+    """Run every point (resuming from ``out``), write the table to ``out`` and return its rows.
+
+    Parameters
+    ----------
+    points : iterable of dict
+        From ``expand_grid`` or any list of parameter dicts.
+    out : str
+        Table path, ``.csv`` or ``.parquet``; its journal is ``out + ".journal.jsonl"``.
+    settings : SweepSettings
+    workers : int, optional
+        Local processes (default: all cores; 1 runs inline). Ignored with ``scheduler``.
+    scheduler : str, optional
+        Address of a dask.distributed scheduler: run the points on its workers.
+    progress : callable, optional
+        ``progress(done, total, row)`` after each point (reused points count as done at once).
+
+    Returns
+    -------
+    list of dict
+        One row per point, in the order of ``points``; failing points have status "error".
+    """
+    points = [dict(p) for p in points]
+    if not points:
+        raise ValueError("the sweep has no points")
+    out = os.fspath(out)
+    directory = os.path.dirname(os.path.abspath(out))
+    if not os.path.isdir(directory):
+        raise ValueError(f"output directory {directory!r} does not exist")
+    if out.endswith(".parquet"):
+        try:
+            import pyarrow  # noqa: F401
+        except ImportError:
+            raise ValueError("a .parquet table needs pyarrow (pip install pyarrow); "
+                             "or write .csv") from None
+    if settings.records_dir is not None and not os.path.isdir(settings.records_dir):
+        raise ValueError(f"records directory {settings.records_dir!r} does not exist")
+    keys = [point_key(p, settings) for p in points]  # also validates every point up front
+    done = _load_done(out)
+    rows: dict[str, dict] = {k: done[k] for k in keys if k in done}
+    todo = [(k, p) for k, p in zip(keys, points) if k not in rows]
+    total = len(set(keys))
+    if progress is not None:
+        for r in rows.values():
+            progress(len(rows), total, r)
+    if todo:
+        executor, close = open_executor(workers, scheduler)
+        try:
+            with open(_journal_path(out), "a", encoding="utf-8") as journal:
+                futures = {}
+                for k, p in todo:
+                    if k not in futures.values():
+                        futures[executor.submit(run_point, p, settings)] = k
+                for fut in cf.as_completed(futures):
+                    k = futures[fut]
+                    try:
+                        row = fut.result()
+                    except Exception as exc:  # the worker itself died
+                        point = dict(zip(keys, points))[k]
+                        row = {"key": k, **{_canonical(a): v for a, v in point.items()},
+                               "status": "error", "error": f"{type(exc).__name__}: {exc}"}
+                    rows[k] = row
+                    journal.write(json.dumps(row, default=_json_default) + "\n")
+                    journal.flush()
+                    if progress is not None:
+                        progress(len(rows), total, row)
+        finally:
+            close()
+    ordered = [rows[k] for k in dict.fromkeys(keys)]
+    write_table(ordered, out)
+    try:
+        os.remove(_journal_path(out))
+    except FileNotFoundError:
+        pass
+    return ordered
+
+
+def _json_default(v):
+    if hasattr(v, "item"):
+        return v.item()
+    return str(v)
+
+
+# ---- table I/O ----
+
+def _columns(rows: Sequence[dict]) -> list[str]:
+    return list(dict.fromkeys(c for r in rows for c in r))
+
+
+def write_table(rows: Sequence[dict], path: str) -> None:
+    """Write rows (dicts) as one tidy table: CSV, or Parquet for a ``.parquet`` path."""
+    cols = _columns(rows)
+    if path.endswith(".parquet"):
+        import pandas as pd
+
+        buf = io.BytesIO()
+        pd.DataFrame(rows, columns=cols).to_parquet(buf, index=False)
+        _atomic_bytes(path, buf.getvalue())
+        return
+    import csv
+
+    def emit(fh):
+        w = csv.DictWriter(fh, fieldnames=cols, lineterminator="\n")
+        w.writeheader()
+        for r in rows:
+            w.writerow({c: _cell(r.get(c, "")) for c in cols})
+    atomic_write(path, emit)
+
+
+def _cell(v):
+    if isinstance(v, float):  # numpy floats too
+        return "" if math.isnan(v) else repr(float(v))
+    return v
+
+
+def read_table(path: str) -> list[dict]:
+    """Rows of a table written by ``write_table`` (numbers parsed, empty cells None)."""
+    if path.endswith(".parquet"):
+        import pandas as pd
+
+        return pd.read_parquet(path).to_dict("records")
+    import csv
+
+    with open(path, newline="", encoding="utf-8") as fh:
+        return [{k: _parse(v) for k, v in r.items()} for r in csv.DictReader(fh)]
+
+
+def _parse(v: str):
+    if v == "":
+        return None
+    if v in ("True", "False"):
+        return v == "True"
+    try:
+        f = float(v)
+    except ValueError:
+        return v
+    return int(f) if f.is_integer() and "." not in v and "e" not in v.lower() else f
+
+
+# ---- figure ----
+
+def plot_sweep(rows: Sequence[dict], path: str, *, x: str = "omega0_rad_s",
+               y: str = "gt_exponent_nats_s") -> None:
+    """Ground truth (+- 2 batch-means standard errors) against ``x``, one line per combination
+    of the other varied parameters; points that did not converge are drawn hollow."""
+    import matplotlib
+
+    matplotlib.use("Agg", force=True)
+    import matplotlib.pyplot as plt
+
+    ok = [r for r in rows if r.get("status") == "ok" and r.get(y) is not None]
+    varied = [c for c in _columns(rows) if c not in (x, "key", "status", "error")
+              and not c.startswith(("gt_", "wall_s", "mean_revolution", "record"))
+              and "_exponent" not in c and not c.startswith(("y_c5", "x_c5"))
+              and len({str(r.get(c)) for r in rows}) > 1]
+    groups: dict[tuple, list[dict]] = {}
+    for r in ok:
+        groups.setdefault(tuple(str(r.get(c)) for c in varied), []).append(r)
+    fig, ax = plt.subplots(figsize=(7.5, 4.8), layout="constrained")
+    for g, rs in sorted(groups.items()):
+        rs = sorted(rs, key=lambda r: float(r[x]))
+        xs = [float(r[x]) for r in rs]
+        ys = [float(r[y]) for r in rs]
+        es = [2 * float(r.get("gt_stderr_nats_s") or 0.0) for r in rs]
+        label = ", ".join(f"{c}={v}" for c, v in zip(varied, g)) or "ground truth"
+        line = ax.errorbar(xs, ys, yerr=es, marker="o", ms=4, capsize=2, label=label)
+        hollow = [(a, b) for a, b, r in zip(xs, ys, rs) if not r.get("gt_converged")]
+        if hollow:
+            ax.plot(*zip(*hollow), "o", ms=7, mfc="white", color=line[0].get_color())
+    failed = len(rows) - len(ok)
+    ax.set_xlabel("omega0 [rad/s]" if x == "omega0_rad_s" else x)
+    ax.set_ylabel("largest Lyapunov exponent [nats/s]" if y == "gt_exponent_nats_s" else y)
+    ax.set_title("model's own largest exponent (two-trajectory, +-2 s.e.; hollow: not "
+                 "converged to the target)" + (f"; {failed} failed" if failed else ""),
+                 fontsize=9)
+    ax.axhline(0.0, color="0.6", lw=0.8)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=120)
+    plt.close(fig)
+    _atomic_bytes(path, buf.getvalue())
+
+
+def _atomic_bytes(path: str, data: bytes) -> None:
+    directory = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(prefix=".tmp_", dir=directory)
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+        os.replace(tmp, path)
+    except BaseException:
+        os.unlink(tmp)
+        raise

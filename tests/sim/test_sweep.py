@@ -1,0 +1,117 @@
+"""Sweeps: grid expansion, resume, error rows, the table, and the Dask path on a LocalCluster.
+
+The ground-truth numbers themselves are tested in test_lyapunov.py; here the points are short
+(20-30 renormalisations after 2 transient revolutions) because only the machinery is checked.
+"""
+import json
+import os
+
+import pytest
+
+from sim import sweep as sw
+
+FAST = sw.SweepSettings(revolutions=30, min_revolutions=20, transient_revolutions=2)
+
+
+def test_expand_grid_is_the_cartesian_product_with_canonical_names():
+    pts = sw.expand_grid({"material": ["aluminum", "steel"], "omega0": [25.0, 30.0, 35.0]})
+    assert len(pts) == 6
+    assert pts[0] == {"material": "aluminum", "omega0_rad_s": 25.0}
+    assert pts[-1] == {"material": "steel", "omega0_rad_s": 35.0}
+    with pytest.raises(ValueError, match="unknown sweep parameter 'omega'"):
+        sw.expand_grid({"omega": [1.0]})
+    with pytest.raises(ValueError, match="appears twice"):
+        sw.expand_grid({"omega0": [1.0], "omega0_rad_s": [2.0]})
+
+
+def test_point_key_depends_on_parameters_and_ground_truth_settings_only():
+    p = {"material": "steel", "omega0": 30.0}
+    k = sw.point_key(p, FAST)
+    assert k == sw.point_key({"omega0_rad_s": 30.0, "material": "steel"}, FAST)
+    assert k != sw.point_key({"material": "steel", "omega0": 31.0}, FAST)
+    assert k != sw.point_key(p, sw.SweepSettings(revolutions=31, min_revolutions=20,
+                                                 transient_revolutions=2))
+    assert k == sw.point_key(p, sw.SweepSettings(revolutions=30, min_revolutions=20,
+                                                 transient_revolutions=2, records_dir="/tmp"))
+
+
+def test_a_failing_point_is_recorded_and_the_sweep_goes_on(tmp_path, monkeypatch):
+    import sys
+
+    out = str(tmp_path / "t.csv")
+    good = {"material": "aluminum", "omega0": 30.0}
+    # impossible parameters (the drop line misses the rod) are refused before anything runs
+    with pytest.raises(ValueError, match="impact_distance"):
+        sw.sweep([good, {**good, "impact_distance_m": 10.0}], out, FAST, workers=1)
+    assert not os.path.exists(out)
+    # a point that fails while it runs gives an error row; the others are computed
+    module = sys.modules["sim.lyapunov"]
+    real = module.lyapunov
+
+    def flaky(params, **kw):
+        if params.omega0_rad_s == 31.0:
+            raise RuntimeError("no impact within 2.03 s")
+        return real(params, **kw)
+
+    monkeypatch.setattr(module, "lyapunov", flaky)
+    rows = sw.sweep([good, {**good, "omega0": 31.0}, {**good, "omega0": 32.0}], out, FAST,
+                    workers=1)
+    assert [r["status"] for r in rows] == ["ok", "error", "ok"]
+    assert rows[1]["error"].startswith("RuntimeError: no impact within 2.03 s")
+    table = sw.read_table(out)
+    assert [r["status"] for r in table] == ["ok", "error", "ok"]
+    assert table[0]["gt_exponent_nats_s"] == pytest.approx(rows[0]["gt_exponent_nats_s"],
+                                                           rel=1e-12)
+    # the failed point is retried on the next run, the finished ones are reused
+    monkeypatch.setattr(module, "lyapunov", real)
+    again = sw.sweep([good, {**good, "omega0": 31.0}, {**good, "omega0": 32.0}], out, FAST,
+                     workers=1)
+    assert [r["status"] for r in again] == ["ok", "ok", "ok"]
+    assert again[0]["wall_s"] == pytest.approx(rows[0]["wall_s"])
+
+
+def test_resume_reuses_finished_points_and_runs_only_the_rest(tmp_path):
+    out = str(tmp_path / "r.csv")
+    first = sw.expand_grid({"material": ["aluminum"], "omega0": [30.0]})
+    rows1 = sw.sweep(first, out, FAST, workers=1)
+    # an interrupted run left one finished point in the journal, nothing in the table
+    os.rename(out, out + ".old")
+    with open(sw._journal_path(out), "w") as fh:
+        fh.write(json.dumps(rows1[0]) + "\n")
+        fh.write('{"key": "cut-off line')  # a line cut by the interruption is ignored
+    calls = []
+    both = sw.expand_grid({"material": ["aluminum"], "omega0": [30.0, 35.0]})
+    rows2 = sw.sweep(both, out, FAST, workers=1, progress=lambda d, n, r: calls.append(r))
+    assert rows2[0]["wall_s"] == rows1[0]["wall_s"]  # reused, not recomputed
+    assert rows2[1]["omega0_rad_s"] == 35.0 and rows2[1]["status"] == "ok"
+    assert not os.path.exists(sw._journal_path(out))
+    # a third run finds everything in the table and computes nothing
+    rows3 = sw.sweep(both, out, FAST, workers=1)
+    assert [r["wall_s"] for r in rows3] == pytest.approx([r["wall_s"] for r in rows2])
+
+
+def test_local_processes_and_dask_cluster_give_the_same_rows(tmp_path):
+    distributed = pytest.importorskip("dask.distributed")
+    pts = sw.expand_grid({"material": ["aluminum", "steel"], "omega0": [30.0]})
+    local = sw.sweep(pts, str(tmp_path / "local.csv"), FAST, workers=2)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster:
+        remote = sw.sweep(pts, str(tmp_path / "dask.csv"), FAST,
+                          scheduler=cluster.scheduler_address)
+    for a, b in zip(local, remote):
+        assert a["key"] == b["key"]
+        assert a["gt_exponent_nats_s"] == b["gt_exponent_nats_s"]  # deterministic model
+
+
+def test_cli_sweep_writes_the_table_and_the_figure(tmp_path):
+    from sim.cli import main
+
+    out, png = tmp_path / "s.csv", tmp_path / "s.png"
+    rc = main(["sweep", "--grid", "omega0=25:35:2", "--revolutions", "30",
+               "--min-revolutions", "20", "--transient-revolutions", "2", "--workers", "1",
+               "--quiet", "-o", str(out), "--plot", str(png)])
+    assert rc == 0
+    rows = sw.read_table(str(out))
+    assert [r["omega0_rad_s"] for r in rows] == [25.0, 35.0]
+    assert png.stat().st_size > 10_000
+    assert main(["sweep", "--grid", "omega=1,2", "-o", str(out)]) == 2
