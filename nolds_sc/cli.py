@@ -67,8 +67,14 @@ def _column(text: str):
     return int(text) if text.lstrip("-").isdigit() else text
 
 
-def _add_input(p):
-    p.add_argument("file", metavar="FILE", help="CSV, whitespace text (.txt/.dat) or .npy record")
+def _add_input(p, many=False):
+    if many:
+        p.add_argument("file", metavar="FILE", nargs="+",
+                       help="CSV, whitespace text (.txt/.dat) or .npy record; several files or a "
+                            "quoted glob ('data/sim_*.csv') are analysed in parallel, one row each")
+    else:
+        p.add_argument("file", metavar="FILE",
+                       help="CSV, whitespace text (.txt/.dat) or .npy record")
     p.add_argument("--column", type=_column, default=None,
                    help="column name or 0-based index (default: first non-time column)")
     g = p.add_mutually_exclusive_group()
@@ -89,6 +95,18 @@ def _add_embedding(p, names=("dim", "tau", "theiler")):
         p.add_argument(f"--{name}", type=_auto_int, default=None, metavar=metavar, help=text)
 
 
+def _add_batch(p, table=True):
+    g = p.add_argument_group("several files")
+    g.add_argument("--workers", type=int, default=None,
+                   help="parallel processes when several files are given (default: all cores)")
+    g.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                   help="run the files on this dask.distributed scheduler (tcp://host:8786) "
+                        "instead of local processes")
+    if table:
+        g.add_argument("--table", default=None, metavar="OUT.csv",
+                       help="also write the one-row-per-file table as CSV")
+
+
 def _add_output(p, plot_help):
     p.add_argument("--json", action="store_true", help="print one JSON object instead of text")
     p.add_argument("--plot", metavar="OUT.png", default=None, help=plot_help)
@@ -105,7 +123,7 @@ def build_parser() -> argparse.ArgumentParser:
         description="Largest Lyapunov exponent of one column of FILE, with its divergence curve, "
                     "an automatically chosen fit range, a 95 % interval and warnings.",
         epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
-    _add_input(p)
+    _add_input(p, many=True)
     _add_embedding(p)
     p.add_argument("--max-steps", type=int, default=None,
                    help="steps to follow neighbours (default: until the curve saturates)")
@@ -121,7 +139,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--curve", metavar="OUT.csv", default=None,
                    help="write the divergence curve (k, t, log divergence, pairs, in_fit)")
     _add_output(p, "write a figure of the curve and fit")
-    p.set_defaults(func=_cmd_lyap)
+    _add_batch(p)
+    p.set_defaults(func=_cmd_lyap, batch=_lyap_row)
 
     p = sub.add_parser(
         "lyapspec", help="the Lyapunov spectrum (local linear maps, QR), spurious ones flagged",
@@ -141,8 +160,9 @@ def build_parser() -> argparse.ArgumentParser:
         description="Embedding choice, Rosenstein, Kantz and Wolf exponents with intervals, the "
                     "Lyapunov spectrum, a surrogate test, the power spectrum, a Poincaré section "
                     "and the phase portrait of one column, written to DIR as PNG figures, "
-                    "summary.json and index.html. Progress goes to stderr.")
-    _add_input(p)
+                    "summary.json and index.html. Progress goes to stderr. With several "
+                    "files, each gets DIR/<name>/ and DIR gets summary.csv and index.html.")
+    _add_input(p, many=True)
     p.add_argument("-o", "--output", required=True, metavar="DIR", help="output directory")
     sec = p.add_mutually_exclusive_group()
     sec.add_argument("--phase-column", type=_column, default=None,
@@ -152,7 +172,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--surrogates", type=int, default=19, metavar="N",
                    help="IAAFT surrogates for the nonlinearity test (0 to skip; default 19)")
     p.add_argument("--quiet", action="store_true", help="no progress on stderr")
-    p.set_defaults(func=_cmd_report)
+    _add_batch(p, table=False)
+    p.set_defaults(func=_cmd_report, batch=_report_row)
 
     p = sub.add_parser(
         "plot", help="a figure of a record: phase portrait, time series, spectrum, section",
@@ -385,7 +406,9 @@ def _read(args):
     return read_series(args.file, column=args.column, time_column=args.time_column, dt=args.dt)
 
 
-def _emit(args, payload: dict, text: str, outputs: dict) -> int:
+def _emit(args, payload: dict, text: str, outputs: dict):
+    if getattr(args, "capture", False):  # one file of a batch: hand the payload back
+        return payload
     out = json.dumps(payload, allow_nan=False) if args.json else text
     _write_all(outputs)
     print(out)
@@ -568,6 +591,8 @@ def _cmd_report(args) -> int:
                                   progress=progress)
     os.makedirs(out_dir, exist_ok=True)
     _write_all({os.path.join(out_dir, name): data for name, data in files.items()})
+    if getattr(args, "capture", False):
+        return dict(summary, output=out_dir)
     if not args.quiet:
         print(f"nolds-sc report: done in {time.perf_counter() - t0:.1f} s", file=sys.stderr)
     ros = summary["exponents"]["rosenstein"]
@@ -779,6 +804,172 @@ def _cmd_dim(args) -> int:
     return _emit(args, payload, text, outputs)
 
 
+# ---- several files: one row each, on local processes or a Dask cluster ----
+
+def _batch_one(args):
+    """Run one file's command in a worker; a user-facing error becomes {"file", "error"}."""
+    try:
+        return args.func(args)
+    except (CLIError, ValueError, TypeError, OSError) as exc:
+        return {"file": args.file, "error": str(exc) or exc.__class__.__name__}
+
+
+def _lyap_row(path, d) -> dict:
+    p = d.get("params", {})
+    lo, hi = d.get("ci95") or (None, None)
+    row = {"file": path, "method": d.get("method"), "exponent": d.get("exponent"),
+           "ci95_low": lo, "ci95_high": hi, "exponent_bits": d.get("exponent_bits"),
+           "exponent_per_sample": d.get("exponent_per_sample"), "dim": p.get("dim"),
+           "tau": p.get("tau"), "theiler": p.get("theiler"), "dt": p.get("dt"),
+           "divergence": d.get("divergence"), "r2": (d.get("fit") or {}).get("r2"),
+           "n_points": d.get("n_points"), "n_warnings": len(d.get("warnings", [])),
+           "warnings": " | ".join(d.get("warnings", []))}
+    if "surrogates" in d:
+        row["surrogate_p"] = d["surrogates"]["p_value"]
+        row["surrogate_reject"] = d["surrogates"]["reject"]
+    return row
+
+
+def _report_row(path, d) -> dict:
+    ex = d.get("exponents", {})
+    spec = d.get("spectrum", {})
+    row = {"file": path, "output": d.get("output"), "column": d.get("column"),
+           "n_samples": d.get("n_samples"), "dim": d.get("embedding", {}).get("dim"),
+           "tau": d.get("embedding", {}).get("tau")}
+    for m in ("rosenstein", "kantz", "wolf"):
+        row[f"{m}_exponent"] = ex.get(m, {}).get("exponent")
+        lo, hi = ex.get(m, {}).get("ci95") or (None, None)
+        row[f"{m}_ci95_low"], row[f"{m}_ci95_high"] = lo, hi
+    row["spectrum_lambda1"] = (spec.get("exponents") or [None])[0]
+    row["spectrum_zero_index"] = spec.get("zero")
+    row["broadband"] = d.get("power_spectrum", {}).get("broadband")
+    row["surrogate_reject"] = d.get("surrogates", {}).get("reject")
+    return row
+
+
+def _table_csv(rows) -> bytes:
+    import csv
+
+    cols = list(dict.fromkeys(c for r in rows for c in r))
+    buf = _io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=cols, lineterminator="\n")
+    w.writeheader()
+    for r in rows:
+        w.writerow({c: "" if r.get(c) is None else r.get(c) for c in cols})
+    return buf.getvalue().encode()
+
+
+def _run_batch(args, files) -> int:
+    from .engine import map_ordered
+
+    for opt in ("curve", "plot"):
+        if getattr(args, opt, None):
+            raise CLIError(f"--{opt} takes one FILE, not {len(files)}; `nolds-sc report` draws "
+                           "the figures of several files")
+    table = getattr(args, "table", None)
+    if table:
+        for f in files:
+            if os.path.exists(f) and os.path.exists(table) and os.path.samefile(f, table):
+                raise CLIError(f"--table {table} is an input file; choose another output path")
+    report = args.command == "report"
+    if report:
+        if os.path.exists(args.output) and not os.path.isdir(args.output):
+            raise CLIError(f"-o {args.output} exists and is not a directory")
+        os.makedirs(args.output, exist_ok=True)
+    jobs, names = [], set()
+    for f in files:
+        a = argparse.Namespace(**vars(args))
+        a.file, a.capture = f, True
+        if report:
+            stem = os.path.splitext(os.path.basename(f))[0]
+            name, k = stem, 2
+            while name in names:
+                name, k = f"{stem}-{k}", k + 1
+            names.add(name)
+            a.output, a.quiet = os.path.join(args.output, name), True
+        jobs.append(a)
+
+    def progress(done, total, result):
+        bad = not isinstance(result, dict) or "error" in result
+        print(f"nolds-sc {args.command}: [{done}/{total}] "
+              f"{'failed' if bad else 'done'}", file=sys.stderr, flush=True)
+
+    results = map_ordered(_batch_one, jobs, workers=args.workers, scheduler=args.scheduler,
+                          progress=progress)
+    rows, payloads = [], []
+    for f, r in zip(files, results):
+        if not isinstance(r, dict):  # an unexpected failure inside the worker
+            r = {"file": f, "error": f"{type(r).__name__}: {r}"}
+        payloads.append(r)
+        rows.append({"file": f, "error": r["error"]} if "error" in r else args.batch(f, r))
+    failed = [r for r in rows if r.get("error")]
+    outputs = {}
+    if table:
+        outputs[table] = _table_csv(rows)
+    if report:
+        outputs[os.path.join(args.output, "summary.csv")] = _table_csv(rows)
+        outputs[os.path.join(args.output, "index.html")] = _batch_html(rows, args.output).encode()
+    _write_all(outputs)
+    if getattr(args, "json", False):
+        print(json.dumps({"files": payloads, "n_files": len(files), "n_failed": len(failed)},
+                         allow_nan=False, default=str))
+    else:
+        print(_batch_text(rows, report))
+    for r in failed:
+        msg = r["error"] if r["file"] in r["error"] else f"{r['file']}: {r['error']}"
+        print(f"nolds-sc: error: {msg}", file=sys.stderr)
+    return 2 if failed else 0
+
+
+def _batch_text(rows, report) -> str:
+    if report:
+        head = f"{'file':<34} {'rosenstein':>11} {'kantz':>9} {'wolf':>9} {'lambda1':>9}  output"
+        lines = [head]
+        for r in rows:
+            if r.get("error"):
+                lines.append(f"{r['file']:<34} error: {r['error']}")
+                continue
+            lines.append(f"{r['file']:<34} {_fmt(r['rosenstein_exponent']):>11} "
+                         f"{_fmt(r['kantz_exponent']):>9} {_fmt(r['wolf_exponent']):>9} "
+                         f"{_fmt(r['spectrum_lambda1']):>9}  {r['output']}")
+        return "\n".join(lines)
+    lines = [f"{'file':<34} {'exponent':>9} {'95 % interval':>21} {'dim':>3} {'tau':>3} "
+             f"{'theiler':>7}  {'divergence':<15} warnings"]
+    for r in rows:
+        if r.get("error"):
+            lines.append(f"{r['file']:<34} error: {r['error']}")
+            continue
+        ci = f"[{_fmt(r['ci95_low'])}, {_fmt(r['ci95_high'])}]"
+        lines.append(f"{r['file']:<34} {_fmt(r['exponent']):>9} {ci:>21} {r['dim']:>3} "
+                     f"{r['tau']:>3} {r['theiler']:>7}  {str(r['divergence'] or '-'):<15} "
+                     f"{r['n_warnings']}")
+    lines.append("exponents in nats per time unit of each file; warnings: count (see --json or "
+                 "--table for the text)")
+    return "\n".join(lines)
+
+
+def _batch_html(rows, out_dir) -> str:
+    import html
+
+    cells = []
+    for r in rows:
+        if r.get("error"):
+            cells.append(f"<tr><td>{html.escape(r['file'])}</td><td colspan=5>error: "
+                         f"{html.escape(r['error'])}</td></tr>")
+            continue
+        link = os.path.relpath(os.path.join(r["output"], "index.html"), out_dir)
+        cells.append("<tr><td><a href=\"{}\">{}</a></td>{}</tr>".format(
+            html.escape(link), html.escape(r["file"]),
+            "".join(f"<td>{_fmt(r[c])}</td>" for c in ("rosenstein_exponent", "kantz_exponent",
+                                                       "wolf_exponent", "spectrum_lambda1"))
+            + f"<td>{html.escape(str(r['broadband']))}</td>"))
+    return ("<!doctype html><meta charset=utf-8><title>nolds-sc reports</title>"
+            "<h1>nolds-sc reports</h1><table border=1 cellpadding=4><tr><th>file</th>"
+            "<th>Rosenstein</th><th>Kantz</th><th>Wolf</th><th>&lambda;<sub>1</sub></th>"
+            "<th>spectrum class</th></tr>" + "".join(cells) + "</table>"
+            "<p>Exponents in nats per time unit of each file; summary.csv has every column.</p>")
+
+
 def main(argv=None) -> int:
     """Run the CLI with `argv` (default sys.argv[1:]) and return the exit code."""
     parser = build_parser()
@@ -787,6 +978,13 @@ def main(argv=None) -> int:
     except SystemExit as exc:  # argparse prints its own message
         return int(exc.code) if isinstance(exc.code, int) else 2
     try:
+        if getattr(args, "batch", None) is not None:
+            from .engine import expand_paths
+
+            files = expand_paths(args.file)
+            if len(files) > 1 or getattr(args, "table", None):
+                return _run_batch(args, files)
+            args.file = files[0]
         return args.func(args)
     except BrokenPipeError:  # output piped into e.g. `head`, which closed early
         sys.stderr.close()
