@@ -42,3 +42,30 @@ def test_stretches_do_not_depend_on_delta0_in_the_linear_regime():
     a = sim.lyapunov(p, revolutions=22, transient_revolutions=20, delta0=1e-6, discard=10)
     b = sim.lyapunov(p, revolutions=22, transient_revolutions=20, delta0=1e-5, discard=10)
     np.testing.assert_allclose(a.log_stretch[:10], b.log_stretch[:10], atol=0.05)
+
+
+def test_sweep_tolerances_keep_the_stretches_of_the_default_ones():
+    # The sweeps use rtol 1e-8 with delta0 1e-5 (1.5x faster than rtol 1e-9 / delta0 1e-6): the
+    # integration error grows with rtol, so delta0 grows with it to keep the noise-to-separation
+    # ratio of the validated default. Check: on the same reference trajectory (same rtol),
+    # delta0 = 1e-5 and 1e-4 give the same stretches, so 1e-5 is neither noise- nor
+    # nonlinearity-dominated at rtol 1e-8.
+    p = sim.aluminum(30.0)
+    kw = dict(revolutions=22, transient_revolutions=20, discard=10, rtol=1e-8, atol=1e-10)
+    a = sim.lyapunov(p, delta0=1e-5, **kw)
+    b = sim.lyapunov(p, delta0=1e-4, **kw)
+    np.testing.assert_allclose(a.log_stretch[:10], b.log_stretch[:10], atol=0.05)
+
+
+def test_target_spread_stops_early_and_reports_it():
+    p = sim.steel(30.0)
+    r = sim.lyapunov(p, revolutions=400, min_revolutions=100, target_spread=0.99,
+                     transient_revolutions=5)
+    # checked every 100 renormalisations from min_revolutions on: stops at the first check
+    # whose spread is within the (loose) target
+    assert r.n_renormalisations + r.settings["discard"] + r.skipped in (100, 200, 300)
+    assert r.converged == (r.spread <= 0.99 * abs(r.exponent))
+    assert r.converged
+    assert r.settings["target_spread"] == 0.99
+    with pytest.raises(ValueError, match="target_spread"):
+        sim.lyapunov(p, revolutions=40, target_spread=1.5)
