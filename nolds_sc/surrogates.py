@@ -30,7 +30,21 @@ from .embed import delay_embed
 from .results import SurrogateResult
 from .theiler import default_theiler
 
-__all__ = ["iaaft", "prediction_error", "surrogate_test"]
+__all__ = ["iaaft", "prediction_error", "surrogate_test", "fast_length"]
+
+
+def fast_length(n: int) -> int:
+    """The largest length <= n whose FFT is fast (prime factors 2, 3, 5, 7 and 11 only).
+
+    An FFT of a length with a large prime factor is 10-20 times slower (27626 = 2 x 19 x 727:
+    6.9 ms against 0.48 ms for 27648 here), and IAAFT does two per iteration.
+    """
+    from scipy.fft import next_fast_len
+
+    m = int(n)
+    while m > 1 and next_fast_len(m, real=False) != m:
+        m -= 1
+    return m
 
 
 def iaaft(x, *, random_state=None, max_iter: int = 1000, rtol: float = 1e-10) -> np.ndarray:
@@ -40,16 +54,18 @@ def iaaft(x, *, random_state=None, max_iter: int = 1000, rtol: float = 1e-10) ->
     sorted values (keeping the ranks) until the ranks stop changing or `max_iter` iterations.
     The result has exactly the values of `x`, reordered.
     """
+    from scipy import fft
+
     x = as_series(x)
     rng = as_rng(random_state)
     sorted_x = np.sort(x)
-    amplitude = np.abs(np.fft.rfft(x))
+    amplitude = np.abs(fft.rfft(x))
     y = rng.permutation(x)
     ranks = np.argsort(np.argsort(y))
     for _ in range(check_int(max_iter, "max_iter", minimum=1)):
-        spec = np.fft.rfft(y)
+        spec = fft.rfft(y)
         phases = spec / np.maximum(np.abs(spec), 1e-300)
-        r = np.fft.irfft(amplitude * phases, x.size)
+        r = fft.irfft(amplitude * phases, x.size)
         new_ranks = np.argsort(np.argsort(r))
         y = sorted_x[new_ranks]
         if np.array_equal(new_ranks, ranks):
@@ -114,8 +130,15 @@ def surrogate_test(x, statistic="prediction_error", *, n_surrogates: int = 19,
     Returns
     -------
     SurrogateResult
+
+    Notes
+    -----
+    The data are first cut to ``fast_length(len(x))`` samples (dropping typically a few
+    samples, never more than 2 % above 1000 samples), so that the FFTs of the IAAFT iteration are
+    fast; data and surrogates are compared at that same length.
     """
     x = as_series(x)
+    x = x[: fast_length(x.size)]
     n_surrogates = check_int(n_surrogates, "n_surrogates", minimum=1)
     if kind != "iaaft":
         raise ValueError(f"unknown surrogate kind {kind!r}; use 'iaaft'")

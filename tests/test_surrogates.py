@@ -78,3 +78,19 @@ def test_bad_inputs():
         surrogate_test(np.arange(100.0), dim=2, kind="aaft")
     with pytest.raises(ValueError, match="unknown statistic"):
         surrogate_test(np.arange(100.0), "entropy")
+
+
+def test_fast_length_is_the_largest_11_smooth_length_not_above_n():
+    from nolds_sc.surrogates import fast_length
+
+    def smooth(m):
+        for p in (2, 3, 5, 7, 11):
+            while m % p == 0:
+                m //= p
+        return m == 1
+
+    for n in (1, 2, 97, 1000, 27626, 33001, 65536):
+        m = fast_length(n)
+        assert m <= n and smooth(m)
+        assert not any(smooth(k) for k in range(m + 1, n + 1))
+    assert fast_length(27626) == 27500  # 2 x 19 x 727 -> 2^2 x 5^4 x 11

@@ -115,3 +115,17 @@ def test_cli_sweep_writes_the_table_and_the_figure(tmp_path):
     assert [r["omega0_rad_s"] for r in rows] == [25.0, 35.0]
     assert png.stat().st_size > 10_000
     assert main(["sweep", "--grid", "omega=1,2", "-o", str(out)]) == 2
+
+
+def test_parquet_table_round_trips_or_says_what_it_needs(tmp_path):
+    out = str(tmp_path / "t.parquet")
+    pts = [{"material": "aluminum", "omega0": 30.0}]
+    try:
+        import pyarrow  # noqa: F401
+    except ImportError:
+        with pytest.raises(ValueError, match="pyarrow"):
+            sw.sweep(pts, out, FAST, workers=1)
+        return
+    rows = sw.sweep(pts, out, FAST, workers=1)
+    back = sw.read_table(out)
+    assert back[0]["gt_exponent_nats_s"] == rows[0]["gt_exponent_nats_s"]
