@@ -263,16 +263,18 @@ def _cmd_sweep(ns) -> int:
 
     t0 = time.perf_counter()
     rows = sweep(points, ns.output, settings, workers=ns.workers, scheduler=ns.scheduler,
-                 progress=progress)
+                 progress=progress, time_limit_s=ns.time_limit)
     if ns.plot:
         plot_sweep(rows, ns.plot)
     n_ok = sum(r.get("status") == "ok" for r in rows)
+    n_later = sum(r.get("status") == "not run" for r in rows)
     n_conv = sum(bool(r.get("gt_converged")) for r in rows)
-    sys.stdout.write(f"sc-sim sweep: {len(rows)} points, {n_ok} ok, {len(rows) - n_ok} failed, "
+    sys.stdout.write(f"sc-sim sweep: {len(rows)} points, {n_ok} ok, "
+                     f"{len(rows) - n_ok - n_later} failed, {n_later} not run (time limit), "
                      f"{n_conv} converged to the target; table {ns.output}"
                      + (f", figure {ns.plot}" if ns.plot else "")
                      + f"; {time.perf_counter() - t0:.1f} s wall\n")
-    return 0 if n_ok == len(rows) else 1
+    return 0 if n_ok + n_later == len(rows) else 1
 
 
 def _build() -> argparse.ArgumentParser:
@@ -350,6 +352,9 @@ def _build() -> argparse.ArgumentParser:
     sw.add_argument("--scheduler", default=None, metavar="ADDRESS",
                     help="dask.distributed scheduler address (e.g. tcp://host:8786): run the "
                     "points on that cluster instead of local processes")
+    sw.add_argument("--time-limit", type=float, default=None, metavar="S",
+                    help="start no new point after S seconds; the rest are marked 'not run' "
+                    "and the same command computes them later (default: no limit)")
     sw.add_argument("--analyze", default="", metavar="METHODS",
                     help="also simulate a record per point and run nolds-sc lyap on it with "
                     "these methods (comma-separated: rosenstein,kantz,wolf; default: none)")

@@ -315,7 +315,8 @@ def _load_done(out: str) -> dict[str, dict]:
 
 def sweep(points: Iterable[Mapping], out: str, settings: SweepSettings = SweepSettings(), *,
           workers: int | None = None, scheduler: str | None = None,
-          progress: Callable[[int, int, dict], None] | None = None) -> list[dict]:
+          progress: Callable[[int, int, dict], None] | None = None,
+          time_limit_s: float | None = None) -> list[dict]:
     """Run every point (resuming from ``out``), write the table to ``out`` and return its rows.
 
     Parameters
@@ -331,6 +332,9 @@ def sweep(points: Iterable[Mapping], out: str, settings: SweepSettings = SweepSe
         Address of a dask.distributed scheduler: run the points on its workers.
     progress : callable, optional
         ``progress(done, total, row)`` after each point (reused points count as done at once).
+    time_limit_s : float, optional
+        Start no new point after this many seconds; points already running are finished, the
+        others get status "not run" (a later run of the same sweep computes them).
 
     Returns
     -------
@@ -368,8 +372,26 @@ def sweep(points: Iterable[Mapping], out: str, settings: SweepSettings = SweepSe
                 for k, p in todo:
                     if k not in futures.values():
                         futures[executor.submit(run_point, p, settings)] = k
+                t_start = time.perf_counter()
+                timer = None
+                if time_limit_s is not None:
+                    import threading
+
+                    def _stop_new():
+                        for f in futures:
+                            f.cancel()  # only points not yet started can be cancelled
+                    timer = threading.Timer(time_limit_s, _stop_new)
+                    timer.daemon = True
+                    timer.start()
                 for fut in cf.as_completed(futures):
                     k = futures[fut]
+                    if fut.cancelled():
+                        point = dict(zip(keys, points))[k]
+                        rows[k] = {"key": k, **{_canonical(a): v for a, v in point.items()},
+                                   "status": "not run",
+                                   "error": f"time limit of {time_limit_s:g} s reached after "
+                                            f"{time.perf_counter() - t_start:.0f} s"}
+                        continue
                     try:
                         row = fut.result()
                     except Exception as exc:  # the worker itself died
@@ -381,6 +403,8 @@ def sweep(points: Iterable[Mapping], out: str, settings: SweepSettings = SweepSe
                     journal.flush()
                     if progress is not None:
                         progress(len(rows), total, row)
+                if timer is not None:
+                    timer.cancel()
         finally:
             close()
     ordered = [rows[k] for k in dict.fromkeys(keys)]

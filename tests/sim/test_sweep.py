@@ -129,3 +129,19 @@ def test_parquet_table_round_trips_or_says_what_it_needs(tmp_path):
     rows = sw.sweep(pts, out, FAST, workers=1)
     back = sw.read_table(out)
     assert back[0]["gt_exponent_nats_s"] == rows[0]["gt_exponent_nats_s"]
+
+
+def test_time_limit_leaves_the_rest_for_the_next_run(tmp_path):
+    out = str(tmp_path / "limit.csv")
+    pts = sw.expand_grid({"material": ["aluminum"], "omega0": [26.0, 28.0, 30.0, 32.0, 34.0,
+                                                               36.0]})
+    rows = sw.sweep(pts, out, FAST, workers=2, time_limit_s=0.01)
+    status = [r["status"] for r in rows]
+    assert "not run" in status and "ok" in status  # running points finish, queued ones wait
+    assert all(s in ("ok", "not run") for s in status)
+    assert [r["status"] for r in sw.read_table(out)] == status
+    again = sw.sweep(pts, out, FAST, workers=2)
+    assert [r["status"] for r in again] == ["ok"] * 6
+    for a, b in zip(rows, again):
+        if a["status"] == "ok":
+            assert b["wall_s"] == pytest.approx(a["wall_s"])  # reused
