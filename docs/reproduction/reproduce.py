@@ -1,0 +1,398 @@
+"""Regenerate every number and figure of docs/reproduction.md.
+
+    python docs/reproduction/reproduce.py estimates  # exponents from the six link-5 records
+    python docs/reproduction/reproduce.py switches   # ground truth + estimates, open choices
+    python docs/reproduction/reproduce.py figures    # Figs. 4-8 equivalents (PNG)
+    python docs/reproduction/reproduce.py tables     # the Markdown tables the page includes
+    python docs/reproduction/reproduce.py all        # the four, in this order
+
+The ground truth against omega0 comes from one `sc-sim sweep` command (see the page); this script
+reads its table, docs/reproduction/ground_truth_sweep.csv. Outputs go next to this file.
+It imports both `sim` and `nolds_sc`, which the packages themselves never do: it plays the
+experimenter who simulates a record and then analyses it as data.
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+import sys
+import time
+import warnings
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+DATA = os.path.join(ROOT, "data")
+MATERIALS = ("aluminum", "steel")
+OMEGAS = (25.0, 30.0, 35.0)
+COLUMNS = ("x_c5_m", "y_c5_m")
+# the paper's largest exponents ("in bits"; units not stated), Fig. 8 and the text of Sec. 5
+PAPER = {("aluminum", 25.0): 0.40, ("aluminum", 30.0): 0.67, ("aluminum", 35.0): 0.91,
+         ("steel", 25.0): 0.36, ("steel", 30.0): 0.54, ("steel", 35.0): 0.74}
+LN2 = math.log(2.0)
+SWITCHES = [  # (label, changes to the baseline of model-spec section 4)
+    ("baseline (clock drops, paper k_t, rigid sphere, M0 = 5 N m)", {}),
+    ("crank-triggered drops (schedule B)", {"schedule": "crank"}),
+    ("beam k_t = EI/l", {"kt_rule": "beam"}),
+    ("lumped-ring sphere (S2)", {"sphere_model": "lumped"}),
+    ("M0 = 2.5 N m", {"M0_N_m": 2.5}),
+    ("M0 = 10 N m", {"M0_N_m": 10.0}),
+]
+
+
+def _record(material, omega):
+    return os.path.join(DATA, f"sim_{material}_w{omega:g}.csv")
+
+
+def _num(v):
+    return None if v is None or not math.isfinite(float(v)) else float(v)
+
+
+# ---------------------------------------------------------------- estimates from the records --
+
+def estimates() -> None:
+    """Wolf, Rosenstein, Kantz, spectrum and a surrogate test on x and y of link 5."""
+    from nolds_sc import (choose_embedding, lyap_kantz, lyap_rosenstein, lyap_spectrum,
+                          lyap_wolf, read_series, surrogate_test)
+    from nolds_sc.results import EstimateWarning
+
+    out = []
+    for material in MATERIALS:
+        for omega in OMEGAS:
+            for col in COLUMNS:
+                t0 = time.perf_counter()
+                ts = read_series(_record(material, omega), column=col)
+                x = ts.data
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore", EstimateWarning)
+                    emb = choose_embedding(x)
+                    kw = dict(dim=emb.dim, tau=emb.tau, theiler=emb.theiler, dt=ts.dt)
+                    res = {"rosenstein": lyap_rosenstein(x, **kw), "kantz": lyap_kantz(x, **kw),
+                           "wolf": lyap_wolf(x, **kw)}
+                    spec = lyap_spectrum(x, **kw)
+                    sur = surrogate_test(x, dim=emb.dim, tau=emb.tau, theiler=emb.theiler,
+                                         n_surrogates=19, random_state=0)
+                row = {"material": material, "omega0_rad_s": omega, "column": col,
+                       "n_samples": int(x.size), "dt_s": ts.dt, "dim": emb.dim, "tau": emb.tau,
+                       "theiler": emb.theiler, "auto": list(emb.auto),
+                       "embedding_warnings": list(emb.warnings)}
+                for name, r in res.items():
+                    row[name] = {"exponent_nats_s": _num(r.exponent),
+                                 "ci95": [_num(v) for v in r.ci95],
+                                 "divergence": getattr(r, "divergence", None),
+                                 "warnings": list(r.warnings)}
+                row["spectrum"] = {"exponents": spec.exponents.tolist(),
+                                   "spurious": spec.spurious.tolist(), "zero": spec.zero,
+                                   "warnings": list(spec.warnings)}
+                row["surrogates"] = {"statistic": sur.statistic, "p_value": sur.p_value,
+                                     "reject": bool(sur.reject), "n": sur.n}
+                row["wall_s"] = time.perf_counter() - t0
+                out.append(row)
+                print(f"{material:8s} {omega:4.0f} {col}: dim {emb.dim} tau {emb.tau} "
+                      f"theiler {emb.theiler}; R {row['rosenstein']['exponent_nats_s']} "
+                      f"K {row['kantz']['exponent_nats_s']} W {row['wolf']['exponent_nats_s']} "
+                      f"spec {np.round(spec.exponents, 2)} zero {spec.zero}; surrogates "
+                      f"p={sur.p_value:.2f}; {row['wall_s']:.0f} s", flush=True)
+    _write_json("estimates.json", out)
+
+
+# --------------------------------------------------------------------------- switches sweep --
+
+def switches() -> None:
+    """Ground truth and data-based estimates at omega0 = 30 for each open choice of the paper."""
+    from sim.sweep import SweepSettings, sweep
+
+    points = [{"material": m, "omega0_rad_s": 30.0, **changes}
+              for m in MATERIALS for _, changes in SWITCHES]
+    settings = SweepSettings(revolutions=3000, min_revolutions=2000, rtol=1e-8, atol=1e-10,
+                             delta0=1e-5, analyze=("rosenstein", "kantz", "wolf"),
+                             analyze_columns=COLUMNS, record_revolutions=1000)
+    t0 = time.perf_counter()
+
+    def progress(done, total, row):
+        print(f"[{done}/{total}] {row.get('material')} {row.get('status')} "
+              f"{row.get('gt_exponent_nats_s')} ({time.perf_counter() - t0:.0f} s)", flush=True)
+
+    sweep(points, os.path.join(HERE, "switches.csv"), settings, progress=progress)
+
+
+# ------------------------------------------------------------------------------- figures --
+
+def figures() -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    import sim
+    from nolds_sc import delay_embed, read_series
+    from nolds_sc.plots import plot
+
+    # Fig. 4: link 5 with and without impacts over the first revolutions; the difference shows
+    # what the impacts do (the rigid-body motion dominates x_C5 itself)
+    p = sim.aluminum(30.0)
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4), layout="constrained")
+    recs = {}
+    for drop, lw, label in ((False, 1.0, "without impacts"), (True, 2.2, "with impacts")):
+        recs[drop] = rec = sim.simulate(p, t_end=1.0, dt_out=2e-4, drop_spheres=drop)
+        axes[0].plot(rec.t_s, rec.x_c5_m, lw=lw, label=label)
+    for name in ("x_c5_m", "y_c5_m"):
+        diff = (getattr(recs[True], name) - getattr(recs[False], name)) * 1e3
+        axes[1].plot(recs[True].t_s, diff, lw=0.8, label=f"{name[0]}_C5 with - without")
+    axes[0].set(xlabel="t [s]", ylabel="x_C5 [m]")
+    axes[0].set_title("Fig. 4a: link 5, aluminium, omega0 = 30 rad/s", fontsize=9)
+    axes[1].set(xlabel="t [s]", ylabel="difference [mm]")
+    axes[1].set_title("with minus without impacts (first impact at 0.004 s)", fontsize=9)
+    for ax in axes:
+        ax.legend(fontsize=8)
+        ax.grid(alpha=0.3)
+    _save(fig, "fig4_link5_with_without_impact.png")
+
+    # Figs. 5 and 6: 3-D phase portraits (delay coordinates of x_C5 from the records)
+    est = _read_json("estimates.json")
+    for k, material in enumerate(MATERIALS):
+        fig = plt.figure(figsize=(13, 4.3), layout="constrained")
+        for j, omega in enumerate(OMEGAS):
+            ts = read_series(_record(material, omega), column="x_c5_m")
+            row = next(r for r in est if r["material"] == material and r["omega0_rad_s"] == omega
+                       and r["column"] == "x_c5_m")
+            pts = np.asarray(delay_embed(ts.data[:6000], 3, row["tau"]))
+            ax = fig.add_subplot(1, 3, j + 1, projection="3d")
+            ax.plot(pts[:, 0], pts[:, 1], pts[:, 2], lw=0.25)
+            ax.set_title(f"{material}, omega0 = {omega:g} rad/s, tau = {row['tau']} samples",
+                         fontsize=9)
+        _save(fig, f"fig{5 + k}_phase_portraits_{material}.png")
+
+    # Fig. 7: the spectrum from data at 35 rad/s, and the ground truth's convergence
+    from nolds_sc import choose_embedding, lyap_spectrum
+
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4), layout="constrained")
+    for ax, material in zip(axes, MATERIALS):
+        ts = read_series(_record(material, 35.0), column="x_c5_m")
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            emb = choose_embedding(ts.data)
+            spec = lyap_spectrum(ts.data, dim=emb.dim, tau=emb.tau, theiler=emb.theiler,
+                                 dt=ts.dt)
+        plot(spec, ax)
+        ax.set_title(f"Fig. 7: spectrum from x_C5, {material}, omega0 = 35 rad/s", fontsize=9)
+    _save(fig, "fig7_spectrum_from_data.png")
+
+    # Fig. 8: largest exponent against omega0: ground truth, paper, estimates from the records
+    rows = _sweep_rows()
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5), layout="constrained", sharey=True)
+    for ax, material in zip(axes, MATERIALS):
+        rs = sorted((r for r in rows if r["material"] == material and r["status"] == "ok"),
+                    key=lambda r: r["omega0_rad_s"])
+        w = [r["omega0_rad_s"] for r in rs]
+        ax.errorbar(w, [r["gt_exponent_nats_s"] for r in rs],
+                    yerr=[2 * r["gt_stderr_nats_s"] for r in rs], marker="o", ms=3, capsize=2,
+                    label="model's own exponent (ground truth, +-2 s.e.)")
+        trev = {r["omega0_rad_s"]: r["mean_revolution_s"] for r in rs}
+        pw = list(OMEGAS)
+        ax.plot(pw, [PAPER[(material, o)] * LN2 for o in pw], "s--", color="k",
+                label="paper, read as bits/s")
+        ax.plot(pw, [PAPER[(material, o)] * LN2 / trev.get(o, 2 * math.pi / o) for o in pw],
+                "^:", color="k", label="paper, read as bits/revolution")
+        for method, marker in (("wolf", "D"), ("rosenstein", "v"), ("kantz", "x")):
+            xs, ys = [], []
+            for r in est:
+                v = r[method]["exponent_nats_s"]
+                if r["material"] == material and r["column"] == "x_c5_m" and v is not None:
+                    xs.append(r["omega0_rad_s"])
+                    ys.append(v)
+            if xs:
+                ax.plot(xs, ys, marker, ms=7, label=f"{method} from x_C5 (record)")
+        ax.set(xlabel="omega0 [rad/s]", title=f"Fig. 8: {material}")
+        ax.grid(alpha=0.3)
+        ax.axhline(0, color="0.6", lw=0.8)
+    axes[0].set_ylabel("largest exponent [nats/s]")
+    axes[1].legend(fontsize=7)
+    _save(fig, "fig8_exponent_vs_omega0.png")
+
+
+# -------------------------------------------------------------------------------- tables --
+
+def tables() -> None:
+    rows = _sweep_rows()
+    est = _read_json("estimates.json")
+    gt = {(r["material"], r["omega0_rad_s"]): r for r in rows if r["status"] == "ok"}
+    lines = ["| material | omega0 [rad/s] | paper (\"bits\") | ground truth [nats/s] | "
+             "[bits/s] | [bits/rev] | spread (last half) | revolutions | "
+             "paper as bits/s → nats/s | paper as bits/rev → nats/s |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    for m in MATERIALS:
+        for o in OMEGAS:
+            r = gt.get((m, o))
+            if r is None:
+                lines.append(f"| {m} | {o:g} | {PAPER[(m, o)]} | not computed |||||||")
+                continue
+            lam, trev = r["gt_exponent_nats_s"], r["mean_revolution_s"]
+            lines.append(
+                f"| {m} | {o:g} | {PAPER[(m, o)]:.2f} | {lam:.3f} ± {2 * r['gt_stderr_nats_s']:.3f} "
+                f"| {lam / LN2:.3f} | {lam * trev / LN2:.3f} | {100 * r['gt_spread_rel']:.1f} % "
+                f"| {r['gt_renormalisations']} | {PAPER[(m, o)] * LN2:.3f} | "
+                f"{PAPER[(m, o)] * LN2 / trev:.3f} |")
+    _write("table_truth.md", lines)
+
+    lines = ["| material | omega0 | column | dim, tau, theiler | Wolf [nats/s] | "
+             "Rosenstein [nats/s] | Kantz [nats/s] | spectrum λ1 (zero at) | surrogates | "
+             "ground truth |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for r in est:
+        g = gt.get((r["material"], r["omega0_rad_s"]))
+
+        def fmt(m):
+            d = r[m]
+            if d["exponent_nats_s"] is None:
+                return f"none ({d['divergence'] or 'no exponential divergence'})"
+            lo, hi = d["ci95"]
+            ci = f" [{lo:.2f}, {hi:.2f}]" if lo is not None and hi is not None else ""
+            return f"{d['exponent_nats_s']:.2f}{ci}"
+
+        sp = r["spectrum"]
+        lam1 = next((v for v, s in zip(sp["exponents"], sp["spurious"]) if not s), None)
+        zero = "none" if sp["zero"] is None else f"λ{sp['zero'] + 1}"
+        s = r["surrogates"]
+        verdict = (f"{'rejects' if s['reject'] else 'cannot reject'} linear noise "
+                   f"(p = {s['p_value']:.2f})")
+        lines.append(
+            f"| {r['material']} | {r['omega0_rad_s']:g} | {r['column']} | {r['dim']}, {r['tau']}, "
+            f"{r['theiler']} | {fmt('wolf')} | {fmt('rosenstein')} | {fmt('kantz')} | "
+            f"{'n/a' if lam1 is None else f'{lam1:.2f}'} ({zero}) | {verdict} | "
+            f"{'n/a' if g is None else format(g['gt_exponent_nats_s'], '.2f')} |")
+    _write("table_estimates.md", lines)
+
+    sw_path = os.path.join(HERE, "switches.csv")
+    if os.path.exists(sw_path):
+        from sim.sweep import read_table
+
+        srows = read_table(sw_path)
+        lines = ["| material | choice | ground truth [nats/s] | spread | revolutions | "
+                 "Wolf x / y [nats/s] | Rosenstein x / y | Kantz x / y |",
+                 "|---|---|---|---|---|---|---|---|"]
+        for r in srows:
+            label = next(lab for lab, ch in SWITCHES
+                         if all(str(r.get(k)) == str(v) for k, v in ch.items())
+                         and (ch or not any(r.get(k) not in (None, "") for k in
+                                            ("schedule", "kt_rule", "sphere_model", "M0_N_m"))))
+
+            def est_of(method):
+                vals = []
+                for col in COLUMNS:
+                    v = r.get(f"{col}_{method}_exponent_nats_s")
+                    vals.append("none" if v in (None, "") else f"{float(v):.2f}")
+                return " / ".join(vals)
+
+            if r["status"] != "ok":
+                lines.append(f"| {r['material']} | {label} | error: {r['error']} ||||||")
+                continue
+            lam = r["gt_exponent_nats_s"]
+            lines.append(f"| {r['material']} | {label} | {lam:.3f} ± "
+                         f"{2 * r['gt_stderr_nats_s']:.3f} | {100 * r['gt_spread_rel']:.0f} % | "
+                         f"{r['gt_renormalisations']} | {est_of('wolf')} | "
+                         f"{est_of('rosenstein')} | {est_of('kantz')} |")
+        _write("table_switches.md", lines)
+    _write("table_claims.md", _claims(rows, est))
+
+
+def _claims(rows, est) -> list[str]:
+    gt = {(r["material"], r["omega0_rad_s"]): r for r in rows if r["status"] == "ok"}
+    have = all((m, o) in gt for m in MATERIALS for o in OMEGAS)
+    lines = ["| claim of the paper | in this model (ground truth) | from the records (data) |",
+             "|---|---|---|"]
+    if not have:
+        return lines + ["| (ground-truth sweep missing) | | |"]
+
+    def lam(m, o):
+        return gt[(m, o)]["gt_exponent_nats_s"], 2 * gt[(m, o)]["gt_stderr_nats_s"]
+
+    pos = all(lam(m, o)[0] - lam(m, o)[1] > 0 for m in MATERIALS for o in OMEGAS)
+    data_pos = sum(1 for r in est if r["column"] == "x_c5_m" and
+                   (r["wolf"]["exponent_nats_s"] or 0) > 0)
+    lines.append(f"| largest exponent positive (chaos) | {'holds' if pos else 'does not hold'}: "
+                 f"all six > 0 by more than 2 s.e. | Wolf gives a positive number on "
+                 f"{data_pos} of 6 x_C5 records; Rosenstein and Kantz see no exponential "
+                 "divergence on most (table above) |")
+    grows = {m: lam(m, 25.0)[0] < lam(m, 30.0)[0] < lam(m, 35.0)[0] for m in MATERIALS}
+    fine = {}
+    for m in MATERIALS:
+        rs = sorted((r for r in rows if r["material"] == m and r["status"] == "ok"),
+                    key=lambda r: r["omega0_rad_s"])
+        drops = sum(1 for a, b in zip(rs, rs[1:]) if b["gt_exponent_nats_s"] + 2 * b[
+            "gt_stderr_nats_s"] < a["gt_exponent_nats_s"] - 2 * a["gt_stderr_nats_s"])
+        fine[m] = (len(rs), drops)
+    lines.append("| exponent grows with omega0 | at 25 < 30 < 35: "
+                 + ", ".join(f"{m} {'yes' if grows[m] else 'no'}" for m in MATERIALS)
+                 + "; over the fine sweep: "
+                 + ", ".join(f"{m} {fine[m][1]} significant decreases between neighbours of "
+                             f"{fine[m][0]} points" for m in MATERIALS)
+                 + " | see the table above |")
+    al_gt = [o for o in OMEGAS if lam("aluminum", o)[0] > lam("steel", o)[0]]
+    lines.append(f"| aluminium above steel | {'holds' if len(al_gt) == 3 else 'does not hold'}: "
+                 f"aluminium higher at {len(al_gt)} of 3 speeds | see the table above |")
+    zeros = sum(1 for r in est if r["spectrum"]["zero"] is not None)
+    lines.append("| one zero exponent | expected for any autonomous flow (model-spec §6); "
+                 "the simulator computes only the largest exponent | the spectrum from data "
+                 f"identifies a zero exponent on {zeros} of {len(est)} records |")
+    return lines
+
+
+# --------------------------------------------------------------------------------- helpers --
+
+def _sweep_rows():
+    """Rows of the ground-truth sweep: its table, plus the journal of a run still going."""
+    from sim.sweep import read_table
+
+    path = os.path.join(HERE, "ground_truth_sweep.csv")
+    rows = {r["key"]: r for r in read_table(path)} if os.path.exists(path) else {}
+    if os.path.exists(path + ".journal.jsonl"):
+        with open(path + ".journal.jsonl", encoding="utf-8") as fh:
+            for line in fh:
+                try:
+                    r = json.loads(line)
+                except json.JSONDecodeError:
+                    continue
+                rows[r["key"]] = r
+    return list(rows.values())
+
+
+def _save(fig, name):
+    import matplotlib.pyplot as plt
+
+    fig.savefig(os.path.join(HERE, name), dpi=110)
+    plt.close(fig)
+    print("wrote", name)
+
+
+def _write(name, lines):
+    with open(os.path.join(HERE, name), "w", encoding="utf-8") as fh:
+        fh.write("\n".join(lines) + "\n")
+    print("wrote", name)
+
+
+def _write_json(name, obj):
+    with open(os.path.join(HERE, name), "w", encoding="utf-8") as fh:
+        json.dump(obj, fh, indent=1)
+    print("wrote", name)
+
+
+def _read_json(name):
+    with open(os.path.join(HERE, name), encoding="utf-8") as fh:
+        return json.load(fh)
+
+
+STAGES = {"estimates": estimates, "switches": switches, "figures": figures, "tables": tables}
+
+if __name__ == "__main__":
+    names = sys.argv[1:] or ["all"]
+    if names == ["all"]:
+        names = list(STAGES)
+    for n in names:
+        if n not in STAGES:
+            sys.exit(f"unknown stage {n!r}; choose from {', '.join(STAGES)} or all")
+    for n in names:
+        t = time.perf_counter()
+        STAGES[n]()
+        print(f"{n}: {time.perf_counter() - t:.0f} s", flush=True)
