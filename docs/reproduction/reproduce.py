@@ -219,22 +219,32 @@ def tables() -> None:
     rows = _sweep_rows()
     est = _read_json("estimates.json")
     gt = {(r["material"], r["omega0_rad_s"]): r for r in rows if r["status"] == "ok"}
-    lines = ["| material | omega0 [rad/s] | paper (\"bits\") | ground truth [nats/s] | "
-             "[bits/s] | [bits/rev] | spread (last half) | revolutions | "
-             "paper as bits/s → nats/s | paper as bits/rev → nats/s |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+    long = {}
+    with open(os.path.join(HERE, "ground_truth_8000.csv"), encoding="utf-8") as fh:
+        import csv
+
+        for r in csv.DictReader(fh):
+            long.setdefault((r["material"], float(r["omega0_rad_s"])), []).append(r)
+    lines = ["| material | omega0 [rad/s] | paper (\"bits\") | paper as bits/s → nats/s | "
+             "paper as bits/rev → nats/s | ground truth, sweep [nats/s] (renormalisations, "
+             "spread) | ground truth, long runs [nats/s] (revolutions, spread) | "
+             "sweep in bits/s | sweep in bits/rev |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for m in MATERIALS:
         for o in OMEGAS:
             r = gt.get((m, o))
+            runs = "; ".join(f"{float(x['exponent_nats_s']):.3f} ({x['revolutions']}, "
+                             f"{100 * float(x['spread_rel']):.1f} %)" for x in long.get((m, o), []))
+            trev = r["mean_revolution_s"] if r else 2 * math.pi / o
+            head = (f"| {m} | {o:g} | {PAPER[(m, o)]:.2f} | {PAPER[(m, o)] * LN2:.3f} | "
+                    f"{PAPER[(m, o)] * LN2 / trev:.3f} | ")
             if r is None:
-                lines.append(f"| {m} | {o:g} | {PAPER[(m, o)]} | not computed |||||||")
+                lines.append(head + f"not computed | {runs} | | |")
                 continue
-            lam, trev = r["gt_exponent_nats_s"], r["mean_revolution_s"]
-            lines.append(
-                f"| {m} | {o:g} | {PAPER[(m, o)]:.2f} | {lam:.3f} ± {2 * r['gt_stderr_nats_s']:.3f} "
-                f"| {lam / LN2:.3f} | {lam * trev / LN2:.3f} | {100 * r['gt_spread_rel']:.1f} % "
-                f"| {r['gt_renormalisations']} | {PAPER[(m, o)] * LN2:.3f} | "
-                f"{PAPER[(m, o)] * LN2 / trev:.3f} |")
+            lam = r["gt_exponent_nats_s"]
+            lines.append(head + f"{lam:.3f} ± {2 * r['gt_stderr_nats_s']:.3f} "
+                         f"({r['gt_renormalisations']}, {100 * r['gt_spread_rel']:.1f} %) | "
+                         f"{runs} | {lam / LN2:.3f} | {lam * trev / LN2:.3f} |")
     _write("table_truth.md", lines)
 
     lines = ["| material | omega0 | column | dim, tau, theiler | Wolf [nats/s] | "
@@ -266,17 +276,12 @@ def tables() -> None:
 
     sw_path = os.path.join(HERE, "switches.csv")
     if os.path.exists(sw_path):
-        from sim.sweep import read_table
-
-        srows = read_table(sw_path)
+        srows = _switch_rows()
         lines = ["| material | choice | ground truth [nats/s] | spread | revolutions | "
                  "Wolf x / y [nats/s] | Rosenstein x / y | Kantz x / y |",
                  "|---|---|---|---|---|---|---|---|"]
         for r in srows:
-            label = next(lab for lab, ch in SWITCHES
-                         if all(str(r.get(k)) == str(v) for k, v in ch.items())
-                         and (ch or not any(r.get(k) not in (None, "") for k in
-                                            ("schedule", "kt_rule", "sphere_model", "M0_N_m"))))
+            label = r["label"]
 
             def est_of(method):
                 vals = []
@@ -285,9 +290,6 @@ def tables() -> None:
                     vals.append("none" if v in (None, "") else f"{float(v):.2f}")
                 return " / ".join(vals)
 
-            if r["status"] != "ok":
-                lines.append(f"| {r['material']} | {label} | error: {r['error']} ||||||")
-                continue
             lam = r["gt_exponent_nats_s"]
             lines.append(f"| {r['material']} | {label} | {lam:.3f} ± "
                          f"{2 * r['gt_stderr_nats_s']:.3f} | {100 * r['gt_spread_rel']:.0f} % | "
@@ -308,14 +310,35 @@ def _claims(rows, est) -> list[str]:
     def lam(m, o):
         return gt[(m, o)]["gt_exponent_nats_s"], 2 * gt[(m, o)]["gt_stderr_nats_s"]
 
+    def data(method, m, o, col="x_c5_m"):
+        r = next(r for r in est if r["material"] == m and r["omega0_rad_s"] == o
+                 and r["column"] == col)
+        if method == "lambda1":
+            return r["spectrum"]["exponents"][0]
+        return r[method]["exponent_nats_s"]
+
+    def grows(f, m):
+        v = [f(m, o) for o in OMEGAS]
+        return None not in v and v[0] < v[1] < v[2]
+
+    sw = _switch_rows()
+    crank = [r for r in sw if r["label"].startswith("crank")]
+    crank_zero = crank and all(abs(r["gt_exponent_nats_s"]) < 0.05 for r in crank)
+    level = [lab for lab, _ in SWITCHES
+             if {r["material"]: r for r in sw if r["label"] == lab}.keys() >= set(MATERIALS)
+             and _al_vs_steel(sw, lab) != "steel higher"]
     pos = all(lam(m, o)[0] - lam(m, o)[1] > 0 for m in MATERIALS for o in OMEGAS)
-    data_pos = sum(1 for r in est if r["column"] == "x_c5_m" and
-                   (r["wolf"]["exponent_nats_s"] or 0) > 0)
-    lines.append(f"| largest exponent positive (chaos) | {'holds' if pos else 'does not hold'}: "
-                 f"all six > 0 by more than 2 s.e. | Wolf gives a positive number on "
-                 f"{data_pos} of 6 x_C5 records; Rosenstein and Kantz see no exponential "
-                 "divergence on most (table above) |")
-    grows = {m: lam(m, 25.0)[0] < lam(m, 30.0)[0] < lam(m, 35.0)[0] for m in MATERIALS}
+    n_wolf = sum(1 for m in MATERIALS for o in OMEGAS if (data("wolf", m, o) or 0) > 0)
+    n_rej = sum(1 for r in est if r["surrogates"]["reject"])
+    n_none = sum(1 for r in est for k in ("rosenstein", "kantz")
+                 if r[k]["exponent_nats_s"] is None)
+    lines.append(f"| largest exponent positive (chaos) | {'holds' if pos else 'does not hold'} for "
+                 "the paper's clock-driven drops: all six > 0 by more than 2 s.e."
+                 + ("; it does not hold for crank-triggered drops (|λ1| < 0.05 nats/s, table of "
+                    "choices)" if crank_zero else "") + " | Wolf and the "
+                 f"spectrum's λ1 are positive on {n_wolf} of 6 x_C5 records; the surrogate test "
+                 f"rejects linear noise on {n_rej} of {len(est)}; Rosenstein and Kantz find no "
+                 f"exponential divergence in {n_none} of {2 * len(est)} analyses |")
     fine = {}
     for m in MATERIALS:
         rs = sorted((r for r in rows if r["material"] == m and r["status"] == "ok"),
@@ -323,20 +346,64 @@ def _claims(rows, est) -> list[str]:
         drops = sum(1 for a, b in zip(rs, rs[1:]) if b["gt_exponent_nats_s"] + 2 * b[
             "gt_stderr_nats_s"] < a["gt_exponent_nats_s"] - 2 * a["gt_stderr_nats_s"])
         fine[m] = (len(rs), drops)
-    lines.append("| exponent grows with omega0 | at 25 < 30 < 35: "
-                 + ", ".join(f"{m} {'yes' if grows[m] else 'no'}" for m in MATERIALS)
-                 + "; over the fine sweep: "
-                 + ", ".join(f"{m} {fine[m][1]} significant decreases between neighbours of "
-                             f"{fine[m][0]} points" for m in MATERIALS)
-                 + " | see the table above |")
+    g_truth = ", ".join(f"{m} {'yes' if grows(lambda m_, o: lam(m_, o)[0], m) else 'no'}"
+                        for m in MATERIALS)
+    g_wolf = ", ".join(f"{m} {'yes' if grows(lambda m_, o: data('wolf', m_, o), m) else 'no'}"
+                       for m in MATERIALS)
+    g_spec = ", ".join(f"{m} {'yes' if grows(lambda m_, o: data('lambda1', m_, o), m) else 'no'}"
+                       for m in MATERIALS)
+    lines.append(f"| exponent grows with omega0 | 25 < 30 < 35 rad/s: {g_truth}; over the sweep "
+                 + ", ".join(f"{m}: {fine[m][1]} significant decreases (beyond 2 s.e.) between "
+                             f"neighbouring points of {fine[m][0]}" for m in MATERIALS)
+                 + f" | Wolf (x_C5): {g_wolf}; spectrum λ1 (x_C5): {g_spec} |")
     al_gt = [o for o in OMEGAS if lam("aluminum", o)[0] > lam("steel", o)[0]]
+    al_w = [o for o in OMEGAS if (data("wolf", "aluminum", o) or 0) > (data("wolf", "steel", o)
+                                                                        or 0)]
+    al_s = [o for o in OMEGAS if data("lambda1", "aluminum", o) > data("lambda1", "steel", o)]
     lines.append(f"| aluminium above steel | {'holds' if len(al_gt) == 3 else 'does not hold'}: "
-                 f"aluminium higher at {len(al_gt)} of 3 speeds | see the table above |")
-    zeros = sum(1 for r in est if r["spectrum"]["zero"] is not None)
-    lines.append("| one zero exponent | expected for any autonomous flow (model-spec §6); "
-                 "the simulator computes only the largest exponent | the spectrum from data "
-                 f"identifies a zero exponent on {zeros} of {len(est)} records |")
+                 f"aluminium higher at {len(al_gt)} of 3 speeds; at 30 rad/s steel stays higher "
+                 "(beyond 2 s.e.) under every open choice except: "
+                 + (", ".join(f"{lab} ({_al_vs_steel(sw, lab)})" for lab in level) or "none")
+                 + " (table of choices) | Wolf "
+                 f"(x_C5): aluminium higher at {len(al_w)} of 3; spectrum λ1: {len(al_s)} of 3 |")
+    zeros = [r for r in est if r["spectrum"]["zero"] is not None]
+    zx = sum(1 for r in zeros if r["column"] == "x_c5_m")
+    lines.append("| one zero exponent | expected for any flow with a time-like direction, so not "
+                 "evidence of ODE dynamics (model-spec §6); the simulator computes only the "
+                 "largest exponent | the spectrum from data identifies one zero exponent on "
+                 f"{len(zeros)} of {len(est)} records ({zx} of 6 x_C5, {len(zeros) - zx} of 6 "
+                 "y_C5) |")
     return lines
+
+
+def _switch_rows() -> list[dict]:
+    """Rows of switches.csv with the label of their choice."""
+    from sim.sweep import read_table
+
+    path = os.path.join(HERE, "switches.csv")
+    if not os.path.exists(path):
+        return []
+    keys = {k for _, ch in SWITCHES for k in ch}
+    out = []
+    for r in read_table(path):
+        if r["status"] != "ok":
+            continue
+        for lab, ch in SWITCHES:
+            same = all(str(r.get(k)) == str(v) for k, v in ch.items())
+            others_default = all(r.get(k) in (None, "") for k in keys - set(ch))
+            if same and others_default:
+                out.append(dict(r, label=lab))
+                break
+    return out
+
+
+def _al_vs_steel(sw, label) -> str:
+    """'steel' or 'aluminium' if one is higher beyond 2 s.e. (combined), else 'level'."""
+    by = {r["material"]: r for r in sw if r["label"] == label}
+    a, s = by["aluminum"], by["steel"]
+    d = a["gt_exponent_nats_s"] - s["gt_exponent_nats_s"]
+    e = 2 * math.hypot(a["gt_stderr_nats_s"], s["gt_stderr_nats_s"])
+    return "aluminium higher" if d > e else "steel higher" if d < -e else "level"
 
 
 # --------------------------------------------------------------------------------- helpers --
