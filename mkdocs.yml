@@ -6,6 +6,10 @@ site_description: Nonlinear time-series analysis with honest uncertainty, and a 
 docs_dir: docs
 site_dir: site
 strict: true
+# the tables reproduce.py writes are included into reproduction.md, not pages of their own
+exclude_docs: |
+  reproduction/table_*.md
+  *.jsonl
 theme:
   name: material
   font: false          # no web fonts: the site works offline

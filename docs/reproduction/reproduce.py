@@ -205,6 +205,11 @@ def figures() -> None:
                     ys.append(v)
             if xs:
                 ax.plot(xs, ys, marker, ms=7, label=f"{method} from x_C5 (record)")
+        xs = [r["omega0_rad_s"] for r in est if r["material"] == material
+              and r["column"] == "x_c5_m"]
+        ys = [r["spectrum"]["exponents"][0] for r in est if r["material"] == material
+              and r["column"] == "x_c5_m"]
+        ax.plot(xs, ys, "*", ms=11, label="spectrum λ1 from x_C5 (record)")
         ax.set(xlabel="omega0 [rad/s]", title=f"Fig. 8: {material}")
         ax.grid(alpha=0.3)
         ax.axhline(0, color="0.6", lw=0.8)
@@ -353,8 +358,8 @@ def _claims(rows, est) -> list[str]:
     g_spec = ", ".join(f"{m} {'yes' if grows(lambda m_, o: data('lambda1', m_, o), m) else 'no'}"
                        for m in MATERIALS)
     lines.append(f"| exponent grows with omega0 | 25 < 30 < 35 rad/s: {g_truth}; over the sweep "
-                 + ", ".join(f"{m}: {fine[m][1]} significant decreases (beyond 2 s.e.) between "
-                             f"neighbouring points of {fine[m][0]}" for m in MATERIALS)
+                 + ", ".join(f"{m}: {fine[m][0]} points, {fine[m][1]} significant decrease(s) "
+                             "(beyond 2 s.e.) from one point to the next" for m in MATERIALS)
                  + f" | Wolf (x_C5): {g_wolf}; spectrum λ1 (x_C5): {g_spec} |")
     al_gt = [o for o in OMEGAS if lam("aluminum", o)[0] > lam("steel", o)[0]]
     al_w = [o for o in OMEGAS if (data("wolf", "aluminum", o) or 0) > (data("wolf", "steel", o)
