@@ -214,16 +214,24 @@ class MedianBlocks:
         y = _kernels.histogram_medians(pooled.astype(np.float64), self.lo, self.width)
         return y, pooled.sum(axis=1)
 
-    def bootstrap(self, a, b, *, n_boot, rng, chunk=16):
-        """Slopes over [a, b] of the median curves of `n_boot` block resamples."""
+    def bootstrap(self, a, b, *, n_boot, rng, chunk=64):
+        """Slopes over [a, b] of the median curves of `n_boot` block resamples.
+
+        Works through the fit range `chunk` steps at a time, so that no float copy of the whole
+        histogram slice is made (it was the largest allocation: blocks x steps x bins doubles).
+        Counts and resampling weights are integers, so the pooled histograms are exact.
+        """
         w = _boot_weights(n_boot, self.n_blocks, rng)
-        h = np.ascontiguousarray(self.hist[:, :, a : b + 1].transpose(0, 2, 1), dtype=np.float64)
-        nb, L, nbins = h.shape
-        flat = h.reshape(nb, L * nbins)
+        nb, nbins, _ = self.hist.shape
+        L = b - a + 1
         curves = np.empty((n_boot, L))
-        for s in range(0, n_boot, chunk):
-            pooled = (w[s : s + chunk] @ flat).reshape(-1, nbins)
-            curves[s : s + chunk] = _kernels.histogram_medians(pooled, self.lo, self.width).reshape(-1, L)
+        for j in range(0, L, chunk):
+            part = self.hist[:, :, a + j : min(a + j + chunk, b + 1)]
+            h = np.ascontiguousarray(part.transpose(0, 2, 1), dtype=np.float64)  # (nb, l, bins)
+            n_steps = h.shape[1]
+            pooled = (w @ h.reshape(nb, n_steps * nbins)).reshape(n_boot * n_steps, nbins)
+            curves[:, j : j + n_steps] = _kernels.histogram_medians(
+                pooled, self.lo, self.width).reshape(n_boot, n_steps)
         return _slopes_of_rows(curves, np.arange(a, b + 1, dtype=float))
 
 

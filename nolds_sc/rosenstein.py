@@ -228,6 +228,7 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
         if new <= steps:
             break
         steps = new
+        blocks = y = cnt = None  # free the shorter curve's histograms before the longer one
     notes = []
     near = _near_window_fraction(nn, theiler)
     if near > 0.2 and theiler < decorrelation_time(first):
@@ -280,8 +281,12 @@ def _half_curves(points, theiler, steps, code, statistic, dry_run=False):
         return ()
     out = []
     for part in (points[:h], points[h:]):
-        _, blocks, _ = _divergence(np.ascontiguousarray(part), theiler, steps, code, statistic)
+        # only the curve is needed (no bootstrap), and it does not depend on the block split:
+        # the fewest blocks keep the per-block histograms small
+        _, blocks, _ = _divergence(np.ascontiguousarray(part), theiler, steps, code, statistic,
+                                   n_blocks_max=4)
         out.append(blocks.curve()[0])
+        blocks = None
     return out
 
 
