@@ -340,6 +340,9 @@ def sweep(points: Iterable[Mapping], out: str, settings: SweepSettings = SweepSe
     -------
     list of dict
         One row per point, in the order of ``points``; failing points have status "error".
+        The table at ``out`` is rewritten with exactly these rows: rows of an earlier sweep
+        into the same file that are not points of this one are reused when they match and
+        otherwise dropped (use another file for another grid).
     """
     points = [dict(p) for p in points]
     if not points:
