@@ -11,6 +11,10 @@ poincare    Poincaré (plane) or stroboscopic (period, phase column) section
 report      the whole analysis as figures, summary.json and index.html
 plot        one figure of a record (phase portrait, series, spectrum, section)
 
+``lyap`` and ``report`` also take several files or a quoted glob: each file gets the same
+analysis, in parallel (``--workers``, or ``--scheduler`` for a Dask cluster; nolds_sc.engine),
+and one row of a table; a file that fails gets an error row and the exit code becomes 2.
+
 Errors in the input or the parameters print ``nolds-sc: error: <message>`` on stderr and return
 exit code 2, with no traceback. Input files are only read. Output files (--curve, --plot, ...)
 are first written to temporary files beside their targets and renamed only when everything
