@@ -363,6 +363,11 @@ def sweep(points: Iterable[Mapping], out: str, settings: SweepSettings = SweepSe
     done = _load_done(out)
     rows: dict[str, dict] = {k: done[k] for k in keys if k in done}
     todo = [(k, p) for k, p in zip(keys, points) if k not in rows]
+    point_of = dict(zip(keys, points))
+
+    def bare_row(k, status, error):
+        return {"key": k, **{_canonical(a): v for a, v in point_of[k].items()},
+                "status": status, "error": error}
     total = len(set(keys))
     if progress is not None:
         for r in rows.values():
@@ -389,18 +394,14 @@ def sweep(points: Iterable[Mapping], out: str, settings: SweepSettings = SweepSe
                 for fut in cf.as_completed(futures):
                     k = futures[fut]
                     if fut.cancelled():
-                        point = dict(zip(keys, points))[k]
-                        rows[k] = {"key": k, **{_canonical(a): v for a, v in point.items()},
-                                   "status": "not run",
-                                   "error": f"time limit of {time_limit_s:g} s reached after "
-                                            f"{time.perf_counter() - t_start:.0f} s"}
+                        rows[k] = bare_row(k, "not run",
+                                           f"time limit of {time_limit_s:g} s reached after "
+                                           f"{time.perf_counter() - t_start:.0f} s")
                         continue
                     try:
                         row = fut.result()
                     except Exception as exc:  # the worker itself died
-                        point = dict(zip(keys, points))[k]
-                        row = {"key": k, **{_canonical(a): v for a, v in point.items()},
-                               "status": "error", "error": f"{type(exc).__name__}: {exc}"}
+                        row = bare_row(k, "error", f"{type(exc).__name__}: {exc}")
                     rows[k] = row
                     journal.write(json.dumps(row, default=_json_default) + "\n")
                     journal.flush()
