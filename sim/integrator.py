@@ -107,7 +107,7 @@ class Trajectory:
             self.fp[kn.FP_THSTAR] = 1e300
         m = self.model
         ws = np.empty((N + 6, N))
-        kn.project(self.y, m.A, m.Iv, m.sig, m.aC, ws)
+        kn.project(self.y, m.A, m.Iv, m.sig, m.aC, ws, kn.size_tag(N))
 
     @property
     def t(self) -> float:
@@ -151,7 +151,8 @@ class Trajectory:
             self.cnt[kn.CNT_NIMP] = 0
             st = kn.integrate(self.y, float(t_end), self.fst, self.cnt, self.sph, m.A, m.Iv, m.w,
                               m.sig, m.aC, self.fp, self.ip, float(samp_t0),
-                              float(samp_dt) if n_samples > 0 else 0.0, samples, log)
+                              float(samp_dt) if n_samples > 0 else 0.0, samples, log,
+                              kn.size_tag(m.N))
             logs.append(log[:self.cnt[kn.CNT_NIMP]])
             if st == kn.ST_LOGFULL:
                 continue

@@ -56,7 +56,7 @@ def _set_from_z(tr: Trajectory, z: np.ndarray, n: int, omega0: float) -> None:
     y[N + n] = -np.dot(G[:n], y[N:N + n]) / G[n]
     ws = np.empty((N + 6, N))
     m = tr.model
-    kn.project(y, m.A, m.Iv, m.sig, m.aC, ws)
+    kn.project(y, m.A, m.Iv, m.sig, m.aC, ws, kn.size_tag(m.N))
 
 
 def _next_impact(tr: Trajectory, horizon: float):

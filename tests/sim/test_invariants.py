@@ -78,7 +78,7 @@ def test_projection_is_exact():
     y[2:5] += 1e-3
     y[m.N + 3] += 0.5
     ws = np.empty((m.N + 6, m.N))
-    kn.project(y, m.A, m.Iv, m.sig, m.aC, ws)
+    kn.project(y, m.A, m.Iv, m.sig, m.aC, ws, kn.size_tag(m.N))
     phi, gv = constraint(m, y[None, :2 * m.N])
     assert abs(phi[0]) < 1e-14 and abs(gv[0]) < 1e-13
 

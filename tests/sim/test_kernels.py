@@ -46,6 +46,6 @@ def test_rhs_matches_naive_twin(p):
     for _ in range(5):
         y = np.concatenate([rng.uniform(-0.4, 0.4, m.N), rng.normal(0, 20, m.N), [0, 0]])
         y[0] = rng.uniform(0, 2 * np.pi)
-        kn.rhs(y, m.A, m.Iv, m.w, m.sig, m.aC, fp, out, ws)
+        kn.rhs(y, m.A, m.Iv, m.w, m.sig, m.aC, fp, out, ws, kn.size_tag(m.N))
         ref = _naive_rhs(m, y)
         np.testing.assert_allclose(out, ref, rtol=1e-9, atol=1e-9 * np.abs(ref).max())
