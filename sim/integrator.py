@@ -5,6 +5,7 @@ Index
 Trajectory(params, ...)     state (q, qdot, work), time, step size, spheres in flight
 Trajectory.advance(t_end)   integrate to t_end (optionally sampling, or stopping after an impact)
 Trajectory.copy()           independent copy (for two-trajectory Lyapunov estimates)
+Trajectory.project()        put the state back on the slider constraint (after editing it)
 initial_state(params)       the spec 3.6 initial condition (undeformed rod,
                             theta1 = theta1* - omega0 t_imp0)
 """
@@ -105,9 +106,13 @@ class Trajectory:
         else:
             self.cnt[kn.CNT_NEXTK] = 1 << 40  # first release never comes
             self.fp[kn.FP_THSTAR] = 1e300
+        self.project()
+
+    def project(self) -> None:
+        """Project the state onto the slider constraint (position and velocity), in place."""
         m = self.model
-        ws = np.empty((N + 6, N))
-        kn.project(self.y, m.A, m.Iv, m.sig, m.aC, ws, kn.size_tag(N))
+        ws = np.empty((m.N + 6, m.N))
+        kn.project(self.y, m.A, m.Iv, m.sig, m.aC, ws, kn.size_tag(m.N))
 
     @property
     def t(self) -> float:

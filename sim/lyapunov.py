@@ -54,9 +54,7 @@ def _set_from_z(tr: Trajectory, z: np.ndarray, n: int, omega0: float) -> None:
     y[n] = math.asin(s)
     G = tr.model.aC * tr.model.sig * np.cos(y[:N])
     y[N + n] = -np.dot(G[:n], y[N:N + n]) / G[n]
-    ws = np.empty((N + 6, N))
-    m = tr.model
-    kn.project(y, m.A, m.Iv, m.sig, m.aC, ws, kn.size_tag(m.N))
+    tr.project()
 
 
 def _next_impact(tr: Trajectory, horizon: float):

@@ -196,20 +196,14 @@ def figures() -> None:
                 label="paper, read as bits/s")
         ax.plot(pw, [PAPER[(material, o)] * LN2 / trev.get(o, 2 * math.pi / o) for o in pw],
                 "^:", color="k", label="paper, read as bits/revolution")
+        rec = [r for r in est if r["material"] == material and r["column"] == "x_c5_m"]
         for method, marker in (("wolf", "D"), ("rosenstein", "v"), ("kantz", "x")):
-            xs, ys = [], []
-            for r in est:
-                v = r[method]["exponent_nats_s"]
-                if r["material"] == material and r["column"] == "x_c5_m" and v is not None:
-                    xs.append(r["omega0_rad_s"])
-                    ys.append(v)
-            if xs:
-                ax.plot(xs, ys, marker, ms=7, label=f"{method} from x_C5 (record)")
-        xs = [r["omega0_rad_s"] for r in est if r["material"] == material
-              and r["column"] == "x_c5_m"]
-        ys = [r["spectrum"]["exponents"][0] for r in est if r["material"] == material
-              and r["column"] == "x_c5_m"]
-        ax.plot(xs, ys, "*", ms=11, label="spectrum λ1 from x_C5 (record)")
+            pts = [(r["omega0_rad_s"], r[method]["exponent_nats_s"]) for r in rec
+                   if r[method]["exponent_nats_s"] is not None]
+            if pts:
+                ax.plot(*zip(*pts), marker, ms=7, label=f"{method} from x_C5 (record)")
+        ax.plot([r["omega0_rad_s"] for r in rec], [r["spectrum"]["exponents"][0] for r in rec],
+                "*", ms=11, label="spectrum λ1 from x_C5 (record)")
         ax.set(xlabel="omega0 [rad/s]", title=f"Fig. 8: {material}")
         ax.grid(alpha=0.3)
         ax.axhline(0, color="0.6", lw=0.8)
