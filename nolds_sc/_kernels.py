@@ -3,6 +3,7 @@
 kdtree_build            balanced kd-tree (median splits, bounding boxes per node)
 kdtree_nearest_theiler  exact nearest neighbour of every point, excluding |i - j| <= theiler
 kdtree_knn_theiler      the k nearest neighbours within a radius, same exclusion
+closest_approach        sub-sample time at which a neighbour's trajectory passes closest (Rosenstein)
 divergence_blocks       per-block sums of ln d(k) along neighbour pairs (Rosenstein, mean)
 divergence_histograms   per-block histograms of ln d(k) (Rosenstein, median)
 histogram_medians       interpolated medians of histogram rows
@@ -266,23 +267,132 @@ def _pair_acc(points, a, b, metric):
     return acc
 
 
+@njit(cache=True, inline="always")
+def _cubic_weights(u):
+    """Weights of rows j0-1, j0, j0+1, j0+2 in the cubic Lagrange interpolant at j0 + u."""
+    return (-u * (u - 1.0) * (u - 2.0) / 6.0, 0.5 * (u + 1.0) * (u - 1.0) * (u - 2.0),
+            -0.5 * (u + 1.0) * u * (u - 2.0), (u + 1.0) * u * (u - 1.0) / 6.0)
+
+
+@njit(cache=True, inline="always")
+def _pair_acc_at(points, a, j0, u, metric):
+    """_pair_acc between row a and the trajectory interpolated at j0 + u (0 <= u < 1).
+
+    u == 0 reads row j0 alone (bit for bit _pair_acc); otherwise rows j0-1..j0+2 are used.
+    """
+    if u == 0.0:
+        return _pair_acc(points, a, j0, metric)
+    w0, w1, w2, w3 = _cubic_weights(u)
+    acc = 0.0
+    for c in range(points.shape[1]):
+        t = points[a, c] - (w0 * points[j0 - 1, c] + w1 * points[j0, c]
+                            + w2 * points[j0 + 1, c] + w3 * points[j0 + 2, c])
+        if metric == EUCLIDEAN:
+            acc += t * t
+        else:
+            t = abs(t)
+            if t > acc:
+                acc = t
+    return acc
+
+
+@njit(cache=True, inline="always")
+def _acc_at_shift(points, i, j, s, metric):
+    f = math.floor(s)
+    return _pair_acc_at(points, i, j + int(f), s - f, metric)
+
+
 @njit(parallel=True, cache=True)
-def divergence_blocks(points, nn, n_ref, max_steps, metric, block_edges):
+def closest_approach(points, nn, theiler, max_steps, metric):
+    """Sub-sample time of closest approach of each neighbour's trajectory.
+
+    For reference i and its neighbour j = nn[i], the neighbour's trajectory between the
+    samples is the cubic Lagrange interpolant of the rows around it; s in [-1, 1] with
+    |j + s - i| >= theiler + 1 (the shifted neighbour stays outside the Theiler window)
+    minimises the distance from row i to that curve at time j + s (a grid of 41 values, then
+    golden-section refinement around the best one). Returns (base, frac, dist) with j + s = base + frac,
+    0 <= frac < 1, and the distance at s. Pairs within 3 rows of either end of the rows that
+    can be followed for max_steps steps keep s = 0 (base = j, frac = 0), as do missing
+    neighbours (j = -1).
+    """
+    n_ref = nn.shape[0]
+    m = points.shape[0]
+    base = nn.copy()
+    frac = np.zeros(n_ref)
+    dist = np.full(n_ref, np.inf)
+    g = 0.5 * (math.sqrt(5.0) - 1.0)
+    for i in prange(n_ref):
+        j = nn[i]
+        if j < 0:
+            continue
+        best = _pair_acc(points, i, j, metric)
+        sb = 0.0
+        lo = -1.0
+        hi = 1.0
+        if j > i:
+            lo = max(lo, float(i + theiler + 1 - j))
+        else:
+            hi = min(hi, float(i - theiler - 1 - j))
+        if j >= 2 and j + 3 + max_steps <= m - 1:
+            for q in range(-20, 21):
+                s = q / 20.0
+                if s < lo or s > hi:
+                    continue
+                acc = _acc_at_shift(points, i, j, s, metric)
+                if acc < best:
+                    best = acc
+                    sb = s
+            a = max(sb - 0.05, lo)
+            b = min(sb + 0.05, hi)
+            c = b - g * (b - a)
+            d = a + g * (b - a)
+            fc = _acc_at_shift(points, i, j, c, metric)
+            fd = _acc_at_shift(points, i, j, d, metric)
+            for _ in range(30):  # last bracket 0.1 * 0.618**30: 5e-8 of a sample
+                if fc < fd:
+                    b = d
+                    d = c
+                    fd = fc
+                    c = b - g * (b - a)
+                    fc = _acc_at_shift(points, i, j, c, metric)
+                else:
+                    a = c
+                    c = d
+                    fc = fd
+                    d = a + g * (b - a)
+                    fd = _acc_at_shift(points, i, j, d, metric)
+            s = 0.5 * (a + b)
+            acc = _acc_at_shift(points, i, j, s, metric)
+            if acc < best:
+                best = acc
+                sb = s
+        f = math.floor(sb)
+        base[i] = j + int(f)
+        frac[i] = sb - f
+        dist[i] = math.sqrt(best) if metric == EUCLIDEAN else best
+    return base, frac, dist
+
+
+@njit(parallel=True, cache=True)
+def divergence_blocks(points, base, frac, n_ref, max_steps, metric, block_edges):
     """Per-block sums of ln d(k) for reference points 0..n_ref-1 and their neighbours.
 
-    Block b holds references block_edges[b] <= i < block_edges[b+1]. Pairs with d(k) = 0 are
-    skipped at that k and not counted. Returns (sums, counts), each (n_blocks, max_steps + 1).
+    The neighbour of i is the trajectory at time base[i] + frac[i] (frac = 0: the sample
+    base[i]; otherwise interpolated as in closest_approach); base[i] = -1: none. Block b holds
+    references block_edges[b] <= i < block_edges[b+1]. Pairs with d(k) = 0 are skipped at that
+    k and not counted. Returns (sums, counts), each (n_blocks, max_steps + 1).
     """
     n_blocks = block_edges.shape[0] - 1
     sums = np.zeros((n_blocks, max_steps + 1))
     counts = np.zeros((n_blocks, max_steps + 1), np.int64)
     for b in prange(n_blocks):
         for i in range(block_edges[b], block_edges[b + 1]):
-            j = nn[i]
+            j = base[i]
             if j < 0:
                 continue
+            u = frac[i]
             for k in range(max_steps + 1):
-                acc = _pair_acc(points, i + k, j + k, metric)
+                acc = _pair_acc_at(points, i + k, j + k, u, metric)
                 if acc > 0.0:
                     if metric == EUCLIDEAN:
                         sums[b, k] += 0.5 * math.log(acc)
@@ -402,30 +512,38 @@ def mutual_information_lags(codes, n_bins, max_lag):
 
 
 @njit(parallel=True, cache=True)
-def divergence_histograms(points, nn, n_ref, max_steps, metric, block_edges, lo, width, n_bins):
-    """Per-block histograms of ln d(k) (for the median curve).
+def divergence_histograms(points, base, frac, n_ref, max_steps, metric, block_edges, lo, width, n_bins):
+    """Per-block histograms of ln d(k) (for the median curve); pairs as in divergence_blocks.
 
     Bin q holds lo + q*width <= ln d < lo + (q+1)*width; values outside go to the edge bins;
     d = 0 is skipped. Returns hist of shape (n_blocks, n_bins, max_steps + 1), int32: k is the
     fastest index because ln d changes slowly along a pair, so consecutive writes are adjacent.
+    For the same reason the bin is found by walking from the previous step's bin over the bin
+    edges (as squared distances for the Euclidean metric), not by a logarithm per step.
     """
     n_blocks = block_edges.shape[0] - 1
     hist = np.zeros((n_blocks, n_bins, max_steps + 1), np.int32)
-    inv = 1.0 / width
+    p = 2.0 if metric == EUCLIDEAN else 1.0
+    edge = np.empty(n_bins + 1)  # edge[q] = exp(p * (lo + q * width)), on the scale of acc
+    for q in range(n_bins + 1):
+        edge[q] = math.exp(p * (lo + q * width))
     for b in prange(n_blocks):
         for i in range(block_edges[b], block_edges[b + 1]):
-            j = nn[i]
+            j = base[i]
             if j < 0:
                 continue
+            u = frac[i]
+            q = -1
             for k in range(max_steps + 1):
-                acc = _pair_acc(points, i + k, j + k, metric)
+                acc = _pair_acc_at(points, i + k, j + k, u, metric)
                 if acc > 0.0:
-                    v = 0.5 * math.log(acc) if metric == EUCLIDEAN else math.log(acc)
-                    q = int(math.floor((v - lo) * inv))
                     if q < 0:
-                        q = 0
-                    elif q >= n_bins:
-                        q = n_bins - 1
+                        q = int(math.floor((math.log(acc) / p - lo) / width))
+                        q = min(max(q, 0), n_bins - 1)
+                    while q > 0 and acc < edge[q]:
+                        q -= 1
+                    while q < n_bins - 1 and acc >= edge[q + 1]:
+                        q += 1
                     hist[b, q, k] += 1
     return hist
 

@@ -323,6 +323,10 @@ def _lyap_text(res, ts, emb, extra=(), surr_line=None) -> str:
                  f"theiler={p['theiler']}{tag('theiler')} "
                  f"dt={_fmt(p['dt'], 6)} ({ts.dt_source}) max_steps={p['max_steps']}{tag('max_steps')} "
                  f"metric={p['metric']}")
+    if "subsample" in p:  # Rosenstein: how ln d is averaged, where neighbours are followed from
+        lines.append(f"  curve      {p['statistic']} of ln d{tag('statistic')}; neighbours followed "
+                     f"from {'their closest approach' if p['subsample'] else 'the nearest sample'}"
+                     f"{tag('subsample')}")
     lines.append(f"  points     {res.n_points:,} reference points from {res.n_samples:,} samples")
     for r in res.by_radius:
         lines.append(f"  radius     {r['radius']:.4g}: {_fmt(r['exponent'])} per time unit"

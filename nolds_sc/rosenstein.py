@@ -3,11 +3,13 @@
 lyap_rosenstein           exponent, divergence curve, automatic fit range, interval, warnings
 rosenstein_min_length     the shortest series lyap_rosenstein accepts for given parameters
 refit_rosenstein          a new result from the same curve with another fit range
+smooth_trajectory         median cosine of successive steps (decides subsample="auto")
 
 Algorithm. Delay-embed the series; for every reference vector i find its nearest neighbour j
 with |i - j| > theiler (both among the first M - max_steps vectors, so that every pair can be
 followed for max_steps steps); follow both for k = 0..max_steps steps and average ln ||X[i+k] -
-X[j+k]|| over the pairs. The curve rises with slope lambda (nats per sample) in its scaling
+X[j+k]|| over the pairs. On a smooth (flow) record the neighbour is followed from the
+sub-sample time j + s of its closest approach instead (X[j+k+s] interpolated between samples). The curve rises with slope lambda (nats per sample) in its scaling
 region, which `nolds_sc.fit.find_scaling_region` locates. The interval combines a block
 bootstrap over the reference points (contiguous blocks, so correlated references are resampled
 together) and the sensitivity of the slope to moving the ends of the fit window.
@@ -29,12 +31,16 @@ from .neighbors import metric_code
 from .results import LyapunovResult
 from .theiler import decorrelation_time
 
-__all__ = ["lyap_rosenstein", "rosenstein_min_length", "refit_rosenstein", "MIN_REFERENCES"]
+__all__ = ["lyap_rosenstein", "rosenstein_min_length", "refit_rosenstein", "smooth_trajectory",
+           "MIN_REFERENCES", "SMOOTH_MIN"]
 
 #: Reference points needed beyond the 2 * (theiler + 1) that a Theiler window removes.
 MIN_REFERENCES = 20
 #: statistic="auto" takes the median from this many reference points per Theiler window on.
 MEDIAN_MIN_INDEPENDENT = 500
+#: subsample="auto" follows neighbours from their closest approach when the median cosine of
+#: successive steps of the delay vectors is at least this (finely sampled flows: 0.97-1.00).
+SMOOTH_MIN = 0.8
 #: Upper limit of the automatic max_steps search.
 MAX_AUTO_STEPS = 20_000
 _LEAF = 16
@@ -71,13 +77,28 @@ def _log_range(points, nn_dist, metric):
     return lo, (hi - lo) / MEDIAN_BINS
 
 
-def _divergence(points, theiler, max_steps, metric, statistic, n_blocks_max=64):
+def smooth_trajectory(points, max_rows=20_001) -> float:
+    """Median cosine of the angle between successive steps X[i+1] - X[i] and X[i+2] - X[i+1]
+    (over the first `max_rows` rows): near 1 for a finely sampled flow, at or below 0 for maps
+    and noise."""
+    d = np.diff(points[:max_rows], axis=0)
+    num = (d[1:] * d[:-1]).sum(axis=1)
+    den = np.sqrt((d[1:] ** 2).sum(axis=1) * (d[:-1] ** 2).sum(axis=1))
+    ok = den > 0
+    return float(np.median(num[ok] / den[ok])) if ok.any() else 0.0
+
+
+def _divergence(points, theiler, max_steps, metric, statistic, subsample, n_blocks_max=64):
     """Neighbour search and per-block statistics (MeanBlocks or MedianBlocks) for max_steps."""
     m = points.shape[0]
     n_ref = m - max_steps
     ref = points[:n_ref]
     tree = _kernels.kdtree_build(ref, _LEAF)
     nn, dist = _kernels.kdtree_nearest_theiler(ref, *tree, theiler, metric, int(min(n_ref, 256)))
+    if subsample:
+        base, frac, dist = _kernels.closest_approach(points, nn, theiler, max_steps, metric)
+    else:
+        base, frac = nn, np.zeros(n_ref)
     n_blocks = int(np.clip(n_ref // (10 * (theiler + 1)), 4, n_blocks_max))
     if statistic == "median":
         n_blocks = min(n_blocks, max(2, _HIST_BYTES // ((max_steps + 1) * MEDIAN_BINS * 4)))
@@ -85,14 +106,14 @@ def _divergence(points, theiler, max_steps, metric, statistic, n_blocks_max=64):
     if statistic == "median":
         lo, width = _log_range(points, dist, metric)
         edges = np.linspace(0, n_ref, n_blocks + 1).round().astype(np.int64)
-        hist = _kernels.divergence_histograms(points, nn, n_ref, max_steps, metric, edges, lo,
-                                              width, MEDIAN_BINS)
+        hist = _kernels.divergence_histograms(points, base, frac, n_ref, max_steps, metric, edges,
+                                              lo, width, MEDIAN_BINS)
         return n_ref, MedianBlocks(hist, lo, width), nn
     # the kernel runs over 16 sub-blocks per block (load balance across threads); the bootstrap
     # resamples whole blocks (contiguous in time, longer than the Theiler window)
     sub = 16 if n_ref >= 16 * n_blocks else 1
     edges = np.linspace(0, n_ref, n_blocks * sub + 1).round().astype(np.int64)
-    sums, counts = _kernels.divergence_blocks(points, nn, n_ref, max_steps, metric, edges)
+    sums, counts = _kernels.divergence_blocks(points, base, frac, n_ref, max_steps, metric, edges)
     sums = sums.reshape(n_blocks, sub, -1).sum(axis=1)
     counts = counts.reshape(n_blocks, sub, -1).sum(axis=1)
     return n_ref, MeanBlocks(sums, counts), nn
@@ -100,7 +121,8 @@ def _divergence(points, theiler, max_steps, metric, statistic, n_blocks_max=64):
 
 def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int | None = None,
                     max_steps: int | None = None, fit_range: tuple[int, int] | None = None,
-                    metric: str = "euclidean", statistic: str = "auto", n_boot: int = 200,
+                    metric: str = "euclidean", statistic: str = "auto", subsample="auto",
+                    n_boot: int = 200,
                     random_state=0, detector: dict | None = None,
                     check_halves: bool = True) -> LyapunovResult:
     """Largest Lyapunov exponent of a time series (Rosenstein et al. 1993).
@@ -131,7 +153,7 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
         al.'s definition (and nolds'). ``"median"`` is robust to the pairs that saturate early:
         with the mean, the upper tail of ln d(k) reaches the attractor size long before the
         typical pair does and bends the whole curve (Lorenz: -5 % at N = 1e5, in every tool),
-        while the median moves only once half of the pairs have saturated (Lorenz: +0.6 %
+        while the median moves only once half of the pairs have saturated (Lorenz: +1.0 %
         averaged over five records of 1e5). The median is noisier, though: on short records
         (Lorenz 1e4-2e4) its curve wanders and single estimates can be far off. ``"auto"``
         (default) takes the median when there are at least `MEDIAN_MIN_INDEPENDENT` = 500
@@ -139,6 +161,19 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
         independent pairs), else the mean; `params["statistic"]` records the choice. The median
         comes from per-block histograms of ln d (400 bins from below the smallest neighbour
         distance to the diameter of the data). See docs/performance.md for the measurements.
+    subsample : {"auto", True, False}
+        Follow each neighbour from the sub-sample time at which its trajectory passes closest
+        to the reference point (cubic interpolation between the samples, shift within one
+        sample either way) instead of from the nearest sample. On a sampled flow the nearest
+        sample is off the closest point by up to half a step along the flow; that time shift is
+        a perturbation along the neutral direction, which the growing part of the separation
+        outgrows only at the rate lambda_1 - lambda_2 = lambda_1, so the curve's slope reaches
+        lambda late (Rössler at dt = 0.1: -11 % at N = 1e5 from the nearest samples, -8 % from
+        the closest approach; Lorenz unchanged, see docs/performance.md). ``"auto"`` (default)
+        turns it on for smooth trajectories: median cosine of the angle between successive
+        steps of the delay vectors at least `SMOOTH_MIN` = 0.8 (finely sampled flows 0.97-1.00;
+        maps and noise at or below 0, where interpolating between samples means nothing);
+        `params["subsample"]` records the choice.
     n_boot : int
         Block-bootstrap resamples for the interval.
     random_state : None, int or numpy Generator
@@ -192,6 +227,8 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
     tau = check_int(tau, "tau", minimum=1)
     if statistic not in ("auto", "median", "mean"):
         raise ValueError(f"unknown statistic {statistic!r}; use 'auto', 'median' or 'mean'")
+    if not (isinstance(subsample, (bool, np.bool_)) or subsample == "auto"):
+        raise ValueError(f"unknown subsample {subsample!r}; use 'auto', True or False")
     dt = check_positive(dt, "dt")
     code = metric_code(metric)
     n_boot = check_int(n_boot, "n_boot", minimum=0)
@@ -215,12 +252,16 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
         auto.append("statistic")
         n_ref_guess = points.shape[0] - steps
         statistic = "median" if n_ref_guess / (theiler + 1) >= MEDIAN_MIN_INDEPENDENT else "mean"
+    if isinstance(subsample, str):
+        auto.append("subsample")
+        subsample = smooth_trajectory(points) >= SMOOTH_MIN
+    subsample = bool(subsample)
     sat = saturation_level(points, theiler, code, rng)
     m = points.shape[0]
     # the automatic max_steps search keeps at least half of the delay vectors as references
     cap = min(m // 2, m - 2 * (theiler + 1) - MIN_REFERENCES)
     while True:
-        n_ref, blocks, nn = _divergence(points, theiler, steps, code, statistic)
+        n_ref, blocks, nn = _divergence(points, theiler, steps, code, statistic, subsample)
         y, cnt = blocks.curve()
         if "max_steps" not in auto or not still_rising(y, sat, min_steps):
             break
@@ -242,12 +283,12 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
         )
     halves = None
     if check_halves:
-        if _half_curves(points, theiler, steps, code, statistic, dry_run=True) is None:
+        if _half_curves(points, theiler, steps, code, statistic, subsample, dry_run=True) is None:
             notes.append("the record is too short to repeat the estimate on each half; the "
                          "interval does not include the dependence on the record length")
         else:
             def halves(last_step):
-                return _half_curves(points, theiler, last_step, code, statistic)
+                return _half_curves(points, theiler, last_step, code, statistic, subsample)
     if still_rising(y, sat):
         notes.append(
             f"the divergence curve has not saturated by max_steps={steps}: the scaling region may "
@@ -256,7 +297,8 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
     result = assemble_result(
         y, cnt, sat, dt=dt, fit_range=fit_range, n_boot=n_boot, rng=rng, detector=detector,
         params=dict(dim=dim, tau=tau, theiler=theiler, dt=dt, max_steps=steps, metric=metric,
-                    statistic=statistic, n_blocks=int(blocks.n_blocks), auto=auto),
+                    statistic=statistic, subsample=subsample, n_blocks=int(blocks.n_blocks),
+                    auto=auto),
         n_points=n_ref, n_samples=n, notes=notes, blocks=blocks, halves=halves,
     )
     return result
@@ -270,7 +312,7 @@ def _near_window_fraction(nn, theiler):
     return float(np.mean(np.abs(nn[i] - i) <= 2 * (theiler + 1)))
 
 
-def _half_curves(points, theiler, steps, code, statistic, dry_run=False):
+def _half_curves(points, theiler, steps, code, statistic, subsample, dry_run=False):
     """Divergence curves (k = 0..steps) of the first and the second half of the delay vectors,
     or None when a half is too short. `dry_run` only checks the length."""
     m = points.shape[0]
@@ -284,7 +326,7 @@ def _half_curves(points, theiler, steps, code, statistic, dry_run=False):
         # only the curve is needed (no bootstrap), and it does not depend on the block split:
         # the fewest blocks keep the per-block histograms small
         _, blocks, _ = _divergence(np.ascontiguousarray(part), theiler, steps, code, statistic,
-                                   n_blocks_max=4)
+                                   subsample, n_blocks_max=4)
         out.append(blocks.curve()[0])
         blocks = None
     return out

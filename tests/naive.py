@@ -21,8 +21,12 @@ def nearest_neighbors(points, theiler, metric="euclidean"):
     return idx, dist
 
 
-def rosenstein_curve(x, dim, tau, theiler, max_steps, metric="euclidean", statistic="mean"):
-    """ln-divergence curve as Rosenstein et al. (1993) / nolds define it (mean), or its median."""
+def rosenstein_curve(x, dim, tau, theiler, max_steps, metric="euclidean", statistic="mean",
+                     subsample=False):
+    """ln-divergence curve as Rosenstein et al. (1993) / nolds define it (mean), or its median.
+
+    subsample=True follows each neighbour from its closest approach (closest_approach below).
+    """
     x = np.asarray(x, float)
     m = len(x) - (dim - 1) * tau
     pts = np.column_stack([x[k * tau : k * tau + m] for k in range(dim)])
@@ -33,14 +37,67 @@ def rosenstein_curve(x, dim, tau, theiler, max_steps, metric="euclidean", statis
     ok = nn >= 0
     i = np.arange(n_ref)[ok]
     j = nn[ok]
+    shift = np.zeros(i.size)
+    if subsample:
+        shift = np.array([closest_approach(pts, a, b, theiler, max_steps, metric)[0]
+                          for a, b in zip(i, j)])
+    diff = np.stack([pts[a : a + max_steps + 1] - _trajectory_at(pts, b, s, max_steps + 1)
+                     for a, b, s in zip(i, j, shift)], axis=1)
     for k in range(max_steps + 1):
-        diff = pts[i + k] - pts[j + k]
-        d = np.sqrt((diff**2).sum(1)) if metric == "euclidean" else np.abs(diff).max(1)
+        d = np.sqrt((diff[k] ** 2).sum(1)) if metric == "euclidean" else np.abs(diff[k]).max(1)
         d = d[d > 0]
         counts[k] = d.size
         stat = np.mean if statistic == "mean" else np.median
         y[k] = stat(np.log(d)) if d.size else np.nan
     return y, counts
+
+
+def _lagrange_weights(u):
+    """Weights of the samples at -1, 0, 1, 2 in the cubic through them, at the points u:
+    the solution of the Vandermonde system (numpy.linalg), shape (len(u), 4)."""
+    nodes = np.array([-1.0, 0.0, 1.0, 2.0])
+    vander = np.vander(nodes, 4, increasing=True)  # vander[m, p] = nodes[m] ** p
+    powers = np.vander(np.atleast_1d(u), 4, increasing=True)
+    return np.linalg.solve(vander.T, powers.T).T
+
+
+def _trajectory_at(pts, j, s, length=1):
+    """Rows j + s, j + 1 + s, ... (length of them): the cubic through the 4 samples around
+    each, or the samples themselves when s = 0."""
+    if s == 0.0:
+        return pts[j : j + length]
+    f = int(np.floor(s))
+    w = _lagrange_weights(s - f)[0]
+    start = j + f - 1
+    return sum(w[m] * pts[start + m : start + m + length] for m in range(4))
+
+
+def closest_approach(pts, i, j, theiler, max_steps, metric="euclidean"):
+    """(s, distance): the shift in [-1, 1], with |j + s - i| >= theiler + 1, of the neighbour j
+    whose interpolated trajectory passes closest to row i, by a 4001-point grid and a bounded scalar minimisation around its
+    best point; s = 0 near the ends (j < 2 or j + 3 + max_steps > len(pts) - 1), as in the
+    kernel."""
+    from scipy.optimize import minimize_scalar
+
+    def norm(diff):
+        return np.sqrt((diff**2).sum(-1)) if metric == "euclidean" else np.abs(diff).max(-1)
+
+    def dist(s):
+        return float(norm(pts[i] - _trajectory_at(pts, j, s)[0]))
+
+    if j < 2 or j + 3 + max_steps > len(pts) - 1:
+        return 0.0, dist(0.0)
+    grid = np.linspace(-1.0, 1.0, 4001)
+    grid = grid[np.abs(j + grid - i) >= theiler + 1]
+    f = np.floor(grid).astype(int)
+    w = _lagrange_weights(grid - f)
+    curve = sum(w[:, m : m + 1] * pts[j + f - 1 + m] for m in range(4))
+    vals = norm(pts[i] - curve)
+    q = int(np.argmin(vals))
+    lo, hi = grid[max(q - 1, 0)], grid[min(q + 1, grid.size - 1)]
+    best = minimize_scalar(dist, bounds=(lo, hi), method="bounded", options={"xatol": 1e-11})
+    s = best.x if best.fun < vals[q] else grid[q]
+    return float(s), float(min(best.fun, vals[q]))
 
 
 def mutual_information(codes, n_bins, lag):

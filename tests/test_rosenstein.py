@@ -54,6 +54,97 @@ def test_median_curve_equals_naive_twin_within_a_bin(metric):
     np.testing.assert_allclose(res.curve.log_divergence, y, atol=1.5 * width)
 
 
+@pytest.fixture(scope="module")
+def coarse_lorenz_x():
+    # a flow sampled coarsely (about 15 samples per loop), so that the nearest sample is
+    # clearly off the closest point of the neighbour's trajectory
+    return datasets.lorenz(1500, dt=0.05, random_state=4)[:, 0]
+
+
+@pytest.mark.parametrize("metric,theiler", [("euclidean", 10), ("chebyshev", 10), ("euclidean", 0)])
+def test_closest_approach_equals_naive_twin(coarse_lorenz_x, metric, theiler):
+    from nolds_sc import _kernels
+    from nolds_sc.neighbors import metric_code
+
+    x = coarse_lorenz_x
+    m = x.size - 2 * 2
+    pts = np.ascontiguousarray(np.column_stack([x[k * 2 : k * 2 + m] for k in range(3)]))
+    steps = 15
+    nn, d_sample = naive.nearest_neighbors(pts[: m - steps], theiler, metric)
+    base, frac, dist = _kernels.closest_approach(pts, nn, theiler, steps,
+                                                  metric_code(metric))
+    shift = base + frac - nn
+    assert np.all(np.abs(shift) <= 1.0) and np.all((frac >= 0) & (frac < 1))
+    assert np.all(dist <= d_sample * (1 + 1e-12))  # s = 0 is one of the candidates
+    for i in range(0, nn.size, 37):
+        s_ref, d_ref = naive.closest_approach(pts, i, nn[i], theiler, steps, metric)
+        # as close as brute force; the Chebyshev distance has a kink at its minimum, so the
+        # refinement's last bracket (5e-8 of a sample) shows in it linearly, not quadratically
+        rtol = 1e-9 if metric == "euclidean" else 1e-5
+        assert dist[i] <= d_ref * (1 + rtol), i
+        assert abs(shift[i] - s_ref) < 1e-4 or abs(dist[i] - d_ref) < rtol * d_ref, i
+    if theiler > 0:
+        assert np.median(dist / d_sample) < 0.9  # the sampling offset along the flow is removed
+    # the shifted neighbour stays outside the Theiler window
+    assert np.all(np.abs(nn + shift - np.arange(nn.size)) >= theiler + 1 - 1e-12)
+    if theiler == 0:
+        assert np.any(np.abs(nn - np.arange(nn.size)) == 1)  # pairs at the window's edge exist
+
+
+@pytest.mark.parametrize("metric", ["euclidean", "chebyshev"])
+def test_subsample_curve_equals_naive_twin(coarse_lorenz_x, metric):
+    x = coarse_lorenz_x
+    res = lyap_rosenstein(x, dim=3, tau=2, theiler=10, max_steps=15, metric=metric,
+                          statistic="mean", subsample=True, check_halves=False)
+    assert res.params["subsample"] is True and "subsample" not in res.params["auto"]
+    y, counts = naive.rosenstein_curve(x, 3, 2, 10, 15, metric, subsample=True)
+    np.testing.assert_allclose(res.curve.log_divergence, y, rtol=0, atol=1e-6)
+    np.testing.assert_array_equal(res.curve.counts, counts)
+
+
+def test_closest_approach_of_a_periodic_record_is_at_interpolation_error():
+    """Analytic oracle: a sine's neighbour one period later lies on the same curve, so its
+    closest approach is zero up to the cubic interpolation error, at most
+    h^4 / 24 * max|(u+1) u (u-1) (u-2)| = (9/16) h^4 / 24 per coordinate (h = omega dt, unit
+    amplitude), while the nearest sample is up to half a step away along the curve."""
+    from nolds_sc import _kernels
+
+    dt, omega = 0.05, math.sqrt(5.0)  # irrational number of samples per period
+    x = np.sin(omega * np.arange(4000) * dt)
+    pts = np.ascontiguousarray(np.column_stack([x[k * 15 : k * 15 + 3970] for k in range(3)]))
+    steps = 20
+    tree = _kernels.kdtree_build(pts[:-steps], 16)
+    nn, d_sample = _kernels.kdtree_nearest_theiler(pts[:-steps], *tree, 60, 0, 256)
+    _, _, dist = _kernels.closest_approach(pts, nn, 60, steps, 0)
+    h = omega * dt
+    bound = math.sqrt(3) * (9 / 16) * h**4 / 24
+    inner = (nn >= 2) & (nn + 3 + steps <= pts.shape[0] - 1)  # near the end s = 0 is kept
+    assert inner.mean() > 0.95
+    assert np.all(dist[inner] <= bound)
+    assert np.median(d_sample[inner]) > 100 * bound
+
+
+def test_subsample_is_chosen_for_flows_only(rng):
+    flows = {"lorenz": datasets.lorenz(5000, dt=0.01, random_state=1)[:, 0],
+             "sine": np.sin(0.1 * np.arange(5000))}
+    others = {"henon": datasets.henon(5000, random_state=1)[:, 0],
+              "logistic": datasets.logistic(5000, random_state=1),
+              "white noise": rng.normal(size=5000)}
+    import warnings
+
+    from nolds_sc.rosenstein import SMOOTH_MIN, smooth_trajectory
+    for name, x in {**flows, **others}.items():
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            res = lyap_rosenstein(x, dim=3, tau=1, n_boot=0, check_halves=False)
+        assert "subsample" in res.params["auto"]
+        assert res.params["subsample"] is (name in flows), name
+        pts = np.column_stack([x[:-2], x[1:-1], x[2:]])
+        assert (smooth_trajectory(pts) >= SMOOTH_MIN) is (name in flows)
+    with pytest.raises(ValueError, match="subsample"):
+        lyap_rosenstein(flows["lorenz"], dim=3, subsample="yes")
+
+
 # ---------------------------------------------------------------- tier 3: properties
 def test_affine_invariance(henon_x):
     a = lyap_rosenstein(henon_x, dim=2, random_state=1)
@@ -190,16 +281,19 @@ def test_lorenz():
 def test_rossler():
     """Rössler x, N = 1e5, dt = 0.1, dim 4, tau 15 (the reference notes' parameters).
 
-    The reference notes report -11 % for the existing tools at this N (fits from k = 0, which
-    include a steeper start). The straight part of the curve lies at -14 % with the mean and
-    -11 % with the median (5 records, docs/performance.md), converging only slowly with N (mean:
-    -12 % at 3e5, -10.5 % at 1e6). Tolerance -20 % .. +5 %: Rosenstein's method on Rössler at
-    N = 1e5 is not better than about -10 %.
+    The reference notes report -11 % for the existing tools at this N. Followed from the
+    nearest samples, the straight part of the curve lies at -11 % (median); from the closest
+    approach (subsample, automatic here) the five records of docs/performance.md give -8.4 %
+    on average (-4.6 .. -11.5 %). The remaining deficit is Rössler's own: with the true tangent
+    dynamics, the growth rate of ln |delta| over the first 5-50 time units is 0.8-0.95 lambda,
+    because the separation leaves the neutral (flow) direction only at the rate
+    lambda_1 - lambda_2 = 0.0714 per time unit. Tolerance -15 % .. +5 %.
     """
     x = datasets.rossler(100_000, random_state=1)[:, 0]
     res = lyap_rosenstein(x, dim=4, tau=15, dt=0.1)
+    assert res.params["subsample"] is True
     assert res.divergence == "exponential"
-    assert -0.20 < res.exponent / 0.0714 - 1 < 0.05
+    assert -0.15 < res.exponent / 0.0714 - 1 < 0.05
 
 
 # ---------------------------------------------------------------- tier 4: negative controls
