@@ -267,7 +267,7 @@ def _pair_acc(points, a, b, metric):
     return acc
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _cubic_weights(u):
     """Weights of rows j0-1, j0, j0+1, j0+2 in the cubic Lagrange interpolant at j0 + u."""
     return (-u * (u - 1.0) * (u - 2.0) / 6.0, 0.5 * (u + 1.0) * (u - 1.0) * (u - 2.0),
@@ -296,7 +296,7 @@ def _pair_acc_at(points, a, j0, u, metric):
     return acc
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _acc_at_shift(points, i, j, s, metric):
     f = math.floor(s)
     return _pair_acc_at(points, i, j + int(f), s - f, metric)
