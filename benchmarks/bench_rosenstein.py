@@ -85,9 +85,13 @@ def worker_ours(n, repeats=1):
     t0 = time.perf_counter()
     lyap_rosenstein(x, dt=0.01, check_halves=False, n_boot=0, **PARAMS)
     t_fast = time.perf_counter() - t0
+    # nolds' definition for the curve comparison: mean of ln d, neighbours followed from the
+    # nearest sample (the default follows them from their closest approach on flows)
+    same = lyap_rosenstein(x, dt=0.01, statistic="mean", subsample=False, check_halves=False,
+                           n_boot=0, **PARAMS)
     return dict(times_s=times, time_curve_only_s=t_fast, peak_mb=_peak_mb(), base_mb=base,
-                exponent=res.exponent, fit=res.fit.range, ci95=res.ci95,
-                curve=np.asarray(res.curve.log_divergence).tolist())
+                exponent=res.exponent, fit=same.fit.range, ci95=res.ci95,
+                curve=np.asarray(same.curve.log_divergence).tolist())
 
 
 def worker_accuracy(system, n, seed, dim, tau, dt):
@@ -129,7 +133,8 @@ def bench_nolds():
     print(f"## nolds lyap_r vs nolds_sc.lyap_rosenstein, Lorenz x N={n:,}, {PARAMS}")
     print(f"- max |curve difference|: {np.nanmax(np.abs(y_ours - y_nolds)):.3g} nats")
     print(f"- slope over the same fit range k={a}..{b}: nolds {s_nolds:.5f}, ours {s_ours:.5f} "
-          f"(relative difference {abs(s_ours / s_nolds - 1):.2e}); ours reported {ours['exponent']:.5f}")
+          f"(relative difference {abs(s_ours / s_nolds - 1):.2e}); ours reported {ours['exponent']:.5f} "
+          "by default (closest approach, automatic fit range)")
     print(f"- nolds' own fit over the whole curve (its default use): {theirs['whole_curve_fit']:.4f}")
     t_ours = min(ours["times_s"])
     print(f"- time: nolds {theirs['time_s']:.2f} s, ours {t_ours:.3f} s with interval and halves "

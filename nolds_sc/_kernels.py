@@ -302,6 +302,31 @@ def _acc_at_shift(points, i, j, s, metric):
     return _pair_acc_at(points, i, j + int(f), s - f, metric)
 
 
+@njit(cache=True)
+def _interpolate_series(xs, start, u, ybuf):
+    """ybuf[t] = the scalar series xs interpolated at start + t + u, t < len(ybuf): the same
+    products summed in the same order as _pair_acc_at, hence the same values."""
+    w0, w1, w2, w3 = _cubic_weights(u)
+    for t in range(ybuf.shape[0]):
+        a = start + t - 1
+        ybuf[t] = w0 * xs[a] + w1 * xs[a + 1] + w2 * xs[a + 2] + w3 * xs[a + 3]
+
+
+@njit(cache=True, inline="always")
+def _delay_acc(points, a, ybuf, k, tau, metric):
+    """_pair_acc between row a and the delay vector (ybuf[k], ybuf[k + tau], ...)."""
+    acc = 0.0
+    for c in range(points.shape[1]):
+        t = points[a, c] - ybuf[k + c * tau]
+        if metric == EUCLIDEAN:
+            acc += t * t
+        else:
+            t = abs(t)
+            if t > acc:
+                acc = t
+    return acc
+
+
 @njit(parallel=True, cache=True)
 def closest_approach(points, nn, theiler, max_steps, metric):
     """Sub-sample time of closest approach of each neighbour's trajectory.
@@ -374,25 +399,38 @@ def closest_approach(points, nn, theiler, max_steps, metric):
 
 
 @njit(parallel=True, cache=True)
-def divergence_blocks(points, base, frac, n_ref, max_steps, metric, block_edges):
+def divergence_blocks(points, base, frac, n_ref, max_steps, metric, block_edges, xs, tau, row0):
     """Per-block sums of ln d(k) for reference points 0..n_ref-1 and their neighbours.
 
     The neighbour of i is the trajectory at time base[i] + frac[i] (frac = 0: the sample
     base[i]; otherwise interpolated as in closest_approach); base[i] = -1: none. Block b holds
     references block_edges[b] <= i < block_edges[b+1]. Pairs with d(k) = 0 are skipped at that
     k and not counted. Returns (sums, counts), each (n_blocks, max_steps + 1).
+
+    When the points are the delay vectors of a scalar series, points[r, c] = xs[row0 + r +
+    c * tau], the neighbour's series is interpolated once per pair and its delay vectors read
+    from that (the same values, about 4 operations per step instead of 4 per coordinate and
+    step); an empty xs interpolates the rows of points at every step.
     """
     n_blocks = block_edges.shape[0] - 1
     sums = np.zeros((n_blocks, max_steps + 1))
     counts = np.zeros((n_blocks, max_steps + 1), np.int64)
+    dim = points.shape[1]
     for b in prange(n_blocks):
+        ybuf = np.empty(max_steps + 1 + (dim - 1) * tau if xs.size else 0)
         for i in range(block_edges[b], block_edges[b + 1]):
             j = base[i]
             if j < 0:
                 continue
             u = frac[i]
+            series = xs.size > 0 and u != 0.0
+            if series:
+                _interpolate_series(xs, row0 + j, u, ybuf)
             for k in range(max_steps + 1):
-                acc = _pair_acc_at(points, i + k, j + k, u, metric)
+                if series:
+                    acc = _delay_acc(points, i + k, ybuf, k, tau, metric)
+                else:
+                    acc = _pair_acc_at(points, i + k, j + k, u, metric)
                 if acc > 0.0:
                     if metric == EUCLIDEAN:
                         sums[b, k] += 0.5 * math.log(acc)
@@ -512,8 +550,10 @@ def mutual_information_lags(codes, n_bins, max_lag):
 
 
 @njit(parallel=True, cache=True)
-def divergence_histograms(points, base, frac, n_ref, max_steps, metric, block_edges, lo, width, n_bins):
-    """Per-block histograms of ln d(k) (for the median curve); pairs as in divergence_blocks.
+def divergence_histograms(points, base, frac, n_ref, max_steps, metric, block_edges, lo, width,
+                          n_bins, xs, tau, row0):
+    """Per-block histograms of ln d(k) (for the median curve); pairs and xs, tau, row0 as in
+    divergence_blocks.
 
     Bin q holds lo + q*width <= ln d < lo + (q+1)*width; values outside go to the edge bins;
     d = 0 is skipped. Returns hist of shape (n_blocks, n_bins, max_steps + 1), int32: k is the
@@ -527,15 +567,23 @@ def divergence_histograms(points, base, frac, n_ref, max_steps, metric, block_ed
     edge = np.empty(n_bins + 1)  # edge[q] = exp(p * (lo + q * width)), on the scale of acc
     for q in range(n_bins + 1):
         edge[q] = math.exp(p * (lo + q * width))
+    dim = points.shape[1]
     for b in prange(n_blocks):
+        ybuf = np.empty(max_steps + 1 + (dim - 1) * tau if xs.size else 0)
         for i in range(block_edges[b], block_edges[b + 1]):
             j = base[i]
             if j < 0:
                 continue
             u = frac[i]
+            series = xs.size > 0 and u != 0.0
+            if series:
+                _interpolate_series(xs, row0 + j, u, ybuf)
             q = -1
             for k in range(max_steps + 1):
-                acc = _pair_acc_at(points, i + k, j + k, u, metric)
+                if series:
+                    acc = _delay_acc(points, i + k, ybuf, k, tau, metric)
+                else:
+                    acc = _pair_acc_at(points, i + k, j + k, u, metric)
                 if acc > 0.0:
                     if q < 0:
                         q = int(math.floor((math.log(acc) / p - lo) / width))

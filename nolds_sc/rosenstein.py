@@ -52,12 +52,14 @@ def rosenstein_min_length(*, dim: int, tau: int, theiler: int, max_steps: int) -
 
 
 def _embed(x, dim, tau):
+    """(raw data, delay vectors, first channel, scalar series): the last is the series the
+    delay vectors are made of (points[r, c] = xs[r + c * tau]), empty for several channels."""
     arr = np.asarray(x) if not hasattr(x, "to_numpy") else x.to_numpy()
     if arr.ndim == 2 and arr.shape[1] > 1:
         pts = as_points(arr, name="x")
-        return pts, embed_multivariate(pts, dim, tau), pts[:, 0]
+        return pts, embed_multivariate(pts, dim, tau), pts[:, 0], np.empty(0)
     xs = as_series(x)
-    return xs, np.ascontiguousarray(delay_embed(xs, dim, tau)), xs
+    return xs, np.ascontiguousarray(delay_embed(xs, dim, tau)), xs, np.ascontiguousarray(xs)
 
 
 #: Bins of the ln d histograms behind the median curve, and their memory budget.
@@ -88,8 +90,11 @@ def smooth_trajectory(points, max_rows=20_001) -> float:
     return float(np.median(num[ok] / den[ok])) if ok.any() else 0.0
 
 
-def _divergence(points, theiler, max_steps, metric, statistic, subsample, n_blocks_max=64):
-    """Neighbour search and per-block statistics (MeanBlocks or MedianBlocks) for max_steps."""
+def _divergence(points, theiler, max_steps, metric, statistic, subsample, xs, tau, row0=0,
+                n_blocks_max=64):
+    """Neighbour search and per-block statistics (MeanBlocks or MedianBlocks) for max_steps.
+
+    xs: the scalar series with points[r, c] = xs[row0 + r + c * tau], or empty."""
     m = points.shape[0]
     n_ref = m - max_steps
     ref = points[:n_ref]
@@ -107,13 +112,14 @@ def _divergence(points, theiler, max_steps, metric, statistic, subsample, n_bloc
         lo, width = _log_range(points, dist, metric)
         edges = np.linspace(0, n_ref, n_blocks + 1).round().astype(np.int64)
         hist = _kernels.divergence_histograms(points, base, frac, n_ref, max_steps, metric, edges,
-                                              lo, width, MEDIAN_BINS)
+                                              lo, width, MEDIAN_BINS, xs, tau, row0)
         return n_ref, MedianBlocks(hist, lo, width), nn
     # the kernel runs over 16 sub-blocks per block (load balance across threads); the bootstrap
     # resamples whole blocks (contiguous in time, longer than the Theiler window)
     sub = 16 if n_ref >= 16 * n_blocks else 1
     edges = np.linspace(0, n_ref, n_blocks * sub + 1).round().astype(np.int64)
-    sums, counts = _kernels.divergence_blocks(points, base, frac, n_ref, max_steps, metric, edges)
+    sums, counts = _kernels.divergence_blocks(points, base, frac, n_ref, max_steps, metric, edges,
+                                              xs, tau, row0)
     sums = sums.reshape(n_blocks, sub, -1).sum(axis=1)
     counts = counts.reshape(n_blocks, sub, -1).sum(axis=1)
     return n_ref, MeanBlocks(sums, counts), nn
@@ -233,7 +239,7 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
     code = metric_code(metric)
     n_boot = check_int(n_boot, "n_boot", minimum=0)
     rng = as_rng(random_state)
-    raw, points, first = _embed(x, dim, tau)
+    raw, points, first, xs = _embed(x, dim, tau)
     n = raw.shape[0]
     auto = []
     theiler, steps, min_steps = default_windows(first, n, theiler, max_steps, auto)
@@ -261,7 +267,8 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
     # the automatic max_steps search keeps at least half of the delay vectors as references
     cap = min(m // 2, m - 2 * (theiler + 1) - MIN_REFERENCES)
     while True:
-        n_ref, blocks, nn = _divergence(points, theiler, steps, code, statistic, subsample)
+        n_ref, blocks, nn = _divergence(points, theiler, steps, code, statistic, subsample,
+                                        xs, tau)
         y, cnt = blocks.curve()
         if "max_steps" not in auto or not still_rising(y, sat, min_steps):
             break
@@ -283,12 +290,14 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
         )
     halves = None
     if check_halves:
-        if _half_curves(points, theiler, steps, code, statistic, subsample, dry_run=True) is None:
+        if _half_curves(points, theiler, steps, code, statistic, subsample, xs, tau,
+                        dry_run=True) is None:
             notes.append("the record is too short to repeat the estimate on each half; the "
                          "interval does not include the dependence on the record length")
         else:
             def halves(last_step):
-                return _half_curves(points, theiler, last_step, code, statistic, subsample)
+                return _half_curves(points, theiler, last_step, code, statistic, subsample,
+                                    xs, tau)
     if still_rising(y, sat):
         notes.append(
             f"the divergence curve has not saturated by max_steps={steps}: the scaling region may "
@@ -312,7 +321,7 @@ def _near_window_fraction(nn, theiler):
     return float(np.mean(np.abs(nn[i] - i) <= 2 * (theiler + 1)))
 
 
-def _half_curves(points, theiler, steps, code, statistic, subsample, dry_run=False):
+def _half_curves(points, theiler, steps, code, statistic, subsample, xs, tau, dry_run=False):
     """Divergence curves (k = 0..steps) of the first and the second half of the delay vectors,
     or None when a half is too short. `dry_run` only checks the length."""
     m = points.shape[0]
@@ -322,11 +331,11 @@ def _half_curves(points, theiler, steps, code, statistic, subsample, dry_run=Fal
     if dry_run:
         return ()
     out = []
-    for part in (points[:h], points[h:]):
+    for row0, part in ((0, points[:h]), (h, points[h:])):
         # only the curve is needed (no bootstrap), and it does not depend on the block split:
         # the fewest blocks keep the per-block histograms small
         _, blocks, _ = _divergence(np.ascontiguousarray(part), theiler, steps, code, statistic,
-                                   subsample, n_blocks_max=4)
+                                   subsample, xs, tau, row0, n_blocks_max=4)
         out.append(blocks.curve()[0])
         blocks = None
     return out

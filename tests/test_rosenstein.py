@@ -102,6 +102,31 @@ def test_subsample_curve_equals_naive_twin(coarse_lorenz_x, metric):
     np.testing.assert_array_equal(res.curve.counts, counts)
 
 
+@pytest.mark.parametrize("metric", [0, 1])
+def test_delay_series_path_equals_row_interpolation(metric):
+    """The kernels interpolate a scalar series once per pair (delay vectors read from it) or,
+    for several channels (empty xs), the rows at every step: the same numbers either way."""
+    from nolds_sc import _kernels
+    from nolds_sc.rosenstein import _embed
+
+    x = datasets.rossler(6000, random_state=2)[:, 0]
+    _, pts, _, xs = _embed(x, 4, 15)
+    steps = 200
+    n_ref = pts.shape[0] - steps
+    tree = _kernels.kdtree_build(pts[:n_ref], 16)
+    nn, _ = _kernels.kdtree_nearest_theiler(pts[:n_ref], *tree, 60, metric, 256)
+    base, frac, _ = _kernels.closest_approach(pts, nn, 60, steps, metric)
+    assert np.mean(frac > 0) > 0.9
+    edges = np.linspace(0, n_ref, 9).round().astype(np.int64)
+    a = _kernels.divergence_blocks(pts, base, frac, n_ref, steps, metric, edges, xs, 15, 0)
+    b = _kernels.divergence_blocks(pts, base, frac, n_ref, steps, metric, edges, np.empty(0), 15, 0)
+    np.testing.assert_array_equal(a[0], b[0])
+    np.testing.assert_array_equal(a[1], b[1])
+    args = (pts, base, frac, n_ref, steps, metric, edges, -8.0, 0.03, 400)
+    np.testing.assert_array_equal(_kernels.divergence_histograms(*args, xs, 15, 0),
+                                  _kernels.divergence_histograms(*args, np.empty(0), 15, 0))
+
+
 def test_closest_approach_of_a_periodic_record_is_at_interpolation_error():
     """Analytic oracle: a sine's neighbour one period later lies on the same curve, so its
     closest approach is zero up to the cubic interpolation error, at most
