@@ -96,7 +96,7 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
     max_neighbors = check_int(max_neighbors, "max_neighbors", minimum=1)
     n_refs = check_int(n_refs, "n_refs", minimum=MIN_REFERENCES)
     rng = as_rng(random_state)
-    raw, points, first = _embed(x, dim, tau)
+    raw, points, first, _ = _embed(x, dim, tau)
     n = raw.shape[0]
     auto = []
     theiler, steps, min_steps = default_windows(first, n, theiler, max_steps, auto)

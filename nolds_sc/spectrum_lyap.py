@@ -123,7 +123,7 @@ def lyap_spectrum(x, *, dim: int, tau: int = 1, dt: float = 1.0, n_neighbors: in
     dim = check_int(dim, "dim", minimum=1)
     tau = check_int(tau, "tau", minimum=1)
     dt = check_positive(dt, "dt")
-    raw, points, first = _embed(x, dim, tau)
+    raw, points, first, _ = _embed(x, dim, tau)
     n = raw.shape[0]
     auto = []
     if n_neighbors is None:
@@ -153,7 +153,7 @@ def lyap_spectrum(x, *, dim: int, tau: int = 1, dt: float = 1.0, n_neighbors: in
     rev = np.full(dim, np.nan)
     unmatched = np.zeros(dim, bool)
     if reverse:
-        _, rpoints, _ = _embed(np.ascontiguousarray(np.asarray(raw)[::-1]), dim, tau)
+        _, rpoints, _, _ = _embed(np.ascontiguousarray(np.asarray(raw)[::-1]), dim, tau)
         bwd, bwd_half, _, _ = _spectrum(rpoints, theiler, n_neighbors, evolve, ridge, n_blocks)
         rev = bwd * scale
         rhalf = bwd_half * scale

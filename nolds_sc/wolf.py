@@ -80,7 +80,7 @@ def lyap_wolf(x, *, dim: int, tau: int = 1, dt: float = 1.0, evolve: int | None 
     tau = check_int(tau, "tau", minimum=1)
     dt = check_positive(dt, "dt")
     code = metric_code(metric)
-    raw, points, first = _embed(x, dim, tau)
+    raw, points, first, _ = _embed(x, dim, tau)
     n = raw.shape[0]
     auto = []
     if evolve is None:
