@@ -160,18 +160,23 @@ def _box_distance(q, lo, hi, node, metric):
     return acc
 
 
+@njit(cache=True, inline="always")
+def _metric_add(acc, t, metric):
+    """Fold the coordinate difference t into acc: acc + t^2 (Euclidean, squared distance) or
+    max(acc, |t|) (Chebyshev)."""
+    if metric == EUCLIDEAN:
+        return acc + t * t
+    t = abs(t)
+    return t if t > acc else acc
+
+
 @njit(cache=True)
 def _point_distance(q, pts, row, bound, metric):
     """Distance (squared for Euclidean) from q to pts[row]; stops early once above `bound`."""
     acc = 0.0
     for k in range(q.shape[0]):
         t = pts[row, k] - q[k]
-        if metric == EUCLIDEAN:
-            acc += t * t
-        else:
-            t = abs(t)
-            if t > acc:
-                acc = t
+        acc = _metric_add(acc, t, metric)
         if acc > bound:
             return acc
     return acc
@@ -258,12 +263,7 @@ def _pair_acc(points, a, b, metric):
     acc = 0.0
     for c in range(points.shape[1]):
         t = points[a, c] - points[b, c]
-        if metric == EUCLIDEAN:
-            acc += t * t
-        else:
-            t = abs(t)
-            if t > acc:
-                acc = t
+        acc = _metric_add(acc, t, metric)
     return acc
 
 
@@ -287,12 +287,7 @@ def _pair_acc_at(points, a, j0, u, metric):
     for c in range(points.shape[1]):
         t = points[a, c] - (w0 * points[j0 - 1, c] + w1 * points[j0, c]
                             + w2 * points[j0 + 1, c] + w3 * points[j0 + 2, c])
-        if metric == EUCLIDEAN:
-            acc += t * t
-        else:
-            t = abs(t)
-            if t > acc:
-                acc = t
+        acc = _metric_add(acc, t, metric)
     return acc
 
 
@@ -318,12 +313,7 @@ def _delay_acc(points, a, ybuf, k, tau, metric):
     acc = 0.0
     for c in range(points.shape[1]):
         t = points[a, c] - ybuf[k + c * tau]
-        if metric == EUCLIDEAN:
-            acc += t * t
-        else:
-            t = abs(t)
-            if t > acc:
-                acc = t
+        acc = _metric_add(acc, t, metric)
     return acc
 
 
