@@ -148,9 +148,9 @@ _NO_REGION_MESSAGES = {
 
 def half_slopes(halves, a, b):
     """Slopes over [a, b] of the two half-record curves. `halves` is None, a pair of curves, or
-    a callable steps -> pair of curves (computed only as far as the fit range needs)."""
+    a callable (a, b) -> pair of curves (computed only over the fit range, k = a..b)."""
     if callable(halves):
-        halves = halves(b)
+        halves = halves(a, b)
     if halves is None:
         return (float("nan"), float("nan"))
     k = np.arange(a, b + 1)

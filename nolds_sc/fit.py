@@ -120,9 +120,9 @@ def find_scaling_region(y, *, min_rise: float | None = None, max_drift: float | 
     if y.size < 3:
         return None
     grid = _grid(y.size).astype(np.int64)
-    a, b, slope, rise, residual, drift = _kernels.window_scan(y, grid, int(cfg["min_points"]))
-    ok = ((slope > 0) & (rise >= cfg["min_rise"]) & (drift <= cfg["max_drift"])
-          & (residual <= cfg["max_residual"]))
+    a, b, slope, rise, residual, drift = _kernels.window_scan(
+        y, grid, int(cfg["min_points"]), float(cfg["min_rise"]), float(cfg["max_residual"]))
+    ok = drift <= cfg["max_drift"]  # the scan returns only windows that passed the other tests
     if not ok.any():
         return None
     a, b, drift = a[ok], b[ok], drift[ok]

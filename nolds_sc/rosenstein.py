@@ -91,10 +91,11 @@ def smooth_trajectory(points, max_rows=20_001) -> float:
 
 
 def _divergence(points, theiler, max_steps, metric, statistic, subsample, xs, tau, row0=0,
-                n_blocks_max=64):
+                n_blocks_max=64, k_first=0):
     """Neighbour search and per-block statistics (MeanBlocks or MedianBlocks) for max_steps.
 
-    xs: the scalar series with points[r, c] = xs[row0 + r + c * tau], or empty."""
+    xs: the scalar series with points[r, c] = xs[row0 + r + c * tau], or empty. Only the steps
+    k >= k_first of the curve are computed (the earlier ones come out NaN)."""
     m = points.shape[0]
     n_ref = m - max_steps
     ref = points[:n_ref]
@@ -108,18 +109,28 @@ def _divergence(points, theiler, max_steps, metric, statistic, subsample, xs, ta
     if statistic == "median":
         n_blocks = min(n_blocks, max(2, _HIST_BYTES // ((max_steps + 1) * MEDIAN_BINS * 4)))
     n_blocks = min(n_blocks, n_ref)
+    # steps k >= k_first only: the pair (i, j + s) at step k is the pair (i + k_first,
+    # j + s + k_first) at step k - k_first, so the kernels run on the rows from k_first on
+    # (the same numbers as the full run at those steps) and the earlier steps stay empty
+    later = points[k_first:]
+    pad = ((0, 0), (k_first, 0))
     if statistic == "median":
         lo, width = _log_range(points, dist, metric)
         edges = np.linspace(0, n_ref, n_blocks + 1).round().astype(np.int64)
-        hist = _kernels.divergence_histograms(points, base, frac, n_ref, max_steps, metric, edges,
-                                              lo, width, MEDIAN_BINS, xs, tau, row0)
+        hist = _kernels.divergence_histograms(later, base, frac, n_ref, max_steps - k_first,
+                                              metric, edges, lo, width, MEDIAN_BINS, xs, tau,
+                                              row0 + k_first)
+        if k_first:
+            hist = np.pad(hist, ((0, 0),) + pad)
         return n_ref, MedianBlocks(hist, lo, width), nn
     # the kernel runs over 16 sub-blocks per block (load balance across threads); the bootstrap
     # resamples whole blocks (contiguous in time, longer than the Theiler window)
     sub = 16 if n_ref >= 16 * n_blocks else 1
     edges = np.linspace(0, n_ref, n_blocks * sub + 1).round().astype(np.int64)
-    sums, counts = _kernels.divergence_blocks(points, base, frac, n_ref, max_steps, metric, edges,
-                                              xs, tau, row0)
+    sums, counts = _kernels.divergence_blocks(later, base, frac, n_ref, max_steps - k_first,
+                                              metric, edges, xs, tau, row0 + k_first)
+    if k_first:
+        sums, counts = np.pad(sums, pad), np.pad(counts, pad)
     sums = sums.reshape(n_blocks, sub, -1).sum(axis=1)
     counts = counts.reshape(n_blocks, sub, -1).sum(axis=1)
     return n_ref, MeanBlocks(sums, counts), nn
@@ -295,9 +306,9 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
             notes.append("the record is too short to repeat the estimate on each half; the "
                          "interval does not include the dependence on the record length")
         else:
-            def halves(last_step):
+            def halves(first_step, last_step):
                 return _half_curves(points, theiler, last_step, code, statistic, subsample,
-                                    xs, tau)
+                                    xs, tau, k_first=first_step)
     if still_rising(y, sat):
         notes.append(
             f"the divergence curve has not saturated by max_steps={steps}: the scaling region may "
@@ -321,9 +332,10 @@ def _near_window_fraction(nn, theiler):
     return float(np.mean(np.abs(nn[i] - i) <= 2 * (theiler + 1)))
 
 
-def _half_curves(points, theiler, steps, code, statistic, subsample, xs, tau, dry_run=False):
-    """Divergence curves (k = 0..steps) of the first and the second half of the delay vectors,
-    or None when a half is too short. `dry_run` only checks the length."""
+def _half_curves(points, theiler, steps, code, statistic, subsample, xs, tau, dry_run=False,
+                 k_first=0):
+    """Divergence curves (k = k_first..steps; NaN before) of the first and the second half of
+    the delay vectors, or None when a half is too short. `dry_run` only checks the length."""
     m = points.shape[0]
     h = m // 2
     if h - steps < 2 * (theiler + 1) + MIN_REFERENCES:
@@ -335,7 +347,7 @@ def _half_curves(points, theiler, steps, code, statistic, subsample, xs, tau, dr
         # only the curve is needed (no bootstrap), and it does not depend on the block split:
         # the fewest blocks keep the per-block histograms small
         _, blocks, _ = _divergence(np.ascontiguousarray(part), theiler, steps, code, statistic,
-                                   subsample, xs, tau, row0, n_blocks_max=4)
+                                   subsample, xs, tau, row0, n_blocks_max=4, k_first=k_first)
         out.append(blocks.curve()[0])
         blocks = None
     return out

@@ -65,3 +65,30 @@ def test_combine_interval_adds_half_widths_in_quadrature():
                               window=np.array([0.96, 1.0, 1.0]))
     assert lo == pytest.approx(1.0 - np.hypot(0.03, 0.04))
     assert hi == pytest.approx(1.0 + 0.04)
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_window_scan_returns_exactly_the_windows_that_pass_the_cheap_tests(seed):
+    """Naive twin of the scan: fit.window_stats (numpy) on every window of the grid. The scan
+    returns the windows with slope > 0, rise >= min_rise and residual <= max_residual, and
+    their numbers agree with window_stats."""
+    from nolds_sc import _kernels
+    from nolds_sc.fit import _grid, window_stats
+
+    rng = np.random.default_rng(seed)
+    y = _flow_like_curve() + 0.003 * rng.standard_normal(600)
+    y[rng.integers(0, 600, 3)] = np.nan  # windows containing NaN are skipped
+    grid = _grid(y.size).astype(np.int64)
+    min_rise, max_res = 0.5, 0.05
+    a, b, slope, rise, residual, drift = _kernels.window_scan(y, grid, 4, min_rise, max_res)
+    got = {(int(p), int(q)): (s, r, e, d) for p, q, s, r, e, d in
+           zip(a, b, slope, rise, residual, drift)}
+    want = {}
+    for i, p in enumerate(grid):
+        for q in grid[i + 1:]:
+            s, _, _, r, e, d = window_stats(y, p, q)
+            if q - p + 1 >= 4 and s > 0 and r >= min_rise and e <= max_res:
+                want[(int(p), int(q))] = (s, r, e, d)
+    assert got.keys() == want.keys() and len(want) > 100
+    for key, vals in want.items():
+        np.testing.assert_allclose(got[key], vals, rtol=1e-9, atol=1e-12)

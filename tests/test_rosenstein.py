@@ -127,6 +127,23 @@ def test_delay_series_path_equals_row_interpolation(metric):
                                   _kernels.divergence_histograms(*args, np.empty(0), 15, 0))
 
 
+@pytest.mark.parametrize("statistic,subsample", [("mean", True), ("median", True), ("mean", False)])
+def test_half_curves_over_the_fit_range_only_are_the_same_numbers(statistic, subsample):
+    """The half-record curves are computed only over the fit range k = a..b (the pair at step
+    k is the pair shifted by a at step k - a): bit for bit the values of the whole curves."""
+    from nolds_sc.rosenstein import _embed, _half_curves
+
+    x = datasets.lorenz(4000, dt=0.01, random_state=5)[:, 0]
+    _, pts, _, xs = _embed(x, 4, 10)
+    a, b = 37, 160
+    for channels in (xs, np.empty(0)):
+        whole = _half_curves(pts, 40, b, 0, statistic, subsample, channels, 10)
+        part = _half_curves(pts, 40, b, 0, statistic, subsample, channels, 10, k_first=a)
+        for w, p in zip(whole, part):
+            np.testing.assert_array_equal(p[a : b + 1], w[a : b + 1])
+            assert np.all(np.isnan(p[:a])) and np.all(np.isfinite(w))
+
+
 def test_closest_approach_of_a_periodic_record_is_at_interpolation_error():
     """Analytic oracle: a sine's neighbour one period later lies on the same curve, so its
     closest approach is zero up to the cubic interpolation error, at most
