@@ -307,16 +307,6 @@ def _interpolate_series(xs, start, u, ybuf):
         ybuf[t] = w0 * xs[a] + w1 * xs[a + 1] + w2 * xs[a + 2] + w3 * xs[a + 3]
 
 
-@njit(cache=True, inline="always")
-def _delay_acc(points, a, ybuf, k, tau, metric):
-    """_pair_acc between row a and the delay vector (ybuf[k], ybuf[k + tau], ...)."""
-    acc = 0.0
-    for c in range(points.shape[1]):
-        t = points[a, c] - ybuf[k + c * tau]
-        acc = _metric_add(acc, t, metric)
-    return acc
-
-
 @njit(parallel=True, cache=True)
 def closest_approach(points, nn, theiler, max_steps, metric):
     """Sub-sample time of closest approach of each neighbour's trajectory.
@@ -388,6 +378,54 @@ def closest_approach(points, nn, theiler, max_steps, metric):
     return base, frac, dist
 
 
+@njit(cache=True)
+def _pair_distances(points, i, j, u, n_steps, metric, xs, tau, row0, ybuf, acc):
+    """acc[k] = squared Euclidean (or Chebyshev) distance at step k = 0..n_steps-1 between the
+    reference row i + k and the neighbour's trajectory at time j + u + k (interpolated as in
+    closest_approach when u != 0).
+
+    For a scalar series (points[r, c] = xs[row0 + r + c * tau]) the neighbour's series is
+    interpolated once into ybuf and both vectors are read from the series, coordinate by
+    coordinate over all steps (contiguous loops the compiler vectorises); for several channels
+    (empty xs) the rows are interpolated at every step. Every acc[k] is the same number either
+    way: the coordinates are added in the same order.
+    """
+    dim = points.shape[1]
+    if xs.size:
+        ref = row0 + i
+        if u != 0.0:
+            _interpolate_series(xs, row0 + j, u, ybuf)
+            nb = ybuf
+            off = 0
+        else:
+            nb = xs
+            off = row0 + j
+        for k in range(n_steps):
+            acc[k] = 0.0
+        for c in range(dim):
+            r0 = ref + c * tau
+            n0 = off + c * tau
+            if metric == EUCLIDEAN:
+                for k in range(n_steps):
+                    t = xs[r0 + k] - nb[n0 + k]
+                    acc[k] = acc[k] + t * t
+            else:
+                for k in range(n_steps):
+                    t = abs(xs[r0 + k] - nb[n0 + k])
+                    acc[k] = t if t > acc[k] else acc[k]
+    else:
+        for k in range(n_steps):
+            acc[k] = _pair_acc_at(points, i + k, j + k, u, metric)
+
+
+#: distances (squared for the Euclidean metric) whose product with 7 others cannot over- or
+#: underflow; the rare others get a logarithm of their own
+_PRODUCT_SAFE_LO = 1e-37
+_PRODUCT_SAFE_HI = 1e37
+#: pairs whose distances at one step are multiplied before taking one logarithm
+LOG_GROUP = 8
+
+
 @njit(parallel=True, cache=True)
 def divergence_blocks(points, base, frac, n_ref, max_steps, metric, block_edges, xs, tau, row0):
     """Per-block sums of ln d(k) for reference points 0..n_ref-1 and their neighbours.
@@ -397,36 +435,44 @@ def divergence_blocks(points, base, frac, n_ref, max_steps, metric, block_edges,
     references block_edges[b] <= i < block_edges[b+1]. Pairs with d(k) = 0 are skipped at that
     k and not counted. Returns (sums, counts), each (n_blocks, max_steps + 1).
 
-    When the points are the delay vectors of a scalar series, points[r, c] = xs[row0 + r +
-    c * tau], the neighbour's series is interpolated once per pair and its delay vectors read
-    from that (the same values, about 4 operations per step instead of 4 per coordinate and
-    step); an empty xs interpolates the rows of points at every step.
+    xs, tau, row0: the scalar series of the delay vectors, or empty (see _pair_distances).
+    The logarithm, the costliest part, is taken of the product of the distances of LOG_GROUP
+    pairs at each step (ln of a product = sum of the ln; distances outside
+    [_PRODUCT_SAFE_LO, _PRODUCT_SAFE_HI] are taken one at a time).
     """
     n_blocks = block_edges.shape[0] - 1
-    sums = np.zeros((n_blocks, max_steps + 1))
-    counts = np.zeros((n_blocks, max_steps + 1), np.int64)
+    n_k = max_steps + 1
+    sums = np.zeros((n_blocks, n_k))
+    counts = np.zeros((n_blocks, n_k), np.int64)
     dim = points.shape[1]
+    half = 0.5 if metric == EUCLIDEAN else 1.0  # ln d = 0.5 ln(d^2) for the Euclidean metric
     for b in prange(n_blocks):
-        ybuf = np.empty(max_steps + 1 + (dim - 1) * tau if xs.size else 0)
+        ybuf = np.empty(n_k + (dim - 1) * tau if xs.size else 0)
+        acc = np.empty(n_k)
+        prod = np.ones(n_k)
+        in_group = 0
         for i in range(block_edges[b], block_edges[b + 1]):
             j = base[i]
-            if j < 0:
-                continue
-            u = frac[i]
-            series = xs.size > 0 and u != 0.0
-            if series:
-                _interpolate_series(xs, row0 + j, u, ybuf)
-            for k in range(max_steps + 1):
-                if series:
-                    acc = _delay_acc(points, i + k, ybuf, k, tau, metric)
-                else:
-                    acc = _pair_acc_at(points, i + k, j + k, u, metric)
-                if acc > 0.0:
-                    if metric == EUCLIDEAN:
-                        sums[b, k] += 0.5 * math.log(acc)
-                    else:
-                        sums[b, k] += math.log(acc)
-                    counts[b, k] += 1
+            if j >= 0:
+                _pair_distances(points, i, j, frac[i], n_k, metric, xs, tau, row0, ybuf, acc)
+                unsafe = 0
+                for k in range(n_k):
+                    a = acc[k]
+                    ok = a > _PRODUCT_SAFE_LO and a < _PRODUCT_SAFE_HI
+                    prod[k] *= a if ok else 1.0
+                    counts[b, k] += 1 if a > 0.0 else 0
+                    unsafe += 0 if ok else 1
+                if unsafe:
+                    for k in range(n_k):
+                        a = acc[k]
+                        if a > 0.0 and not (a > _PRODUCT_SAFE_LO and a < _PRODUCT_SAFE_HI):
+                            sums[b, k] += half * math.log(a)
+                in_group += 1
+            if in_group == LOG_GROUP or (i == block_edges[b + 1] - 1 and in_group):
+                for k in range(n_k):
+                    sums[b, k] += half * math.log(prod[k])
+                    prod[k] = 1.0
+                in_group = 0
     return sums, counts
 
 
@@ -583,22 +629,18 @@ def divergence_histograms(points, base, frac, n_ref, max_steps, metric, block_ed
     for q in range(n_bins + 1):
         edge[q] = math.exp(p * (lo + q * width))
     dim = points.shape[1]
+    n_k = max_steps + 1
     for b in prange(n_blocks):
-        ybuf = np.empty(max_steps + 1 + (dim - 1) * tau if xs.size else 0)
+        ybuf = np.empty(n_k + (dim - 1) * tau if xs.size else 0)
+        accs = np.empty(n_k)
         for i in range(block_edges[b], block_edges[b + 1]):
             j = base[i]
             if j < 0:
                 continue
-            u = frac[i]
-            series = xs.size > 0 and u != 0.0
-            if series:
-                _interpolate_series(xs, row0 + j, u, ybuf)
+            _pair_distances(points, i, j, frac[i], n_k, metric, xs, tau, row0, ybuf, accs)
             q = -1
-            for k in range(max_steps + 1):
-                if series:
-                    acc = _delay_acc(points, i + k, ybuf, k, tau, metric)
-                else:
-                    acc = _pair_acc_at(points, i + k, j + k, u, metric)
+            for k in range(n_k):
+                acc = accs[k]
                 if acc > 0.0:
                     if q < 0:
                         q = int(math.floor((math.log(acc) / p - lo) / width))

@@ -195,6 +195,18 @@ def test_affine_invariance(henon_x):
     assert b.fit.range == a.fit.range
 
 
+@pytest.mark.parametrize("scale", [1e-25, 1e19, 1e25])
+def test_mean_curve_at_extreme_scales(henon_x, scale):
+    """The mean curve takes one logarithm of the product of several pairs' distances; distances
+    whose product could under- or overflow (squared distances outside 1e-37..1e37, all of them
+    at 1e-25 and 1e25, some at 1e19) are taken one at a time. Scaling the data by c shifts the
+    curve by ln c exactly (here to rounding)."""
+    kw = dict(dim=2, statistic="mean", check_halves=False, n_boot=0)
+    a = lyap_rosenstein(henon_x, **kw).curve.log_divergence
+    b = lyap_rosenstein(scale * henon_x, **kw).curve.log_divergence
+    np.testing.assert_allclose(b - math.log(scale), a, rtol=0, atol=1e-12 * abs(math.log(scale)))
+
+
 def test_units_exponent_is_per_sample_over_dt(henon_x):
     a = lyap_rosenstein(henon_x, dim=2, dt=1.0)
     b = lyap_rosenstein(henon_x, dim=2, dt=0.25)
