@@ -302,9 +302,54 @@ def _interpolate_series(xs, start, u, ybuf):
     """ybuf[t] = the scalar series xs interpolated at start + t + u, t < len(ybuf): the same
     products summed in the same order as _pair_acc_at, hence the same values."""
     w0, w1, w2, w3 = _cubic_weights(u)
-    for t in range(ybuf.shape[0]):
-        a = start + t - 1
-        ybuf[t] = w0 * xs[a] + w1 * xs[a + 1] + w2 * xs[a + 2] + w3 * xs[a + 3]
+    n = ybuf.shape[0]
+    x0 = xs[start - 1 : start - 1 + n]  # slices indexed from 0: the loop vectorises
+    x1 = xs[start : start + n]
+    x2 = xs[start + 1 : start + 1 + n]
+    x3 = xs[start + 2 : start + 2 + n]
+    for t in range(n):
+        ybuf[t] = w0 * x0[t] + w1 * x1[t] + w2 * x2[t] + w3 * x3[t]
+
+
+@njit(cache=True)
+def _distance_polynomial(points, i, r):
+    """Coefficients (d0..d6) of the squared Euclidean distance from row i to the cubic
+    Lagrange interpolant of rows r-1..r+2 at r + u, as a polynomial in u (exact in u; the
+    same curve as _pair_acc_at evaluates, up to rounding)."""
+    d0 = d1 = d2 = d3 = d4 = d5 = d6 = 0.0
+    for c in range(points.shape[1]):
+        y0 = points[r - 1, c]
+        y1 = points[r, c]
+        y2 = points[r + 1, c]
+        y3 = points[r + 2, c]
+        # e(u) = e0 + e1 u + e2 u^2 + e3 u^3: interpolant minus the reference coordinate
+        e0 = y1 - points[i, c]
+        e1 = y2 - (y0 * (1.0 / 3.0) + 0.5 * y1 + y3 * (1.0 / 6.0))
+        e2 = 0.5 * (y0 + y2) - y1
+        e3 = 0.5 * (y1 - y2) + (y3 - y0) * (1.0 / 6.0)
+        d0 += e0 * e0
+        d1 += 2.0 * e0 * e1
+        d2 += e1 * e1 + 2.0 * e0 * e2
+        d3 += 2.0 * (e0 * e3 + e1 * e2)
+        d4 += e2 * e2 + 2.0 * e1 * e3
+        d5 += 2.0 * e2 * e3
+        d6 += e3 * e3
+    return d0, d1, d2, d3, d4, d5, d6
+
+
+@njit(cache=True, inline="always")
+def _poly6(d, u):
+    return d[0] + u * (d[1] + u * (d[2] + u * (d[3] + u * (d[4] + u * (d[5] + u * d[6])))))
+
+
+@njit(cache=True, inline="always")
+def _shifted_distance(points, i, j, s, metric, left, right):
+    """Distance (squared for Euclidean) from row i to the neighbour's trajectory at j + s,
+    -1 <= s <= 1: from the polynomials `left` (s < 0) and `right` (s >= 0) for the Euclidean
+    metric, by interpolating the rows otherwise."""
+    if metric == EUCLIDEAN:
+        return _poly6(left, s + 1.0) if s < 0.0 else _poly6(right, s)
+    return _acc_at_shift(points, i, j, s, metric)
 
 
 @njit(parallel=True, cache=True)
@@ -315,10 +360,13 @@ def closest_approach(points, nn, theiler, max_steps, metric):
     samples is the cubic Lagrange interpolant of the rows around it; s in [-1, 1] with
     |j + s - i| >= theiler + 1 (the shifted neighbour stays outside the Theiler window)
     minimises the distance from row i to that curve at time j + s (a grid of 41 values, then
-    golden-section refinement around the best one). Returns (base, frac, dist) with j + s = base + frac,
-    0 <= frac < 1, and the distance at s. Pairs within 3 rows of either end of the rows that
-    can be followed for max_steps steps keep s = 0 (base = j, frac = 0), as do missing
-    neighbours (j = -1).
+    golden-section refinement around the best one). For the Euclidean metric the squared
+    distance on each side of j is a polynomial of degree 6 in s (_distance_polynomial), which
+    the search evaluates; the result is the best of s = 0, the best grid point and the refined
+    point by the distance computed directly from the interpolated rows. Returns (base, frac, dist) with
+    j + s = base + frac, 0 <= frac < 1, and the distance at s. Pairs within 3 rows of either
+    end of the rows that can be followed for max_steps steps keep s = 0 (base = j, frac = 0),
+    as do missing neighbours (j = -1).
     """
     n_ref = nn.shape[0]
     m = points.shape[0]
@@ -326,6 +374,7 @@ def closest_approach(points, nn, theiler, max_steps, metric):
     frac = np.zeros(n_ref)
     dist = np.full(n_ref, np.inf)
     g = 0.5 * (math.sqrt(5.0) - 1.0)
+    none = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
     for i in prange(n_ref):
         j = nn[i]
         if j < 0:
@@ -339,38 +388,46 @@ def closest_approach(points, nn, theiler, max_steps, metric):
         else:
             hi = min(hi, float(i - theiler - 1 - j))
         if j >= 2 and j + 3 + max_steps <= m - 1:
+            left = right = none
+            if metric == EUCLIDEAN:
+                left = _distance_polynomial(points, i, j - 1)
+                right = _distance_polynomial(points, i, j)
+            fb = np.inf
+            sg = 0.0
             for q in range(-20, 21):
                 s = q / 20.0
                 if s < lo or s > hi:
                     continue
-                acc = _acc_at_shift(points, i, j, s, metric)
-                if acc < best:
-                    best = acc
-                    sb = s
-            a = max(sb - 0.05, lo)
-            b = min(sb + 0.05, hi)
+                f = _shifted_distance(points, i, j, s, metric, left, right)
+                if f < fb:
+                    fb = f
+                    sg = s
+            a = max(sg - 0.05, lo)
+            b = min(sg + 0.05, hi)
             c = b - g * (b - a)
             d = a + g * (b - a)
-            fc = _acc_at_shift(points, i, j, c, metric)
-            fd = _acc_at_shift(points, i, j, d, metric)
+            fc = _shifted_distance(points, i, j, c, metric, left, right)
+            fd = _shifted_distance(points, i, j, d, metric, left, right)
             for _ in range(30):  # last bracket 0.1 * 0.618**30: 5e-8 of a sample
                 if fc < fd:
                     b = d
                     d = c
                     fd = fc
                     c = b - g * (b - a)
-                    fc = _acc_at_shift(points, i, j, c, metric)
+                    fc = _shifted_distance(points, i, j, c, metric, left, right)
                 else:
                     a = c
                     c = d
                     fc = fd
                     d = a + g * (b - a)
-                    fd = _acc_at_shift(points, i, j, d, metric)
-            s = 0.5 * (a + b)
-            acc = _acc_at_shift(points, i, j, s, metric)
-            if acc < best:
-                best = acc
-                sb = s
+                    fd = _shifted_distance(points, i, j, d, metric, left, right)
+            # the choice among s = 0, the best grid point and the refined point rests on
+            # distances computed directly from the interpolated rows
+            for s in (sg, 0.5 * (a + b)):
+                acc = _acc_at_shift(points, i, j, s, metric)
+                if acc < best:
+                    best = acc
+                    sb = s
         f = math.floor(sb)
         base[i] = j + int(f)
         frac[i] = sb - f
@@ -400,19 +457,20 @@ def _pair_distances(points, i, j, u, n_steps, metric, xs, tau, row0, ybuf, acc):
         else:
             nb = xs
             off = row0 + j
-        for k in range(n_steps):
-            acc[k] = 0.0
+        out = acc[:n_steps]
+        out[:] = 0.0
         for c in range(dim):
-            r0 = ref + c * tau
-            n0 = off + c * tau
+            # slices, so that the loops index from 0 (no negative-index wraparound: they vectorise)
+            xr = xs[ref + c * tau : ref + c * tau + n_steps]
+            xn = nb[off + c * tau : off + c * tau + n_steps]
             if metric == EUCLIDEAN:
                 for k in range(n_steps):
-                    t = xs[r0 + k] - nb[n0 + k]
-                    acc[k] = acc[k] + t * t
+                    t = xr[k] - xn[k]
+                    out[k] = out[k] + t * t
             else:
                 for k in range(n_steps):
-                    t = abs(xs[r0 + k] - nb[n0 + k])
-                    acc[k] = t if t > acc[k] else acc[k]
+                    t = abs(xr[k] - xn[k])
+                    out[k] = t if t > out[k] else out[k]
     else:
         for k in range(n_steps):
             acc[k] = _pair_acc_at(points, i + k, j + k, u, metric)

@@ -113,7 +113,6 @@ def _divergence(points, theiler, max_steps, metric, statistic, subsample, xs, ta
     # j + s + k_first) at step k - k_first, so the kernels run on the rows from k_first on
     # (the same numbers as the full run at those steps) and the earlier steps stay empty
     later = points[k_first:]
-    pad = ((0, 0), (k_first, 0))
     if statistic == "median":
         lo, width = _log_range(points, dist, metric)
         edges = np.linspace(0, n_ref, n_blocks + 1).round().astype(np.int64)
@@ -121,7 +120,7 @@ def _divergence(points, theiler, max_steps, metric, statistic, subsample, xs, ta
                                               metric, edges, lo, width, MEDIAN_BINS, xs, tau,
                                               row0 + k_first)
         if k_first:
-            hist = np.pad(hist, ((0, 0),) + pad)
+            hist = _pad_steps(hist, k_first)
         return n_ref, MedianBlocks(hist, lo, width), nn
     # the kernel runs over 16 sub-blocks per block (load balance across threads); the bootstrap
     # resamples whole blocks (contiguous in time, longer than the Theiler window)
@@ -130,10 +129,17 @@ def _divergence(points, theiler, max_steps, metric, statistic, subsample, xs, ta
     sums, counts = _kernels.divergence_blocks(later, base, frac, n_ref, max_steps - k_first,
                                               metric, edges, xs, tau, row0 + k_first)
     if k_first:
-        sums, counts = np.pad(sums, pad), np.pad(counts, pad)
+        sums, counts = _pad_steps(sums, k_first), _pad_steps(counts, k_first)
     sums = sums.reshape(n_blocks, sub, -1).sum(axis=1)
     counts = counts.reshape(n_blocks, sub, -1).sum(axis=1)
     return n_ref, MeanBlocks(sums, counts), nn
+
+
+def _pad_steps(a, k_first):
+    """`a` (..., steps) with k_first empty (zero) steps in front."""
+    out = np.zeros(a.shape[:-1] + (a.shape[-1] + k_first,), a.dtype)
+    out[..., k_first:] = a
+    return out
 
 
 def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int | None = None,
