@@ -54,19 +54,21 @@ def _peak_mb():
 
 
 # ------------------------------------------------------------------ workers (one per process)
-def worker_nolds(n):
+def worker_nolds(n, repeats=1):
     import numpy as np
 
     x = _lorenz(n)
     base = _peak_mb()
     m = _nolds_measures()
-    t0 = time.perf_counter()
-    le, (ks, curve, poly) = m.lyap_r(x, emb_dim=PARAMS["dim"], lag=PARAMS["tau"],
-                                     min_tsep=PARAMS["theiler"],
-                                     trajectory_len=PARAMS["max_steps"] + 1, tau=0.01,
-                                     fit="poly", debug_data=True)
-    el = time.perf_counter() - t0
-    return dict(time_s=el, peak_mb=_peak_mb(), base_mb=base, whole_curve_fit=float(le),
+    times = []
+    for _ in range(int(repeats)):
+        t0 = time.perf_counter()
+        le, (ks, curve, poly) = m.lyap_r(x, emb_dim=PARAMS["dim"], lag=PARAMS["tau"],
+                                         min_tsep=PARAMS["theiler"],
+                                         trajectory_len=PARAMS["max_steps"] + 1, tau=0.01,
+                                         fit="poly", debug_data=True)
+        times.append(time.perf_counter() - t0)
+    return dict(times_s=times, peak_mb=_peak_mb(), base_mb=base, whole_curve_fit=float(le),
                 curve=np.asarray(curve).tolist(), ks=np.asarray(ks).tolist())
 
 
@@ -78,13 +80,14 @@ def worker_ours(n, repeats=1):
     from nolds_sc import lyap_rosenstein
 
     times = []
-    for _ in range(repeats):
+    t_fast = []
+    for _ in range(int(repeats)):
         t0 = time.perf_counter()
         res = lyap_rosenstein(x, dt=0.01, **PARAMS)
         times.append(time.perf_counter() - t0)
-    t0 = time.perf_counter()
-    lyap_rosenstein(x, dt=0.01, check_halves=False, n_boot=0, **PARAMS)
-    t_fast = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        lyap_rosenstein(x, dt=0.01, check_halves=False, n_boot=0, **PARAMS)
+        t_fast.append(time.perf_counter() - t0)
     # nolds' definition for the curve comparison: mean of ln d, neighbours followed from the
     # nearest sample (the default follows them from their closest approach on flows)
     same = lyap_rosenstein(x, dt=0.01, statistic="mean", subsample=False, check_halves=False,
@@ -122,8 +125,10 @@ def bench_nolds():
     from nolds_sc.fit import linear_fit
 
     n = 10_000
+    # the same number of timed runs for both (each after the data are made; ours also after
+    # one warm-up run inside the first repeat's numba cache load), best and median reported
     ours = _spawn("ours", n, 3)
-    theirs = _spawn("nolds", n)
+    theirs = _spawn("nolds", n, 3)
     a, b = ours["fit"]
     y_ours = np.array(ours["curve"])
     y_nolds = np.array(theirs["curve"])
@@ -136,10 +141,10 @@ def bench_nolds():
           f"(relative difference {abs(s_ours / s_nolds - 1):.2e}); ours reported {ours['exponent']:.5f} "
           "by default (closest approach, automatic fit range)")
     print(f"- nolds' own fit over the whole curve (its default use): {theirs['whole_curve_fit']:.4f}")
-    t_ours = min(ours["times_s"])
-    print(f"- time: nolds {theirs['time_s']:.2f} s, ours {t_ours:.3f} s with interval and halves "
-          f"({theirs['time_s'] / t_ours:.0f}x), {ours['time_curve_only_s']:.3f} s curve + fit only "
-          f"({theirs['time_s'] / ours['time_curve_only_s']:.0f}x)")
+    for label, pick in (("best of 3", min), ("median of 3", lambda v: float(np.median(v)))):
+        t_n, t_o, t_f = pick(theirs["times_s"]), pick(ours["times_s"]), pick(ours["time_curve_only_s"])
+        print(f"- time, {label}: nolds {t_n:.2f} s, ours {t_o:.3f} s with interval and halves "
+              f"({t_n / t_o:.0f}x), {t_f:.3f} s curve + fit only ({t_n / t_f:.0f}x)")
     d_n = theirs["peak_mb"] - theirs["base_mb"]
     d_o = ours["peak_mb"] - ours["base_mb"]
     print(f"- peak RSS: nolds {theirs['peak_mb']:.0f} MB (+{d_n:.0f} MB over the data), ours "
@@ -156,7 +161,7 @@ def bench_speed():
             cold = _spawn("ours", n, 1, env=env)
             warm = _spawn("ours", n, 3, env=env)
         print(f"| {n:,} | {cold['times_s'][0]:.2f} | {min(warm['times_s']):.2f} | "
-              f"{warm['time_curve_only_s']:.2f} | {warm['peak_mb']:.0f} |")
+              f"{min(warm['time_curve_only_s']):.2f} | {warm['peak_mb']:.0f} |")
 
 
 def bench_accuracy():
@@ -185,7 +190,7 @@ def main(argv):
     if argv and argv[0] == "--worker":
         kind, args = argv[1], argv[2:]
         if kind == "nolds":
-            out = worker_nolds(int(args[0]))
+            out = worker_nolds(int(args[0]), int(args[1]) if len(args) > 1 else 1)
         elif kind == "ours":
             out = worker_ours(int(args[0]), int(args[1]))
         else:
