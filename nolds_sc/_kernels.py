@@ -363,10 +363,10 @@ def closest_approach(points, nn, theiler, max_steps, metric):
     golden-section refinement around the best one). For the Euclidean metric the squared
     distance on each side of j is a polynomial of degree 6 in s (_distance_polynomial), which
     the search evaluates; the result is the best of s = 0, the best grid point and the refined
-    point by the distance computed directly from the interpolated rows. Returns (base, frac, dist) with
-    j + s = base + frac, 0 <= frac < 1, and the distance at s. Pairs within 3 rows of either
-    end of the rows that can be followed for max_steps steps keep s = 0 (base = j, frac = 0),
-    as do missing neighbours (j = -1).
+    point by the distance computed directly from the interpolated rows. Returns (base, frac,
+    dist) with j + s = base + frac, 0 <= frac < 1, and the distance at s. Pairs within 3 rows
+    of either end of the rows that can be followed for max_steps steps keep s = 0 (base = j,
+    frac = 0), as do missing neighbours (j = -1).
     """
     n_ref = nn.shape[0]
     m = points.shape[0]

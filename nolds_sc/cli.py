@@ -138,6 +138,15 @@ def build_parser() -> argparse.ArgumentParser:
                    help="Rosenstein et al. 1993 (nearest neighbour, default), Kantz 1994 "
                         "(epsilon-neighbourhoods over 5 radii) or Wolf et al. 1985 (fixed "
                         "evolution time with replacement, the paper's method)")
+    p.add_argument("--statistic", choices=("auto", "mean", "median"), default="auto",
+                   help="Rosenstein: the curve as the mean of ln d (Rosenstein 1993, nolds, "
+                        "TISEAN) or its median (not bent by the pairs that saturate first); "
+                        "auto (default): the median from 500 reference points per Theiler "
+                        "window on")
+    p.add_argument("--subsample", choices=("auto", "on", "off"), default="auto",
+                   help="Rosenstein: follow each neighbour from its closest approach between "
+                        "samples (on) or from the nearest sample (off, as nolds and TISEAN); "
+                        "auto (default): on for smooth (finely sampled flow) records")
     p.add_argument("--surrogates", type=int, default=0, metavar="N",
                    help="also test against N IAAFT surrogates (linear-noise null; 19 for 5 %%)")
     p.add_argument("--curve", metavar="OUT.csv", default=None,
@@ -430,6 +439,13 @@ def _cmd_lyap(args) -> int:
     from .selection import choose_embedding
 
     _check_outputs(args, [args.file])
+    options = {}  # Rosenstein's own switches
+    for opt in ("statistic", "subsample"):
+        if getattr(args, opt) != "auto":
+            if args.method != "rosenstein":
+                raise CLIError(f"--{opt} applies to --method rosenstein only, not "
+                               f"{args.method}; leave it out")
+            options[opt] = {"on": True, "off": False}.get(getattr(args, opt), getattr(args, opt))
     ts = _read(args)
     if args.method == "wolf":
         return _cmd_wolf(args, ts)
@@ -438,7 +454,8 @@ def _cmd_lyap(args) -> int:
         emb = choose_embedding(ts.data, tau=args.tau, dim=args.dim, theiler=args.theiler)
         estimator = lyap_kantz if args.method == "kantz" else lyap_rosenstein
         res = estimator(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler,
-                        max_steps=args.max_steps, fit_range=args.fit, metric=args.metric)
+                        max_steps=args.max_steps, fit_range=args.fit, metric=args.metric,
+                        **options)
     surr = None
     if args.surrogates:
         if args.surrogates < 0:
@@ -450,7 +467,7 @@ def _cmd_lyap(args) -> int:
                 warnings.simplefilter("ignore", EstimateWarning)
                 return estimator(v, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler,
                                  max_steps=res.params["max_steps"], fit_range=args.fit,
-                                 metric=args.metric, n_boot=0).exponent
+                                 metric=args.metric, n_boot=0, **options).exponent
 
         surr = surrogate_test(ts.data, exponent, n_surrogates=args.surrogates, random_state=0)
     outputs = {}

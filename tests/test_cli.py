@@ -187,6 +187,24 @@ def test_lyap_method_kantz(capsys):
     assert abs(d["exponent"] / 0.41922 - 1) < 0.05  # N = 5000
 
 
+def test_lyap_statistic_and_subsample_switches(capsys):
+    base = ["lyap", LORENZ, "--column", "x", "--dim", "5", "--tau", "10", "--json"]
+    code, out, err = run(base, capsys)
+    assert code == 0, err
+    auto = json.loads(out)["params"]
+    assert auto["subsample"] is True and {"statistic", "subsample"} <= set(auto["auto"])
+    code, out, err = run(base + ["--statistic", "median", "--subsample", "off"], capsys)
+    assert code == 0, err
+    p = json.loads(out)["params"]
+    assert p["statistic"] == "median" and p["subsample"] is False
+    assert not {"statistic", "subsample"} & set(p["auto"])
+    code, out, _ = run(base[:-1] + ["--statistic", "mean", "--subsample", "on"], capsys)
+    assert code == 0 and "mean of ln d" in out and "closest approach" in out
+    for method in ("kantz", "wolf"):
+        code, _, err = run(["lyap", HENON, "--method", method, "--statistic", "mean"], capsys)
+        assert code == 2 and "--statistic applies to --method rosenstein only" in err
+
+
 def test_lyap_surrogates_json(capsys):
     code, out, err = run(["lyap", HENON, "--column", "0", "--surrogates", "19", "--json"], capsys)
     assert code == 0, err

@@ -91,6 +91,23 @@ def test_closest_approach_equals_naive_twin(coarse_lorenz_x, metric, theiler):
         assert np.any(np.abs(nn - np.arange(nn.size)) == 1)  # pairs at the window's edge exist
 
 
+def test_distance_polynomial_is_the_interpolated_distance(rng):
+    """The closest-approach search evaluates the squared Euclidean distance to the cubic
+    interpolant as a degree-6 polynomial on each unit piece; it must be that distance (here
+    against the Lagrange weights solved from a Vandermonde system, naive.py)."""
+    from nolds_sc import _kernels
+
+    pts = rng.normal(size=(12, 4))
+    for i, r in ((0, 5), (3, 8), (10, 2)):
+        d = _kernels._distance_polynomial(pts, i, r)
+        for u in np.linspace(0.0, 1.0, 11):
+            w = naive._lagrange_weights(u)[0]
+            curve = w @ pts[r - 1 : r + 3]
+            want = float(((curve - pts[i]) ** 2).sum())
+            got = _kernels._poly6(d, u)
+            assert got == pytest.approx(want, rel=1e-12, abs=1e-12)
+
+
 @pytest.mark.parametrize("metric", ["euclidean", "chebyshev"])
 def test_subsample_curve_equals_naive_twin(coarse_lorenz_x, metric):
     x = coarse_lorenz_x
