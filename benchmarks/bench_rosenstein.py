@@ -125,8 +125,11 @@ def bench_nolds():
     from nolds_sc.fit import linear_fit
 
     n = 10_000
-    # the same number of timed runs for both (each after the data are made; ours also after
-    # one warm-up run inside the first repeat's numba cache load), best and median reported
+    # a first process fills numba's cache if it is cold (compiling would count LLVM's own
+    # memory in the peak and its time in the first run); the measured process loads the
+    # kernels from the cache, as every run after the first does
+    _spawn("ours", n, 1)
+    # the same number of timed runs for both, best and median reported
     ours = _spawn("ours", n, 3)
     theirs = _spawn("nolds", n, 3)
     a, b = ours["fit"]
