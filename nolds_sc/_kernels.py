@@ -476,12 +476,32 @@ def _pair_distances(points, i, j, u, n_steps, metric, xs, tau, row0, ybuf, acc):
             acc[k] = _pair_acc_at(points, i + k, j + k, u, metric)
 
 
+@njit(cache=True, inline="always")
+def _pair_buffers(points, n_steps, xs, tau):
+    """(ybuf, acc): the work arrays of _pair_distances for n_steps steps."""
+    return (np.empty(n_steps + (points.shape[1] - 1) * tau if xs.size else 0),
+            np.empty(n_steps))
+
+
 #: distances (squared for the Euclidean metric) whose product with 7 others cannot over- or
 #: underflow; the rare others get a logarithm of their own
 _PRODUCT_SAFE_LO = 1e-37
 _PRODUCT_SAFE_HI = 1e37
 #: pairs whose distances at one step are multiplied before taking one logarithm
 LOG_GROUP = 8
+
+
+@njit(cache=True, inline="always")
+def _product_safe(a):
+    return a > _PRODUCT_SAFE_LO and a < _PRODUCT_SAFE_HI
+
+
+@njit(cache=True, inline="always")
+def _add_group_logs(sums, b, prod, half):
+    """sums[b, k] += half ln prod[k], then prod = 1 for the next group."""
+    for k in range(prod.shape[0]):
+        sums[b, k] += half * math.log(prod[k])
+        prod[k] = 1.0
 
 
 @njit(parallel=True, cache=True)
@@ -502,35 +522,34 @@ def divergence_blocks(points, base, frac, n_ref, max_steps, metric, block_edges,
     n_k = max_steps + 1
     sums = np.zeros((n_blocks, n_k))
     counts = np.zeros((n_blocks, n_k), np.int64)
-    dim = points.shape[1]
     half = 0.5 if metric == EUCLIDEAN else 1.0  # ln d = 0.5 ln(d^2) for the Euclidean metric
     for b in prange(n_blocks):
-        ybuf = np.empty(n_k + (dim - 1) * tau if xs.size else 0)
-        acc = np.empty(n_k)
+        ybuf, acc = _pair_buffers(points, n_k, xs, tau)
         prod = np.ones(n_k)
         in_group = 0
         for i in range(block_edges[b], block_edges[b + 1]):
             j = base[i]
-            if j >= 0:
-                _pair_distances(points, i, j, frac[i], n_k, metric, xs, tau, row0, ybuf, acc)
-                unsafe = 0
+            if j < 0:
+                continue
+            _pair_distances(points, i, j, frac[i], n_k, metric, xs, tau, row0, ybuf, acc)
+            unsafe = 0
+            for k in range(n_k):
+                a = acc[k]
+                ok = _product_safe(a)
+                prod[k] *= a if ok else 1.0
+                counts[b, k] += 1 if a > 0.0 else 0
+                unsafe += 0 if ok else 1
+            if unsafe:
                 for k in range(n_k):
                     a = acc[k]
-                    ok = a > _PRODUCT_SAFE_LO and a < _PRODUCT_SAFE_HI
-                    prod[k] *= a if ok else 1.0
-                    counts[b, k] += 1 if a > 0.0 else 0
-                    unsafe += 0 if ok else 1
-                if unsafe:
-                    for k in range(n_k):
-                        a = acc[k]
-                        if a > 0.0 and not (a > _PRODUCT_SAFE_LO and a < _PRODUCT_SAFE_HI):
-                            sums[b, k] += half * math.log(a)
-                in_group += 1
-            if in_group == LOG_GROUP or (i == block_edges[b + 1] - 1 and in_group):
-                for k in range(n_k):
-                    sums[b, k] += half * math.log(prod[k])
-                    prod[k] = 1.0
+                    if a > 0.0 and not _product_safe(a):
+                        sums[b, k] += half * math.log(a)
+            in_group += 1
+            if in_group == LOG_GROUP:
+                _add_group_logs(sums, b, prod, half)
                 in_group = 0
+        if in_group:
+            _add_group_logs(sums, b, prod, half)
     return sums, counts
 
 
@@ -686,11 +705,9 @@ def divergence_histograms(points, base, frac, n_ref, max_steps, metric, block_ed
     edge = np.empty(n_bins + 1)  # edge[q] = exp(p * (lo + q * width)), on the scale of acc
     for q in range(n_bins + 1):
         edge[q] = math.exp(p * (lo + q * width))
-    dim = points.shape[1]
     n_k = max_steps + 1
     for b in prange(n_blocks):
-        ybuf = np.empty(n_k + (dim - 1) * tau if xs.size else 0)
-        accs = np.empty(n_k)
+        ybuf, accs = _pair_buffers(points, n_k, xs, tau)
         for i in range(block_edges[b], block_edges[b + 1]):
             j = base[i]
             if j < 0:
