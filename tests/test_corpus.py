@@ -1,0 +1,114 @@
+"""The validation corpus (benchmarks/corpus): its reference exponents and a fast subset of it.
+
+The reference computation (Benettin/QR on the variational equations) is checked against
+analytic results: the tent map's exponent is ln |slope|, the logistic map's at r = 4 is ln 2,
+the sum of a flow's exponents is the time average of the divergence of its vector field
+(for Lorenz a constant, -(sigma + 1 + beta)), the sum of a map's is the average of
+ln |det J| (Hénon: ln b); and against published values (Hénon 0.41922, Lorenz 0.9056 per time
+unit: J. C. Sprott, Chaos and Time-Series Analysis, Oxford 2003, Appendix A). The stored table
+benchmarks/corpus/reference.json is then checked by recomputing a few of its systems.
+"""
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from numba import njit
+
+from benchmarks.corpus import reference as ref
+from benchmarks.corpus.systems import PERIOD_HINTS, System, all_systems
+
+ROOT = Path(__file__).resolve().parents[1]
+STORED = json.loads((ROOT / "benchmarks" / "corpus" / "reference.json").read_text())
+
+
+@njit
+def _lorenz(s, t, p):
+    out = np.empty(3)
+    out[0] = p[0] * (s[1] - s[0])
+    out[1] = s[0] * (p[1] - s[2]) - s[1]
+    out[2] = s[0] * s[1] - p[2] * s[2]
+    return out
+
+
+def test_tent_and_logistic_exponents_are_analytic():
+    (tent,) = all_systems(["Tent"])
+    lam, _, _, _ = ref.map_spectrum(tent.rhs, tent.x0, tent.p, n_steps=20_000)
+    assert lam[0] == pytest.approx(math.log(1.99), rel=1e-9)  # |T'| = 1.99 everywhere
+    (logi,) = all_systems(["Logistic"])
+    lam, _, _, _ = ref.map_spectrum(logi.rhs, logi.x0, logi.p, n_steps=200_000)
+    assert lam[0] == pytest.approx(math.log(2.0), abs=0.01)  # ln 2 (Ulam & von Neumann)
+
+
+def test_henon_spectrum_matches_published_and_its_sum_is_ln_b():
+    (hen,) = all_systems(["Henon"])
+    lam, a, b, _ = ref.map_spectrum(hen.rhs, hen.x0, hen.p, n_steps=200_000)
+    assert lam.sum() == pytest.approx(math.log(0.3), abs=1e-6)  # det J = -b everywhere
+    assert lam[0] == pytest.approx(0.41922, abs=0.004)  # Sprott (2003)
+
+
+def test_lorenz_spectrum_matches_published_and_its_sum_is_the_divergence():
+    PERIOD_HINTS.setdefault("_LorenzTest", 1.5)
+    s = System(name="_LorenzTest", kind="flow", rhs=_lorenz, p=np.array([10.0, 28.0, 8 / 3]),
+               x0=np.array([1.0, 1.0, 20.0]))
+    s.prepare()
+    lam, a, b, _, _ = ref.flow_spectrum(s.rhs, s.state, s.p, h=s.step,
+                                        n_steps=int(300 * s.steps_per_period), t0=s.time)
+    assert lam.sum() == pytest.approx(-(10 + 1 + 8 / 3), rel=1e-5)  # div f = -(sigma+1+beta)
+    assert lam[0] == pytest.approx(0.9056, rel=0.05)  # Sprott (2003); 300 periods only
+    assert abs(lam[1]) < 0.02  # the flow direction
+    assert ref.kaplan_yorke([0.9056, 0.0, -14.5723]) == pytest.approx(2.0621, abs=1e-4)
+
+
+def test_kaplan_yorke_edge_cases():
+    assert ref.kaplan_yorke([-0.1, -1.0]) == 0.0
+    assert ref.kaplan_yorke([0.5, 0.1]) == 2.0
+    assert ref.kaplan_yorke([0.41922, -1.62319]) == pytest.approx(1.2583, abs=1e-4)
+
+
+def test_corpus_holds_at_least_sixty_systems_with_converged_references():
+    systems = all_systems()
+    assert len(systems) >= 60
+    assert {s.name for s in systems} == set(STORED)
+    converged = [r for r in STORED.values() if r["converged"]]
+    assert len(converged) >= 60
+    for r in converged:  # two halves within 2 % (or within 2e-3 nats per mean period)
+        tol = max(0.02 * abs(r["exponents"][0]), 2e-3 / (r["mean_period"] if r["kind"] == "flow" else 1))
+        assert abs(r["first_half"][0] - r["second_half"][0]) <= tol + 1e-12, r["name"]
+
+
+@pytest.mark.parametrize("name", ["Arneodo", "HyperLu", "Lozi"])
+def test_stored_reference_is_reproduced(name):
+    """Recompute a system from its equations: the same step, mean period and attractor state as
+    the table, and the first half of its reference run (these three converged in the first
+    1000 mean periods, so the stored first half is the first 500 from the stored state)."""
+    (s,) = all_systems([name])
+    s.prepare()
+    stored = STORED[name]
+    assert stored["periods"] == 1000
+    assert s.mean_period == pytest.approx(stored["mean_period"], rel=1e-9)
+    np.testing.assert_allclose(s.state, stored["state"], rtol=1e-9, atol=1e-12)
+    if s.kind == "flow":
+        assert s.step == pytest.approx(stored["step"], rel=1e-12)
+        chunk = int(round(s.steps_per_period))
+        run = ref._Tangent("flow", s.rhs, s.state, s.p, h=s.step, t0=s.time)
+        first = run.advance(chunk * 500) / (chunk * 500 * s.step)
+    else:
+        run = ref._Tangent("map", s.rhs, s.state, s.p)
+        first = run.advance(1000 * 500) / (1000 * 500)
+    np.testing.assert_allclose(first, stored["first_half"], rtol=1e-7, atol=1e-10)
+
+
+def test_records_are_seeded_and_scaled():
+    (s,) = all_systems(["Arneodo"])
+    st = STORED["Arneodo"]
+    s.step, s.mean_period, s.state, s.time = st["step"], st["mean_period"], np.array(st["state"]), st["time"]
+    x, dt = s.record(2000, samples_per_period=50, seed=1)
+    y, _ = s.record(2000, samples_per_period=50, seed=1)
+    z, _ = s.record(2000, samples_per_period=50, noise=0.05, seed=1)
+    assert dt == pytest.approx(st["mean_period"] / 50)
+    np.testing.assert_array_equal(x, y)
+    assert np.std(z - x) == pytest.approx(0.05 * np.std(x), rel=0.1)
