@@ -18,6 +18,7 @@ import warnings as _warnings
 import numpy as np
 
 from . import _kernels
+from .calibration import widen
 from .fit import (
     DETECTOR_DEFAULTS,
     combine_interval,
@@ -39,7 +40,7 @@ from .results import (
 STILL_RISING_NATS = 0.1
 
 __all__ = ["saturation_level", "still_rising", "classify_curve", "half_slopes", "assemble_result",
-           "default_windows"]
+           "default_windows", "bounded_min_steps", "BOUNDED_MIN_PERIODS"]
 
 
 def default_windows(first, n, theiler, max_steps, auto):
@@ -146,6 +147,22 @@ _NO_REGION_MESSAGES = {
 }
 
 
+#: The straight part of a curve that lies within the embedding window measures how the delay
+#: vectors' shared samples move apart, not the exponent: on the validation corpus, fits there
+#: over-estimated hyperchaotic flows 1.7-12x (docs/validation.md).
+_EARLY_MESSAGE = (
+    "no scaling region after the embedding window: the only straight part of the curve, k = "
+    "{a}..{b}, lies within the first (dim-1)*tau = {w} steps, while the delay vectors of a pair "
+    "still share samples; such a slope is not the exponent (NaN). A smaller delay, a lower "
+    "dimension or a finer sampling moves the window earlier; --fit forces a range")
+
+
+_SHORT_FLAT_MESSAGE = (
+    "no exponential divergence over the {k} steps the neighbours could be followed, but that is "
+    "shorter than {periods} mean periods ({need} steps): a slow divergence cannot be excluded, so "
+    "neither an exponent nor \"bounded\" can be claimed (NaN); use a longer record")
+
+
 def half_slopes(halves, a, b):
     """Slopes over [a, b] of the two half-record curves. `halves` is None, a pair of curves, or
     a callable (a, b) -> pair of curves (computed only over the fit range, k = a..b)."""
@@ -158,9 +175,31 @@ def half_slopes(halves, a, b):
                  else float("nan") for h in halves)
 
 
+#: A flat ("bounded") curve earns its verdict, and its slope is reported as the exponent (about
+#: 0), only when it was followed for at least this many mean periods: a slow divergence of
+#: lambda ~ 1 / (a few periods) looks flat over a shorter curve.
+BOUNDED_MIN_PERIODS = 20
+
+
+def bounded_min_steps(first) -> int:
+    """Steps a flat curve of the series `first` must span to be called bounded
+    (`BOUNDED_MIN_PERIODS` mean periods; 0 when the mean period is undefined)."""
+    import math
+
+    from .theiler import mean_period
+
+    mp = mean_period(first)
+    return int(math.ceil(BOUNDED_MIN_PERIODS * mp)) if math.isfinite(mp) else 0
+
+
 def assemble_result(y, cnt, sat, *, dt, fit_range, n_boot, rng, detector, params, n_points,
-                    n_samples, notes, blocks, halves=None, method="rosenstein"):
-    """Choose the fit range, fit, build the interval and the warnings, and return the result."""
+                    n_samples, notes, blocks, halves=None, method="rosenstein",
+                    bounded_steps=0):
+    """Choose the fit range, fit, build the interval and the warnings, and return the result.
+
+    `bounded_steps`: a curve without a scaling region that stays flat is reported as bounded
+    (with its overall slope as the exponent) only when it spans at least this many steps
+    (`bounded_min_steps`); a shorter flat curve is "not determined" (NaN)."""
     cfg = dict(DETECTOR_DEFAULTS)
     cfg.update(detector or {})
     warn = list(notes)
@@ -169,14 +208,24 @@ def assemble_result(y, cnt, sat, *, dt, fit_range, n_boot, rng, detector, params
         a, b = int(fit_range[0]), int(fit_range[1])
         chosen, divergence = "user", "user-range"
     else:
-        found = find_scaling_region(y, **cfg)
+        window = (params["dim"] - 1) * params["tau"]
+        found = find_scaling_region(y, start=window, **cfg)
         if found is not None:
             (a, b), chosen, divergence = found, "auto", "exponential"
         else:
-            divergence = classify_curve(y, sat, (params["dim"] - 1) * params["tau"] + 1)
+            early = find_scaling_region(y, **cfg) if window > 0 else None
+            if early is not None:
+                divergence = "early"
+                warn.append(_EARLY_MESSAGE.format(a=early[0], b=early[1], w=window))
+            else:
+                divergence = classify_curve(y, sat, window + 1)
+                warn.append(_NO_REGION_MESSAGES[divergence])
+            if divergence == "bounded" and y.size - 1 < bounded_steps:
+                divergence = "flat-short"
+                warn[-1] = _SHORT_FLAT_MESSAGE.format(k=y.size - 1, need=bounded_steps,
+                                                      periods=BOUNDED_MIN_PERIODS)
             chosen = "none"
             a, b = (1, y.size - 1) if divergence == "bounded" else (None, None)
-            warn.append(_NO_REGION_MESSAGES[divergence])
             _warnings.warn(warn[-1], NoScalingRegionWarning, stacklevel=4)
     # 2. the fit, its sensitivity and the interval
     nan = float("nan")
@@ -199,6 +248,8 @@ def assemble_result(y, cnt, sat, *, dt, fit_range, n_boot, rng, detector, params
                 hi += trend
             else:
                 lo += trend
+        if chosen == "auto":  # the estimator's bias, measured on the validation corpus
+            lo, hi = widen(slope, lo, hi, method)
             if abs(half[0] - half[1]) > (hi - lo):
                 warn.append(
                     f"the two halves of the record give different exponents ({half[0] / dt:.4g} "

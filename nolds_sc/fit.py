@@ -96,7 +96,8 @@ def _grid(n: int, max_grid: int = 120) -> np.ndarray:
 
 
 def find_scaling_region(y, *, min_rise: float | None = None, max_drift: float | None = None,
-                        max_residual: float | None = None, min_points: int | None = None):
+                        max_residual: float | None = None, min_points: int | None = None,
+                        start: int = 0):
     """Longest window of `y` that is a scaling region (see the module notes).
 
     Parameters
@@ -105,6 +106,9 @@ def find_scaling_region(y, *, min_rise: float | None = None, max_drift: float | 
         Curve sampled at k = 0, 1, ..., K (NaN allowed; windows containing NaN are skipped).
     min_rise, max_drift, max_residual, min_points
         Detector thresholds; None takes ``DETECTOR_DEFAULTS``.
+    start : int
+        Only windows that begin at k >= start are considered (the exponent estimators pass the
+        embedding window, see `nolds_sc.divergence.assemble_result`).
 
     Returns
     -------
@@ -116,7 +120,9 @@ def find_scaling_region(y, *, min_rise: float | None = None, max_drift: float | 
                      ("max_residual", max_residual), ("min_points", min_points)):
         if val is not None:
             cfg[key] = val
-    y = np.ascontiguousarray(y, dtype=float)
+    y = np.array(y, dtype=float)
+    if start > 0:
+        y[: min(int(start), y.size)] = np.nan
     if y.size < 3:
         return None
     grid = _grid(y.size).astype(np.int64)

@@ -29,7 +29,8 @@ import numpy as np
 
 from . import _kernels
 from ._validation import as_rng, check_int, check_min_length, check_positive
-from .divergence import assemble_result, default_windows, saturation_level, still_rising
+from .divergence import (assemble_result, bounded_min_steps, default_windows, saturation_level,
+                         still_rising)
 from .fit import MeanBlocks
 from .neighbors import metric_code
 from .results import LN2, LyapunovResult
@@ -139,10 +140,12 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
                   n_refs=int(refs.size), radii=r_arr.tolist(),
                   auto=auto + ([] if radii_given else ["radii"]))
     per_radius = []
+    flat_steps = bounded_min_steps(first)
     for r, (block, (y, cnt)) in zip(r_arr, zip(blocks, curves)):
         res = assemble_result(y, cnt, sat, dt=dt, fit_range=fit_range, n_boot=n_boot, rng=rng,
                               detector=detector, params=params, n_points=int(refs.size),
-                              n_samples=n, notes=[], blocks=block, method="kantz")
+                              n_samples=n, notes=[], blocks=block, method="kantz",
+                              bounded_steps=flat_steps)
         per_radius.append((float(r), res))
     table = tuple(
         dict(radius=r, exponent=res.exponent, ci95=list(res.ci95),

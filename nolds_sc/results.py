@@ -5,6 +5,7 @@ NoScalingRegionWarning the divergence curve has no linear region to fit
 FitInfo                the straight-line fit of a divergence curve and its diagnostics
 DivergenceCurve        mean log-divergence against the number of steps
 LyapunovResult         a largest-Lyapunov-exponent estimate with its evidence
+ConsensusResult        the exponent agreed by several estimators, or why it is not determined
 
 All dataclasses are frozen; their arrays are made read-only. ``to_dict()`` gives plain Python
 types (lists, floats, None for NaN) ready for ``json.dumps``; ``from_dict`` rebuilds the object.
@@ -24,6 +25,7 @@ __all__ = [
     "FitInfo",
     "DivergenceCurve",
     "LyapunovResult",
+    "ConsensusResult",
 ]
 
 LN2 = math.log(2.0)
@@ -196,7 +198,10 @@ class LyapunovResult:
         What the curve shows: ``"exponential"`` (a scaling region was found), ``"bounded"`` (the
         distances stay small: periodic motion, exponent <= 0), ``"immediate"`` (neighbours separate
         to the attractor size within one step: noise or undersampling), ``"non-exponential"``
-        (growth that is not exponential: red noise, quasi-periodic drift) or ``"user-range"``.
+        (growth that is not exponential: red noise, quasi-periodic drift), ``"early"`` (the
+        only straight part lies within the embedding window (dim-1)*tau, where the slope is not
+        the exponent), ``"flat-short"`` (flat, but over fewer than 20 mean periods: neither an
+        exponent nor "bounded" can be claimed) or ``"user-range"``.
     curve : DivergenceCurve
         The diagnostic curve the exponent was read from.
     fit : FitInfo
@@ -737,3 +742,75 @@ class PoincareResult(_Serializable):
     @property
     def n_points(self) -> int:
         return int(self.times.size)
+
+
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
+class ConsensusResult:
+    """Largest Lyapunov exponent agreed by several estimators (`nolds_sc.consensus`).
+
+    Attributes
+    ----------
+    exponent : float
+        Combined exponent in nats per time unit (the median of the agreeing estimates); NaN when
+        not determined.
+    exponent_per_sample, exponent_bits : float
+        The same per sample and in bits per time unit.
+    ci95 : (float, float)
+        Hull of the members' 95 % intervals (nats per time unit): their statistical and their
+        systematic spread.
+    determined : bool
+        False when a check failed; `reason` then says which and what to try.
+    reason : str
+    trusted : tuple of str
+        The members the value rests on.
+    members : tuple of dict
+        Per member: ``name``, ``dim``, ``exponent``, ``ci95``, ``status`` (the divergence class
+        of the curve, "spectrum", "spurious", or "failed: ...").
+    rosenstein : LyapunovResult or None
+        The Rosenstein estimate at the chosen dimension, with its curve and fit.
+    params : dict
+    warnings : tuple of str
+    """
+
+    exponent: float
+    exponent_per_sample: float
+    exponent_bits: float
+    ci95: tuple[float, float]
+    determined: bool
+    reason: str
+    trusted: tuple[str, ...]
+    members: tuple[dict, ...]
+    rosenstein: LyapunovResult | None
+    params: dict
+    warnings: tuple[str, ...] = ()
+    method: str = "consensus"
+
+    def __post_init__(self):
+        object.__setattr__(self, "ci95", (float(self.ci95[0]), float(self.ci95[1])))
+        object.__setattr__(self, "trusted", tuple(self.trusted))
+        object.__setattr__(self, "members", tuple(
+            {**m, "ci95": (float(m["ci95"][0]), float(m["ci95"][1]))} for m in self.members))
+        object.__setattr__(self, "warnings", tuple(self.warnings))
+        object.__setattr__(self, "params", dict(self.params))
+
+    def __repr__(self):
+        state = (f"{self.exponent:.4g} [{self.ci95[0]:.4g}, {self.ci95[1]:.4g}]"
+                 if self.determined else f"not determined: {self.reason[:60]}")
+        return f"ConsensusResult({state}, trusted={list(self.trusted)})"
+
+    def to_dict(self) -> dict:
+        return {f.name: _plain(getattr(self, f.name)) for f in dataclasses.fields(self)}
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "ConsensusResult":
+        d = dict(d)
+        for key in ("exponent", "exponent_per_sample", "exponent_bits"):
+            d[key] = _nan(d[key])
+        d["ci95"] = tuple(_nan(v) for v in d["ci95"])
+        d["members"] = tuple({**m, "exponent": _nan(m["exponent"]),
+                              "ci95": tuple(_nan(v) for v in m["ci95"])} for m in d["members"])
+        d["rosenstein"] = (None if d["rosenstein"] is None
+                           else LyapunovResult.from_dict(d["rosenstein"]))
+        d["trusted"] = tuple(d["trusted"])
+        d["warnings"] = tuple(d["warnings"])
+        return cls(**d)

@@ -25,7 +25,8 @@ import numpy as np
 from . import _kernels
 from ._validation import as_points, as_rng, as_series, check_int, check_min_length, check_positive
 from .embed import delay_embed, embed_multivariate
-from .divergence import assemble_result, default_windows, saturation_level, still_rising
+from .divergence import (assemble_result, bounded_min_steps, default_windows, saturation_level,
+                         still_rising)
 from .fit import MeanBlocks, MedianBlocks
 from .neighbors import metric_code
 from .results import LyapunovResult
@@ -326,6 +327,7 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
                     statistic=statistic, subsample=subsample, n_blocks=int(blocks.n_blocks),
                     auto=auto),
         n_points=n_ref, n_samples=n, notes=notes, blocks=blocks, halves=halves,
+        bounded_steps=bounded_min_steps(first),
     )
     return result
 
