@@ -10,6 +10,7 @@ lyap_rosenstein    largest Lyapunov exponent, Rosenstein et al. 1993 (nolds_sc.r
 lyap_kantz         largest Lyapunov exponent, Kantz 1994 (nolds_sc.kantz)
 lyap_wolf          largest Lyapunov exponent, Wolf et al. 1985 (nolds_sc.wolf)
 lyap_spectrum      all exponents from local linear maps, spurious ones flagged (nolds_sc.spectrum_lyap)
+lyap_consensus     Rosenstein, Kantz and the spectrum cross-checked: a number only where they agree
 mutual_information, autocorrelation, select_delay     choosing the delay (nolds_sc.delay)
 false_nearest_neighbors, cao, select_dimension        choosing the dimension (nolds_sc.fnn)
 choose_embedding   delay, dimension and Theiler window at once (nolds_sc.selection)
@@ -26,6 +27,7 @@ from .results import EstimateWarning, LyapunovResult, NoScalingRegionWarning
 from .delay import autocorrelation, mutual_information, select_delay
 from .fnn import cao, false_nearest_neighbors, select_dimension
 from .kantz import lyap_kantz
+from .consensus import lyap_consensus
 from .poincare import poincare_section, return_map, stroboscopic_section
 from .spectrum import harmonics, power_spectrum
 from .spectrum_lyap import kaplan_yorke, lyap_spectrum
@@ -56,6 +58,7 @@ __all__ = [
     "lyap_kantz",
     "lyap_wolf",
     "lyap_spectrum",
+    "lyap_consensus",
     "kaplan_yorke",
     "refit_rosenstein",
     "autocorrelation",

@@ -248,7 +248,9 @@ def assemble_result(y, cnt, sat, *, dt, fit_range, n_boot, rng, detector, params
                 hi += trend
             else:
                 lo += trend
-        if chosen == "auto":  # the estimator's bias, measured on the validation corpus
+        if chosen == "auto" and method == "rosenstein":
+            # the estimator's bias, measured on the validation corpus (Kantz widens the
+            # interval of its median over radii, in lyap_kantz)
             lo, hi = widen(slope, lo, hi, method)
             if abs(half[0] - half[1]) > (hi - lo):
                 warn.append(

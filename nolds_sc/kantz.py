@@ -31,6 +31,7 @@ from . import _kernels
 from ._validation import as_rng, check_int, check_min_length, check_positive
 from .divergence import (assemble_result, bounded_min_steps, default_windows, saturation_level,
                          still_rising)
+from .calibration import widen
 from .fit import MeanBlocks
 from .neighbors import metric_code
 from .results import LN2, LyapunovResult
@@ -168,6 +169,8 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
     lam = float(np.median(exps))
     lo = float(min(res.ci95[0] for _, res in good))
     hi = float(max(res.ci95[1] for _, res in good))
+    if fit_range is None:  # the estimator's bias, measured on the validation corpus
+        lo, hi = widen(lam, lo, hi, "kantz")
     if len(good) < len(per_radius):
         warn.append(f"{len(per_radius) - len(good)} of {len(per_radius)} radii have no scaling "
                     "region and were left out of the median")

@@ -42,6 +42,7 @@ import numpy as np
 
 from . import _kernels
 from ._validation import check_int, check_min_length, check_positive
+from .calibration import widen
 from .results import LN2, EstimateWarning, SpectrumResult
 from .rosenstein import _embed
 from .theiler import default_theiler
@@ -182,6 +183,10 @@ def lyap_spectrum(x, *, dim: int, tau: int = 1, dt: float = 1.0, n_neighbors: in
         zero = min(cands, key=lambda a: abs(lam[a]))
     true = lam[~spurious]
     ky = kaplan_yorke(true) if true.size else float("nan")
+    # lambda_1's interval holds the estimator's bias measured on the validation corpus (after
+    # the zero-exponent test, which reads the statistical intervals)
+    ci = np.array(ci, float)
+    ci[0] = widen(float(lam[0]), float(ci[0, 0]), float(ci[0, 1]), "spectrum")
     for w in warn:
         _warnings.warn(w, EstimateWarning, stacklevel=2)
     params = dict(dim=dim, tau=tau, dt=dt, n_neighbors=n_neighbors, theiler=theiler,

@@ -31,6 +31,7 @@ import numpy as np
 
 from . import _kernels
 from ._validation import check_int, check_min_length, check_positive
+from .calibration import widen
 from .neighbors import metric_code
 from .results import LN2, EstimateWarning, WolfResult
 from .rosenstein import _embed
@@ -137,6 +138,7 @@ def lyap_wolf(x, *, dim: int, tau: int = 1, dt: float = 1.0, evolve: int | None 
     half = 1.96 * block_rates.std(ddof=1) / math.sqrt(n_blocks)
     drift = float(np.max(np.abs(running[len(running) // 2 :] - lam)))
     lo, hi = lam - math.hypot(half, drift), lam + math.hypot(half, drift)
+    lo, hi = widen(lam, lo, hi, "wolf")  # the estimator's bias, measured on the corpus
     n_rep, n_kept = int((flag == 0).sum()), int((flag == 1).sum())
     n_fail = int((flag >= 2).sum())
     if n_fail > 0.2 * flag.size:

@@ -1,0 +1,46 @@
+"""The systematic uncertainty of each exponent estimator, measured on the validation corpus.
+
+SYSTEMATIC   relative 1-sigma systematic error of each estimator's exponent
+widen        add the systematic term to an interval, in quadrature on each side
+
+Why. An estimator's own interval holds what it can see of its uncertainty: the spread over
+reference points (block bootstrap), the choice of the fit window, the record-length trend of the
+two halves. It cannot see its bias: the curvature of a divergence curve that is not quite
+straight, neighbourhoods that are not small, the finite sampling of the attractor. On the
+validation corpus (61 published chaotic flows and maps, records of 10^4 - 10^5 samples with
+0 - 5 % noise, docs/validation.md) these biases made the 95 % intervals hold the reference
+exponent on only 30-50 % of the records. The relative errors ln(estimate / reference) of the
+records with a number have a spread that does not shrink with the record length, i.e. a bias,
+not noise; `SYSTEMATIC` is that spread (a robust standard deviation, 1.4826 x the median
+absolute value of ln(estimate / reference), over the even half of the corpus that the project
+holds; the odd half is kept for an independent check). `widen` adds 1.96 x SYSTEMATIC x
+|estimate| in quadrature to each side of the interval, so that the 95 % interval is a 95 %
+interval for the exponent of the system, not only for the estimator's expectation.
+"""
+from __future__ import annotations
+
+import math
+
+__all__ = ["SYSTEMATIC", "widen"]
+
+#: Relative (1 sigma) systematic error of each estimator on the validation corpus; regenerate
+#: with ``python benchmarks/bench_corpus.py calibrate`` (docs/validation.md).
+SYSTEMATIC = {
+    "rosenstein": 0.077,  # 81 records: 43 of 4x10^4 samples, 38 of 10^4 (noise-free)
+    "kantz": 0.093,  # 82 records
+    "wolf": 0.133,  # 99 records
+    "spectrum": 0.219,  # 114 records (lambda_1)
+}
+
+
+def widen(estimate: float, lo: float, hi: float, method: str) -> tuple[float, float]:
+    """(lo, hi) with 1.96 x SYSTEMATIC[method] x |estimate| added in quadrature on each side.
+
+    Non-finite estimates or bounds are returned unchanged.
+    """
+    rel = SYSTEMATIC[method]
+    if not (math.isfinite(estimate) and math.isfinite(lo) and math.isfinite(hi)) or rel <= 0:
+        return lo, hi
+    add = 1.96 * rel * abs(estimate)
+    return (estimate - math.hypot(max(estimate - lo, 0.0), add),
+            estimate + math.hypot(max(hi - estimate, 0.0), add))

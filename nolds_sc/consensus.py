@@ -1,0 +1,203 @@
+"""Largest Lyapunov exponent from several estimators at once, and whether they agree.
+
+lyap_consensus    Rosenstein, Kantz and the spectrum's lambda_1 on one embedding, Rosenstein and
+                  Kantz again one dimension higher; the combined exponent, an interval that holds
+                  their systematic differences, or "not determined" with the reason
+CONSENSUS_RTOL    how far apart (relative) the estimates may be and still count as agreeing
+
+Why. Each estimator has biases of its own that its interval does not hold: Rosenstein's curve
+bends where pairs saturate, Kantz's depends on the neighbourhood radius, the local linear maps
+of the spectrum see only part of the contracting directions, and all of them over-estimate
+when the embedding is too small to unfold the dynamics (false neighbours separate fast: a
+hyperchaotic flow seen through one coordinate in four dimensions). On the validation corpus
+(docs/validation.md) a single estimator's 95 % interval held the reference exponent on far
+fewer than 95 % of the records. Two checks catch most of the wrong numbers:
+
+1. embedding: the estimate must not move when the embedding dimension grows by one (for an
+   attractor that is unfolded, the exponent is a property of the dynamics, not of the
+   embedding);
+2. methods: Rosenstein, Kantz and the spectrum's lambda_1 measure the same number by different
+   routes; when at least two of them agree within `CONSENSUS_RTOL` (the largest such group),
+   their common value is trusted. (Two, not all three: the spectrum's lambda_1 is the least
+   accurate of the three on the corpus and would veto most records.)
+
+The combined exponent is the median of the agreeing estimates at the chosen dimension; its
+interval is the hull of their intervals and of their dimension + 1 twins' (each with its
+calibrated systematic term, `nolds_sc.calibration`), which holds both the statistical spread of
+each and the systematic spread between them. When a check fails,
+the exponent is NaN ("not determined") and `reason` says which check and what to try.
+"""
+from __future__ import annotations
+
+import math
+import warnings as _warnings
+
+import numpy as np
+
+from ._validation import check_int, check_positive
+from .results import LN2, ConsensusResult, EstimateWarning
+
+__all__ = ["lyap_consensus", "CONSENSUS_RTOL", "MEMBERS"]
+
+#: Estimates agree when the largest is at most (1 + CONSENSUS_RTOL) times the smallest, and the
+#: estimate one dimension higher is within CONSENSUS_RTOL of the estimate at the dimension.
+CONSENSUS_RTOL = 0.25
+#: The members, in the order they are computed and reported.
+MEMBERS = ("rosenstein", "kantz", "spectrum", "rosenstein_dim+1", "kantz_dim+1")
+
+
+def _member_row(name, dim, exponent, ci95, status, result):
+    return dict(name=name, dim=int(dim), exponent=float(exponent),
+                ci95=(float(ci95[0]), float(ci95[1])), status=status, result=result)
+
+
+def _run_members(x, *, dim, tau, dt, theiler, random_state, members):
+    from .kantz import lyap_kantz
+    from .rosenstein import lyap_rosenstein
+    from .spectrum_lyap import lyap_spectrum
+
+    out = {}
+    with _warnings.catch_warnings():
+        _warnings.simplefilter("ignore", EstimateWarning)
+        for name in members:
+            base, _, plus = name.partition("_dim+")
+            m = dim + (int(plus) if plus else 0)
+            kw = dict(dim=m, tau=tau, dt=dt, theiler=theiler)
+            try:
+                if base == "rosenstein":
+                    r = lyap_rosenstein(x, random_state=random_state, check_halves=not plus, **kw)
+                    out[name] = _member_row(name, m, r.exponent, r.ci95, r.divergence, r)
+                elif base == "kantz":
+                    r = lyap_kantz(x, random_state=random_state, **kw)
+                    out[name] = _member_row(name, m, r.exponent, r.ci95, r.divergence, r)
+                elif base == "spectrum":
+                    r = lyap_spectrum(x, **kw)
+                    lam = float(r.exponents[0]) if not bool(r.spurious[0]) else math.nan
+                    out[name] = _member_row(name, m, lam, tuple(r.ci95[0]),
+                                            "spurious" if bool(r.spurious[0]) else "spectrum", r)
+                else:
+                    raise ValueError(f"unknown member {name!r}; use some of {MEMBERS}")
+            except ValueError as exc:
+                if "unknown member" in str(exc):
+                    raise
+                out[name] = _member_row(name, m, math.nan, (math.nan, math.nan),
+                                        f"failed: {exc}", None)
+    return out
+
+
+def _finite(row):
+    return row is not None and math.isfinite(row["exponent"])
+
+
+def _decide(rows, rtol):
+    """(exponent, (lo, hi), reason or "", trusted member names)."""
+    nan2 = (math.nan, math.nan)
+    primary = [rows.get(k) for k in ("rosenstein", "kantz", "spectrum")]
+    main = [r for r in primary if _finite(r)]
+    if not any(_finite(rows.get(k)) for k in ("rosenstein", "kantz")):
+        r = rows.get("rosenstein") or rows.get("kantz")
+        why = r["status"] if r is not None else "no member ran"
+        return math.nan, nan2, (f"neither Rosenstein nor Kantz finds exponential divergence "
+                                f"({why}); see their warnings"), ()
+    for base in ("rosenstein", "kantz"):
+        a, b = rows.get(base), rows.get(base + "_dim+1")
+        if not _finite(a) or b is None:
+            continue
+        if not _finite(b):
+            return math.nan, nan2, (
+                f"{base} finds an exponent at dim={a['dim']} ({a['exponent']:.4g}) but none at "
+                f"dim={b['dim']} ({b['status']}): the estimate is not stable under the embedding; "
+                "try a longer record or another delay"), ()
+        if abs(b["exponent"] - a["exponent"]) > rtol * abs(a["exponent"]):
+            return math.nan, nan2, (
+                f"{base} depends on the embedding dimension: {a['exponent']:.4g} at dim={a['dim']}, "
+                f"{b['exponent']:.4g} at dim={b['dim']}; the embedding does not unfold the "
+                f"dynamics (a higher-dimensional or hyperchaotic system seen through one "
+                f"coordinate, or noise); try dim={b['dim'] + 1} or more and a longer record"), ()
+    agree = _agreeing(main, rtol)
+    if not agree:
+        listing = ", ".join(f"{r['name']} {r['exponent']:.4g}" for r in main)
+        if len(main) < 2:
+            return math.nan, nan2, (f"only one method gives an exponent ({listing}), so it "
+                                    "cannot be cross-checked"), ()
+        return math.nan, nan2, (f"the methods disagree ({listing}; no two within {rtol:.0%}): "
+                                "the record does not determine the exponent"), ()
+    est = float(np.median([r["exponent"] for r in agree]))
+    members = list(agree) + [rows[f"{r['name']}_dim+1"] for r in agree
+                             if _finite(rows.get(f"{r['name']}_dim+1"))]
+    lo = min(min(r["ci95"][0] for r in members if math.isfinite(r["ci95"][0])),
+             min(r["exponent"] for r in members))
+    hi = max(max(r["ci95"][1] for r in members if math.isfinite(r["ci95"][1])),
+             max(r["exponent"] for r in members))
+    return est, (float(lo), float(hi)), "", tuple(r["name"] for r in members)
+
+
+def _agreeing(main, rtol):
+    """The largest group (at least two) of positive estimates whose largest is at most
+    (1 + rtol) times its smallest; among groups of equal size the one listed first (Rosenstein,
+    Kantz, spectrum order). Empty when there is none."""
+    from itertools import combinations
+
+    pos = [r for r in main if r["exponent"] > 0]
+    for size in range(len(pos), 1, -1):
+        for group in combinations(pos, size):
+            v = [r["exponent"] for r in group]
+            if max(v) <= (1 + rtol) * min(v):
+                return group
+    return ()
+
+
+def lyap_consensus(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int | None = None,
+                   rtol: float = CONSENSUS_RTOL, members=MEMBERS,
+                   random_state=0) -> ConsensusResult:
+    """Largest Lyapunov exponent agreed by several estimators (see the module docstring).
+
+    Parameters
+    ----------
+    x : array_like, shape (n,) or (n, c)
+        The series, sampled every `dt`.
+    dim, tau : int
+        Embedding dimension (count) and delay (samples).
+    dt : float
+        Sampling interval (time units); exponents per time unit.
+    theiler : int or None
+        Theiler window (samples); None: `nolds_sc.theiler.default_theiler`.
+    rtol : float
+        Relative agreement required (`CONSENSUS_RTOL`).
+    members : sequence of str
+        Which estimators to run (a subset of `MEMBERS`).
+    random_state : None, int or Generator
+        Seeds the members' bootstraps.
+
+    Returns
+    -------
+    ConsensusResult
+        `exponent` (NaN when not determined), `ci95`, `determined`, `reason`, `trusted` (the
+        members the value rests on), `members` (each member's dim, exponent, ci95 and status)
+        and `rosenstein` (the Rosenstein result at `dim`, with its curve, for plots).
+    """
+    dim = check_int(dim, "dim", minimum=1)
+    tau = check_int(tau, "tau", minimum=1)
+    dt = check_positive(dt, "dt")
+    if not 0 < float(rtol) < 10:
+        raise ValueError(f"rtol must be a positive fraction such as 0.25, got {rtol!r}")
+    for name in members:
+        if name not in MEMBERS:
+            raise ValueError(f"unknown member {name!r}; use some of {MEMBERS}")
+    rows = _run_members(x, dim=dim, tau=tau, dt=dt, theiler=theiler,
+                        random_state=random_state, members=tuple(members))
+    est, ci, reason, trusted = _decide(rows, float(rtol))
+    warn = []
+    if reason:
+        warn.append("not determined: " + reason)
+        _warnings.warn(warn[-1], EstimateWarning, stacklevel=2)
+    ros = rows.get("rosenstein", {}).get("result")
+    theiler_used = ros.params["theiler"] if ros is not None else theiler
+    table = tuple({k: v for k, v in r.items() if k != "result"} for r in rows.values())
+    return ConsensusResult(
+        exponent=est, exponent_per_sample=est * dt, exponent_bits=est / LN2, ci95=ci,
+        determined=bool(math.isfinite(est)), reason=reason, trusted=trusted, members=table,
+        rosenstein=ros,
+        params=dict(dim=dim, tau=tau, dt=dt, theiler=theiler_used, rtol=float(rtol),
+                    members=list(members)),
+        warnings=tuple(warn))

@@ -1,0 +1,111 @@
+"""lyap_consensus: the decision rules on constructed member rows, then known systems.
+
+Known values: Lorenz (10, 28, 8/3) 0.9056 per time unit, Hénon (1.4, 0.3) 0.41922 per
+iteration (J. C. Sprott, Chaos and Time-Series Analysis, Oxford 2003, Appendix A).
+"""
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from nolds_sc import datasets
+from nolds_sc.consensus import CONSENSUS_RTOL, _decide, lyap_consensus
+from nolds_sc.results import ConsensusResult, EstimateWarning
+
+
+def _row(name, lam, lo, hi, dim=3, status="exponential"):
+    return dict(name=name, dim=dim, exponent=lam, ci95=(lo, hi), status=status, result=None)
+
+
+def _rows(r, k, s, r1, k1):
+    out = {}
+    for name, v, dim in (("rosenstein", r, 3), ("kantz", k, 3), ("spectrum", s, 3),
+                         ("rosenstein_dim+1", r1, 4), ("kantz_dim+1", k1, 4)):
+        out[name] = _row(name, v, v * 0.95, v * 1.05, dim) if v is not None else _row(
+            name, math.nan, math.nan, math.nan, dim, "bounded")
+    return out
+
+
+def test_agreeing_members_give_their_median_and_the_hull_of_their_intervals():
+    """Three members within 25 %: the median of the three; the interval spans all five."""
+    est, (lo, hi), reason, trusted = _decide(_rows(1.0, 1.1, 0.95, 1.02, 1.08), CONSENSUS_RTOL)
+    assert reason == ""
+    assert est == pytest.approx(1.0)  # median of 1.0, 1.1, 0.95
+    assert lo == pytest.approx(0.95 * 0.95) and hi == pytest.approx(1.1 * 1.05)
+    assert set(trusted) == {"rosenstein", "kantz", "spectrum", "rosenstein_dim+1", "kantz_dim+1"}
+
+
+def test_dimension_sensitivity_means_not_determined():
+    est, ci, reason, _ = _decide(_rows(1.0, 1.05, 1.0, 1.4, 1.05), 0.25)
+    assert math.isnan(est) and math.isnan(ci[0])
+    assert "depends on the embedding dimension" in reason and "dim=5" in reason
+
+
+def test_disagreeing_methods_mean_not_determined():
+    est, _, reason, _ = _decide(_rows(1.0, 1.6, 2.4, 1.0, 1.6), 0.25)
+    assert math.isnan(est) and "disagree" in reason
+    # the same spread is accepted with a looser tolerance: the largest agreeing group wins
+    est, _, reason, trusted = _decide(_rows(1.0, 1.6, 2.4, 1.0, 1.6), 0.7)
+    assert est == pytest.approx(1.3) and reason == ""  # Rosenstein and Kantz: 1.6 <= 1.7 x 1.0
+    assert "spectrum" not in trusted
+
+
+def test_two_agreeing_methods_outvote_the_third():
+    est, (lo, hi), reason, trusted = _decide(_rows(1.0, 1.1, 2.0, 1.02, 1.08), 0.25)
+    assert reason == "" and est == pytest.approx(1.05)  # median of Rosenstein and Kantz
+    assert "spectrum" not in trusted and hi == pytest.approx(1.1 * 1.05)
+
+
+def test_no_divergence_in_rosenstein_and_kantz_means_not_determined():
+    est, _, reason, _ = _decide(_rows(None, None, 0.5, None, None), 0.25)
+    assert math.isnan(est) and "neither Rosenstein nor Kantz" in reason
+
+
+def test_a_single_method_is_not_enough():
+    est, _, reason, _ = _decide(_rows(1.0, None, None, 1.0, None), 0.25)
+    assert math.isnan(est) and "only one method" in reason
+
+
+def test_lorenz_is_determined_and_its_interval_holds_the_published_value():
+    x = datasets.lorenz(20_000, random_state=1)[:, 0]
+    res = lyap_consensus(x, dim=3, tau=17, dt=0.01)
+    assert res.determined
+    assert res.ci95[0] <= 0.9056 <= res.ci95[1]
+    assert res.exponent == pytest.approx(0.9056, rel=0.15)
+    assert res.rosenstein is not None and res.rosenstein.method == "rosenstein"
+    assert [m["name"] for m in res.members] == ["rosenstein", "kantz", "spectrum",
+                                                "rosenstein_dim+1", "kantz_dim+1"]
+
+
+def test_henon_is_determined():
+    x = datasets.henon(10_000, random_state=0)[:, 0]
+    res = lyap_consensus(x, dim=2, tau=1)
+    assert res.determined and res.ci95[0] <= 0.41922 <= res.ci95[1]
+
+
+def test_white_noise_is_not_determined(rng):
+    with pytest.warns(EstimateWarning, match="not determined"):
+        res = lyap_consensus(rng.normal(size=10_000), dim=3)
+    assert not res.determined and math.isnan(res.exponent)
+    assert res.warnings and res.warnings[0].startswith("not determined: ")
+
+
+def test_to_dict_round_trips_and_is_json():
+    x = datasets.henon(5_000, random_state=0)[:, 0]
+    res = lyap_consensus(x, dim=2)
+    d = json.loads(json.dumps(res.to_dict(), allow_nan=False))
+    back = ConsensusResult.from_dict(d)
+    assert back.exponent == res.exponent and back.trusted == res.trusted
+    assert back.rosenstein.exponent == res.rosenstein.exponent
+    assert "ConsensusResult(" in repr(res) and len(repr(res)) < 300
+
+
+def test_bad_parameters_are_rejected():
+    x = np.sin(np.arange(1000) * 0.1)
+    with pytest.raises(ValueError, match="unknown member"):
+        lyap_consensus(x, dim=2, members=("wolf",))
+    with pytest.raises(ValueError, match="rtol"):
+        lyap_consensus(x, dim=2, rtol=-1)
