@@ -134,10 +134,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--fit", type=_fit_range, default=None, metavar="K0:K1",
                    help="fit range in steps, inclusive (default: automatic scaling region)")
     p.add_argument("--metric", choices=("euclidean", "chebyshev"), default="euclidean")
-    p.add_argument("--method", choices=("rosenstein", "kantz", "wolf"), default="rosenstein",
+    p.add_argument("--method", choices=("rosenstein", "kantz", "wolf", "consensus"),
+                   default="rosenstein",
                    help="Rosenstein et al. 1993 (nearest neighbour, default), Kantz 1994 "
-                        "(epsilon-neighbourhoods over 5 radii) or Wolf et al. 1985 (fixed "
-                        "evolution time with replacement, the paper's method)")
+                        "(epsilon-neighbourhoods over 5 radii), Wolf et al. 1985 (fixed "
+                        "evolution time with replacement, the paper's method) or consensus "
+                        "(Rosenstein, Kantz and the spectrum's lambda_1, checked one dimension "
+                        "higher too: a number only where they agree; see docs/validation.md)")
     p.add_argument("--statistic", choices=("auto", "mean", "median"), default="auto",
                    help="Rosenstein: the curve as the mean of ln d (Rosenstein 1993, nolds, "
                         "TISEAN) or its median (not bent by the pairs that saturate first); "
@@ -149,6 +152,9 @@ def build_parser() -> argparse.ArgumentParser:
                         "auto (default): on for smooth (finely sampled flow) records")
     p.add_argument("--surrogates", type=int, default=0, metavar="N",
                    help="also test against N IAAFT surrogates (linear-noise null; 19 for 5 %%)")
+    p.add_argument("--no-cross-check", action="store_true",
+                   help="Rosenstein: skip the cross-check against Kantz and the spectrum's "
+                        "lambda_1 that the default call runs (about half of its time)")
     p.add_argument("--curve", metavar="OUT.csv", default=None,
                    help="write the divergence curve (k, t, log divergence, pairs, in_fit)")
     _add_output(p, "write a figure of the curve and fit")
@@ -449,13 +455,26 @@ def _cmd_lyap(args) -> int:
     ts = _read(args)
     if args.method == "wolf":
         return _cmd_wolf(args, ts)
+    if args.method == "consensus":
+        return _cmd_consensus(args, ts)
+    cross = (args.method == "rosenstein" and not args.no_cross_check and not options
+             and args.fit is None and args.max_steps is None and args.metric == "euclidean")
+    check = res = None
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", EstimateWarning)
         emb = choose_embedding(ts.data, tau=args.tau, dim=args.dim, theiler=args.theiler)
         estimator = lyap_kantz if args.method == "kantz" else lyap_rosenstein
-        res = estimator(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler,
-                        max_steps=args.max_steps, fit_range=args.fit, metric=args.metric,
-                        **options)
+        if cross:  # the same Rosenstein estimate, with Kantz and the spectrum beside it
+            from .consensus import lyap_consensus
+
+            check = lyap_consensus(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt,
+                                   theiler=emb.theiler, members=CROSS_CHECK_MEMBERS)
+            res = check.rosenstein
+        if res is None:  # no cross-check, or Rosenstein itself failed: its error speaks
+            check = None
+            res = estimator(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler,
+                            max_steps=args.max_steps, fit_range=args.fit, metric=args.metric,
+                            **options)
     surr = None
     if args.surrogates:
         if args.surrogates < 0:
@@ -477,6 +496,19 @@ def _cmd_lyap(args) -> int:
         outputs[args.plot] = _render(res)
     payload = _lyap_json(res, ts, emb)
     extra, surr_line = [], None
+    if check is not None:
+        verdict, note = _cross_check(res, check)
+        payload["cross_check"] = dict(
+            agree=note is None, consensus=_json_float(check.exponent),
+            ci95=[_json_float(v) for v in check.ci95], reason=check.reason,
+            trusted=list(check.trusted),
+            members=[{k: (_json_float(v) if isinstance(v, float) else
+                          [_json_float(u) for u in v] if isinstance(v, tuple) else v)
+                      for k, v in m.items()} for m in check.members])
+        if note:
+            extra.append(note)
+        payload["warnings"].extend(extra)
+        surr_line = verdict
     if surr is not None:
         payload["surrogates"] = {
             "n": surr.n, "kind": surr.kind, "statistic": "exponent", "p_value": surr.p_value,
@@ -488,8 +520,11 @@ def _cmd_lyap(args) -> int:
         verdict = (f"rejected at {surr.alpha:g}: the exponent exceeds those of {beaten} of the "
                    f"{surr.n} surrogates" if surr.reject else
                    f"not rejected at {surr.alpha:g}")
+        check_line = surr_line
         surr_line = (f"  surrogates {surr.n} IAAFT (linear-noise null), statistic = exponent: "
                      f"p = {surr.p_value:.3g}, {verdict}")
+        if check is not None:
+            surr_line = check_line + "\n" + surr_line
         if not surr.reject:
             extra.append(f"surrogate test (n={surr.n}, p={surr.p_value:.3g}): the exponent cannot be "
                          "told apart from that of linear noise with the same spectrum and "
@@ -498,6 +533,40 @@ def _cmd_lyap(args) -> int:
         payload["warnings"].extend(extra)
     text = _lyap_text(res, ts, emb, extra, surr_line)
     return _emit(args, payload, text, outputs)
+
+
+#: The default `lyap` (Rosenstein) runs beside it what the consensus needs, except Kantz one
+#: dimension higher (the slowest member), and reports their agreement.
+CROSS_CHECK_MEMBERS = ("rosenstein", "kantz", "spectrum", "rosenstein_dim+1")
+
+
+def _json_float(v):
+    return float(v) if math.isfinite(v) else None
+
+
+def _cross_check(res, check):
+    """(the text line, a warning or None) of the default call's cross-check."""
+    def show(m):
+        return _fmt(m["exponent"]) if math.isfinite(m["exponent"]) else f"none ({m['status']})"
+
+    others = ", ".join(f"{m['name'].replace('_dim+1', ' at dim+1')} {show(m)}"
+                       for m in check.members if m["name"] != "rosenstein")
+    if not math.isfinite(res.exponent):
+        return f"  check      {others}", None
+    if check.determined and "rosenstein" in check.trusted:
+        return (f"  check      agrees with {others}: consensus {_fmt(check.exponent)} "
+                f"[{_fmt(check.ci95[0])}, {_fmt(check.ci95[1])}] (--method consensus)"), None
+    if check.determined:
+        return (f"  check      {others}: they agree on {_fmt(check.exponent)} without Rosenstein",
+                f"cross-check: Rosenstein ({_fmt(res.exponent)}) disagrees with the other methods, "
+                f"which agree on {_fmt(check.exponent)} [{_fmt(check.ci95[0])}, "
+                f"{_fmt(check.ci95[1])}] ({', '.join(check.trusted)}); trust neither number alone: "
+                "on the validation corpus an estimate the others contradict was often far off "
+                "(docs/validation.md)")
+    return (f"  check      {others}: {check.reason}",
+            f"cross-check: the exponent is not confirmed by a second method: {check.reason}; "
+            "the number above rests on Rosenstein alone (its 95 % interval held the reference "
+            "on most but not all of the validation corpus, docs/validation.md)")
 
 
 def _cmd_wolf(args, ts) -> int:
@@ -544,6 +613,64 @@ def _cmd_wolf(args, ts) -> int:
     lines.append("  warnings" + ("" if notes else "   none"))
     lines.extend(f"    - {w}" for w in notes)
     outputs = {args.plot: _render(res)} if args.plot else {}
+    return _emit(args, payload, "\n".join(lines), outputs)
+
+
+def _cmd_consensus(args, ts) -> int:
+    from .consensus import lyap_consensus
+    from .results import EstimateWarning
+    from .selection import choose_embedding
+
+    for opt in ("fit", "max_steps", "surrogates"):
+        if getattr(args, opt):
+            raise CLIError(f"--{opt.replace('_', '-')} does not apply to --method consensus (its "
+                           "members choose their own); use --method rosenstein or kantz for it")
+    if args.metric != "euclidean":
+        raise CLIError("--metric applies to one estimator, not to --method consensus; leave it out")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", EstimateWarning)
+        emb = choose_embedding(ts.data, tau=args.tau, dim=args.dim, theiler=args.theiler)
+        res = lyap_consensus(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler)
+    ros = res.rosenstein
+    outputs = {}
+    if ros is not None and args.curve:
+        outputs[args.curve] = _curve_csv(ros)
+    if ros is not None and args.plot:
+        outputs[args.plot] = _render(ros)
+    payload = _lyap_json(ros, ts, emb) if ros is not None else {
+        "file": ts.path, "selection": emb.to_dict(), "warnings": list(ts.notes) + list(emb.warnings)}
+    d = res.to_dict()
+    payload.update(
+        method="consensus", exponent=d["exponent"], exponent_per_sample=d["exponent_per_sample"],
+        exponent_bits=d["exponent_bits"], ci95=d["ci95"],
+        ci95_per_sample=[None if v is None else v * ts.dt for v in d["ci95"]],
+        consensus={k: d[k] for k in ("determined", "reason", "trusted", "members", "params")})
+    payload["warnings"] = list(payload.get("warnings", [])) + list(res.warnings)
+    lines = [f"Largest Lyapunov exponent (consensus of Rosenstein, Kantz and the spectrum) of "
+             f"column {ts.columns[0]!r} in {ts.path}"]
+    if res.determined:
+        lines.append(f"  exponent   {_fmt(res.exponent)} nats per time unit   95 % interval "
+                     f"[{_fmt(res.ci95[0])}, {_fmt(res.ci95[1])}]")
+        lines.append(f"             {_fmt(res.exponent_per_sample)} nats per sample, "
+                     f"{_fmt(res.exponent_bits)} bits per time unit")
+        lines.append(f"  trusted    the median of {', '.join(n for n in res.trusted if 'dim+' not in n)}"
+                     " (they agree within "
+                     f"{res.params['rtol']:.0%}; the interval spans every member's)")
+    else:
+        lines.append(f"  exponent   not determined: {res.reason}")
+    for m in res.members:
+        val = (f"{_fmt(m['exponent'])} [{_fmt(m['ci95'][0])}, {_fmt(m['ci95'][1])}]"
+               if math.isfinite(m["exponent"]) else "none")
+        lines.append(f"  member     {m['name']:<17} dim={m['dim']}  {val}  ({m['status']})")
+    lines.append(f"  params     dim={emb.dim} tau={emb.tau} theiler={res.params['theiler']} "
+                 f"dt={_fmt(ts.dt, 6)} ({ts.dt_source})")
+    if emb.delay is not None:
+        lines.append(f"  delay      tau={emb.tau} by {emb.delay.rule}")
+    if emb.dimension is not None:
+        lines.append(f"  dimension  dim={emb.dim} by {emb.dimension.method}: {emb.dimension.rule}")
+    notes = payload["warnings"]
+    lines.append("  warnings" + ("" if notes else "   none"))
+    lines.extend(f"    - {w}" for w in notes)
     return _emit(args, payload, "\n".join(lines), outputs)
 
 

@@ -275,3 +275,32 @@ def test_poincare_bad_plane(tmp_path, capsys):
     path = _duffing_csv(tmp_path, 0.2)
     code, _, err = run(["poincare", path, "--plane", "x=0"], capsys)
     assert code == 2 and "J:VALUE" in err
+
+
+def test_default_lyap_reports_its_cross_check(capsys):
+    code, out, err = run(["lyap", HENON, "--column", "0", "--json"], capsys)
+    assert code == 0, err
+    d = json.loads(out)
+    assert d["method"] == "rosenstein"
+    chk = d["cross_check"]
+    assert [m["name"] for m in chk["members"]] == ["rosenstein", "kantz", "spectrum",
+                                                   "rosenstein_dim+1"]
+    assert chk["members"][0]["exponent"] == pytest.approx(d["exponent"])  # the same estimate
+    assert chk["agree"] is True and chk["ci95"][0] <= 0.41922 <= chk["ci95"][1]  # Sprott (2003)
+    code, out, _ = run(["lyap", HENON, "--column", "0", "--json", "--no-cross-check"], capsys)
+    assert "cross_check" not in json.loads(out)
+    assert json.loads(out)["exponent"] == pytest.approx(d["exponent"])
+
+
+def test_lyap_method_consensus(capsys):
+    code, out, err = run(["lyap", HENON, "--column", "0", "--method", "consensus", "--json"],
+                         capsys)
+    assert code == 0, err
+    d = json.loads(out)
+    assert d["method"] == "consensus" and d["consensus"]["determined"] is True
+    assert d["ci95"][0] <= 0.41922 <= d["ci95"][1]  # Hénon, Sprott (2003)
+    assert len(d["consensus"]["members"]) == 5 and "curve" in d
+    code, out, _ = run(["lyap", HENON, "--column", "0", "--method", "consensus"], capsys)
+    assert code == 0 and "member     kantz" in out
+    code, _, err = run(["lyap", HENON, "--method", "consensus", "--fit", "1:5"], capsys)
+    assert code == 2 and "--fit does not apply to --method consensus" in err
