@@ -54,6 +54,7 @@ nav:
       - The simulator: tutorials/simulator.md
       - Many files and parameter sweeps: tutorials/batch-and-sweeps.md
   - Reproducing the paper: reproduction.md
+  - Validation on published systems: validation.md
   - Performance: performance.md
   - API reference:
       - nolds_sc: api/nolds_sc.md

@@ -7,15 +7,18 @@ Why. An estimator's own interval holds what it can see of its uncertainty: the s
 reference points (block bootstrap), the choice of the fit window, the record-length trend of the
 two halves. It cannot see its bias: the curvature of a divergence curve that is not quite
 straight, neighbourhoods that are not small, the finite sampling of the attractor. On the
-validation corpus (61 published chaotic flows and maps, records of 10^4 - 10^5 samples with
-0 - 5 % noise, docs/validation.md) these biases made the 95 % intervals hold the reference
-exponent on only 30-50 % of the records. The relative errors ln(estimate / reference) of the
-records with a number have a spread that does not shrink with the record length, i.e. a bias,
-not noise; `SYSTEMATIC` is that spread (a robust standard deviation, 1.4826 x the median
-absolute value of ln(estimate / reference), over the even half of the corpus that the project
-holds; the odd half is kept for an independent check). `widen` adds 1.96 x SYSTEMATIC x
-|estimate| in quadrature to each side of the interval, so that the 95 % interval is a 95 %
-interval for the exponent of the system, not only for the estimator's expectation.
+validation corpus (60 published chaotic flows and maps, docs/validation.md) the estimators' own
+95 % intervals held the reference exponent on 63 % (Rosenstein), 69 % (Kantz), 46 % (Wolf) and
+35 % (spectrum lambda_1) of the noise-free records of 4x10^4 samples that have a number.
+`SYSTEMATIC` is the spread of their relative errors: 1.4826 x the median of
+|ln(estimate / reference)| (a robust standard deviation) over the noise-free records of 10^4 and
+4x10^4 samples of the even half of the corpus that the project holds (the odd half is kept for
+an independent check). The spread shrinks with the record length (Rosenstein 0.11 at 10^4, 0.06
+at 4x10^4 samples), so one constant over-covers long records and under-covers short ones; a
+length-dependent term is future work. `widen` adds 1.96 x SYSTEMATIC x |estimate| in quadrature
+to each side of the interval, so that the 95 % interval is meant for the exponent of the system,
+not only for the estimator's expectation. Only automatically fitted estimates are widened (a
+user's fit range is the user's), and for the spectrum only lambda_1 (the one calibrated).
 """
 from __future__ import annotations
 

@@ -22,9 +22,11 @@ fewer than 95 % of the records. Two checks catch most of the wrong numbers:
    accurate of the three on the corpus and would veto most records.)
 
 The combined exponent is the median of the agreeing estimates at the chosen dimension; its
-interval is the hull of their intervals and of their dimension + 1 twins' (each with its
-calibrated systematic term, `nolds_sc.calibration`), which holds both the statistical spread of
-each and the systematic spread between them. When a check fails,
+interval is the hull of the agreeing Rosenstein and Kantz estimates' intervals and of their
+dimension + 1 twins' (each with its calibrated systematic term, `nolds_sc.calibration`), and of
+every agreeing value (the spectrum's lambda_1 enters as a value: its interval is the widest and
+would only blur the hull), which holds both the statistical spread of each and the systematic
+spread between them. When a check fails,
 the exponent is NaN ("not determined") and `reason` says which check and what to try.
 """
 from __future__ import annotations
@@ -125,10 +127,11 @@ def _decide(rows, rtol):
     est = float(np.median([r["exponent"] for r in agree]))
     members = list(agree) + [rows[f"{r['name']}_dim+1"] for r in agree
                              if _finite(rows.get(f"{r['name']}_dim+1"))]
-    lo = min(min(r["ci95"][0] for r in members if math.isfinite(r["ci95"][0])),
-             min(r["exponent"] for r in members))
-    hi = max(max(r["ci95"][1] for r in members if math.isfinite(r["ci95"][1])),
-             max(r["exponent"] for r in members))
+    # the hull of the divergence-curve members' intervals and of every member's value: the
+    # spectrum's interval (the widest, with its 22 % systematic term) would only blur it
+    spans = [r["ci95"] for r in members if r["name"] != "spectrum"] or [(est, est)]
+    lo = min(min(v[0] for v in spans if math.isfinite(v[0])), min(r["exponent"] for r in members))
+    hi = max(max(v[1] for v in spans if math.isfinite(v[1])), max(r["exponent"] for r in members))
     return est, (float(lo), float(hi)), "", tuple(r["name"] for r in members)
 
 

@@ -30,11 +30,13 @@ def _rows(r, k, s, r1, k1):
 
 
 def test_agreeing_members_give_their_median_and_the_hull_of_their_intervals():
-    """Three members within 25 %: the median of the three; the interval spans all five."""
+    """Three members within 25 %: the median of the three; the interval spans the members."""
     est, (lo, hi), reason, trusted = _decide(_rows(1.0, 1.1, 0.95, 1.02, 1.08), CONSENSUS_RTOL)
     assert reason == ""
     assert est == pytest.approx(1.0)  # median of 1.0, 1.1, 0.95
-    assert lo == pytest.approx(0.95 * 0.95) and hi == pytest.approx(1.1 * 1.05)
+    # the hull of Rosenstein's and Kantz's intervals (and their dim+1 twins') and of all values:
+    # the spectrum's value 0.95 is the lowest point, its own interval (0.9025) is not used
+    assert lo == pytest.approx(0.95) and hi == pytest.approx(1.1 * 1.05)
     assert set(trusted) == {"rosenstein", "kantz", "spectrum", "rosenstein_dim+1", "kantz_dim+1"}
 
 

@@ -112,3 +112,38 @@ def test_records_are_seeded_and_scaled():
     assert dt == pytest.approx(st["mean_period"] / 50)
     np.testing.assert_array_equal(x, y)
     assert np.std(z - x) == pytest.approx(0.05 * np.std(x), rel=0.1)
+
+
+def _chaotic_names():
+    from benchmarks.bench_corpus import chaotic
+
+    return sorted(n for n, r in STORED.items() if chaotic(r))
+
+
+@pytest.mark.parametrize("name", _chaotic_names()[::12])
+def test_default_estimate_on_a_corpus_subset(name):
+    """A fast subset of the corpus (every 12th chaotic system, 10^4 samples, noise-free),
+    fully automatic as `nolds-sc lyap` runs: a determined consensus must hold the reference in
+    its interval and never be off by 2x; Rosenstein alone must never be off by 2x either."""
+    import warnings
+
+    from benchmarks.bench_corpus import SPP_CYCLE, _system_from_reference
+    from nolds_sc import choose_embedding, lyap_consensus
+
+    stored = STORED[name]
+    flows = sorted(n for n, r in STORED.items() if r["kind"] == "flow")
+    spp = SPP_CYCLE[flows.index(name) % len(SPP_CYCLE)] if stored["kind"] == "flow" else 1
+    x, dt = _system_from_reference(name, stored).record(10_000, samples_per_period=spp, seed=1)
+    truth = stored["exponents"][0]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        emb = choose_embedding(x)
+        res = lyap_consensus(x, dim=emb.dim, tau=emb.tau, dt=dt, theiler=emb.theiler)
+    ros = res.rosenstein
+    if math.isfinite(ros.exponent):
+        assert 0.5 < ros.exponent / truth < 2.0
+    if res.determined:
+        assert 0.5 < res.exponent / truth < 2.0
+        assert res.ci95[0] <= truth <= res.ci95[1], (res.exponent, res.ci95, truth)
+    else:
+        assert res.reason
