@@ -311,6 +311,16 @@ def _lyap_json(res, ts, emb) -> dict:
     return out
 
 
+def _embedding_lines(emb) -> list:
+    """How the delay and the dimension were chosen (none when both were given)."""
+    lines = []
+    if emb.delay is not None:
+        lines.append(f"  delay      tau={emb.tau} by {emb.delay.rule}")
+    if emb.dimension is not None:
+        lines.append(f"  dimension  dim={emb.dim} by {emb.dimension.method}: {emb.dimension.rule}")
+    return lines
+
+
 def _lyap_text(res, ts, emb, extra=(), surr_line=None) -> str:
     p = res.params
     auto = set(p.get("auto", [])) | set(emb.auto)
@@ -346,10 +356,7 @@ def _lyap_text(res, ts, emb, extra=(), surr_line=None) -> str:
     for r in res.by_radius:
         lines.append(f"  radius     {r['radius']:.4g}: {_fmt(r['exponent'])} per time unit"
                      f"{'' if r['scaling_region'] else ' (no scaling region)'}")
-    if emb.delay is not None:
-        lines.append(f"  delay      tau={emb.tau} by {emb.delay.rule}")
-    if emb.dimension is not None:
-        lines.append(f"  dimension  dim={emb.dim} by {emb.dimension.method}: {emb.dimension.rule}")
+    lines.extend(_embedding_lines(emb))
     if surr_line:
         lines.append(surr_line)
     notes = list(ts.notes) + list(emb.warnings) + list(res.warnings) + list(extra)
@@ -664,10 +671,7 @@ def _cmd_consensus(args, ts) -> int:
         lines.append(f"  member     {m['name']:<17} dim={m['dim']}  {val}  ({m['status']})")
     lines.append(f"  params     dim={emb.dim} tau={emb.tau} theiler={res.params['theiler']} "
                  f"dt={_fmt(ts.dt, 6)} ({ts.dt_source})")
-    if emb.delay is not None:
-        lines.append(f"  delay      tau={emb.tau} by {emb.delay.rule}")
-    if emb.dimension is not None:
-        lines.append(f"  dimension  dim={emb.dim} by {emb.dimension.method}: {emb.dimension.rule}")
+    lines.extend(_embedding_lines(emb))
     notes = payload["warnings"]
     lines.append("  warnings" + ("" if notes else "   none"))
     lines.extend(f"    - {w}" for w in notes)

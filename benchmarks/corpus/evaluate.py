@@ -21,22 +21,32 @@ import numpy as np
 METHODS = ("rosenstein", "kantz", "wolf", "spectrum", "rosenstein_d1", "kantz_d1")
 
 
+def _embedding(x, emb, methods):
+    """(embedding, None) or (None, rows saying that the automatic embedding failed)."""
+    from nolds_sc import choose_embedding
+
+    if emb is not None:
+        return emb, None
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            return choose_embedding(x), None
+    except ValueError as exc:
+        return None, [dict(method=m, dim=0, tau=0, theiler=0, exponent=math.nan, lo=math.nan,
+                           hi=math.nan, divergence="embedding failed", reason=str(exc)[:300],
+                           n_warnings=1, seconds=0.0) for m in methods]
+
+
 def estimate(x, dt, method, emb=None):
     """One fully automatic estimate. Returns (row dict, embedding choice)."""
-    from nolds_sc import choose_embedding, lyap_kantz, lyap_rosenstein, lyap_spectrum, lyap_wolf
+    from nolds_sc import lyap_kantz, lyap_rosenstein, lyap_spectrum, lyap_wolf
 
     t0 = time.perf_counter()
+    emb, failed = _embedding(x, emb, (method,))
+    if failed:
+        return failed[0], None
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        if emb is None:
-            try:
-                emb = choose_embedding(x)
-            except ValueError as exc:  # the automatic embedding itself failed
-                row = dict(method=method, dim=0, tau=0, theiler=0, exponent=math.nan,
-                           lo=math.nan, hi=math.nan, divergence="embedding failed",
-                           reason=str(exc)[:300], n_warnings=1,
-                           seconds=round(time.perf_counter() - t0, 3))
-                return row, None
         dim = emb.dim + 1 if method.endswith("_d1") else emb.dim
         kw = dict(dim=dim, tau=emb.tau, dt=dt, theiler=emb.theiler)
         row = dict(method=method, dim=dim, tau=emb.tau, theiler=emb.theiler)
@@ -78,19 +88,14 @@ MEMBER_METHOD = {"rosenstein": "rosenstein", "kantz": "kantz", "spectrum": "spec
 def estimate_consensus(x, dt, emb=None):
     """`lyap_consensus` on the automatic embedding: (rows, embedding), one row for the consensus
     and one per member (named as in METHODS), all from the same call."""
-    from nolds_sc import choose_embedding, lyap_consensus
+    from nolds_sc import lyap_consensus
 
     t0 = time.perf_counter()
+    emb, failed = _embedding(x, emb, ("consensus",) + tuple(MEMBER_METHOD.values()))
+    if failed:
+        return failed, None
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        if emb is None:
-            try:
-                emb = choose_embedding(x)
-            except ValueError as exc:
-                return [dict(method=m, dim=0, tau=0, theiler=0, exponent=math.nan, lo=math.nan,
-                             hi=math.nan, divergence="embedding failed", reason=str(exc)[:300],
-                             n_warnings=1, seconds=0.0)
-                        for m in ("consensus",) + tuple(MEMBER_METHOD.values())], None
         try:
             res = lyap_consensus(x, dim=emb.dim, tau=emb.tau, dt=dt, theiler=emb.theiler)
         except ValueError as exc:
