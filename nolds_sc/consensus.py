@@ -80,8 +80,8 @@ def _run_members(x, *, dim, tau, dt, theiler, random_state, members):
                 else:
                     raise ValueError(f"unknown member {name!r}; use some of {MEMBERS}")
             except ValueError as exc:
-                if "unknown member" in str(exc):
-                    raise
+                if "unknown member" in str(exc) or name == members[0]:
+                    raise  # the series does not suit the requested embedding: say so
                 out[name] = _member_row(name, m, math.nan, (math.nan, math.nan),
                                         f"failed: {exc}", None)
     return out
@@ -178,6 +178,12 @@ def lyap_consensus(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int |
         `exponent` (NaN when not determined), `ci95`, `determined`, `reason`, `trusted` (the
         members the value rests on), `members` (each member's dim, exponent, ci95 and status)
         and `rosenstein` (the Rosenstein result at `dim`, with its curve, for plots).
+
+    Raises
+    ------
+    ValueError
+        Bad parameters, or a series the first member (Rosenstein) rejects (too short for the
+        embedding, NaN); a later member that rejects the series is reported as "failed: ...".
     """
     dim = check_int(dim, "dim", minimum=1)
     tau = check_int(tau, "tau", minimum=1)

@@ -304,3 +304,12 @@ def test_lyap_method_consensus(capsys):
     assert code == 0 and "member     kantz" in out
     code, _, err = run(["lyap", HENON, "--method", "consensus", "--fit", "1:5"], capsys)
     assert code == 2 and "--fit does not apply to --method consensus" in err
+
+
+def test_lyap_method_consensus_too_short_exits_2(tmp_path, capsys):
+    f = tmp_path / "s.csv"
+    f.write_text("t,x\n" + "".join(f"{i},{math.sin(i)}\n" for i in range(40)))
+    out = tmp_path / "c.csv"
+    code, _, err = run(["lyap", str(f), "--column", "x", "--dim", "5", "--method", "consensus",
+                        "--curve", str(out)], capsys)
+    assert code == 2 and "series has 40 samples" in err and not out.exists()

@@ -105,7 +105,9 @@ def test_to_dict_round_trips_and_is_json():
     assert "ConsensusResult(" in repr(res) and len(repr(res)) < 300
 
 
-def test_bad_parameters_are_rejected():
+def test_bad_parameters_and_too_short_series_are_rejected():
+    with pytest.raises(ValueError, match="series has 40 samples"):
+        lyap_consensus(np.sin(np.arange(40.0)), dim=5)
     x = np.sin(np.arange(1000) * 0.1)
     with pytest.raises(ValueError, match="unknown member"):
         lyap_consensus(x, dim=2, members=("wolf",))
