@@ -273,7 +273,7 @@ def reference_table(ref):
             f"{_fmt(lam[1], 3) if len(lam) > 1 else '–'} | {r['kaplan_yorke']:.3f} | "
             f"{r['mean_period']:.4g} | {r['lambda_per_period']:.3g} | "
             f"{r['first_half'][0]:.4g} / {r['second_half'][0]:.4g} | {r['periods']} | "
-            f"{'yes' if chaotic(r) else 'no'} |")
+            f"{'yes' if chaotic(r) else 'no (escapes)' if r.get('escapes') else 'no' if r['converged'] else 'no (not converged)'} |")
     return "\n".join(lines)
 
 
@@ -386,9 +386,10 @@ cells show the estimate and interval only.
 """
 
 REFERENCE_TEXT = """`halves`: lambda_1 of the two halves of the run; `chaotic`: converged and
-lambda_1 above 0.01 nats per mean period (maps: per iteration). Systems that are not chaotic
-(or whose reference did not converge within the time budget) are negative controls: a number
-reported for them is listed in the per-system tables but not scored.
+lambda_1 above 0.01 nats per mean period (maps: per iteration), and its records stay bounded.
+Systems that are not chaotic, whose reference did not converge within the time budget, or whose
+records escape to infinity are not scored: what the estimators report for them is listed in the
+per-system tables (for the non-chaotic ones, a negative control).
 """
 
 _BASE = {"rosenstein_d1": "rosenstein", "kantz_d1": "kantz"}
