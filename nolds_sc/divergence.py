@@ -248,16 +248,16 @@ def assemble_result(y, cnt, sat, *, dt, fit_range, n_boot, rng, detector, params
                 hi += trend
             else:
                 lo += trend
-        if chosen == "auto" and method == "rosenstein":
-            # the estimator's bias, measured on the validation corpus (Kantz widens the
-            # interval of its median over radii, in lyap_kantz)
-            lo, hi = widen(slope, lo, hi, method)
             if abs(half[0] - half[1]) > (hi - lo):
                 warn.append(
                     f"the two halves of the record give different exponents ({half[0] / dt:.4g} "
                     f"and {half[1] / dt:.4g} per time unit, further apart than the interval is "
                     "wide): the record may be non-stationary"
                 )
+        if chosen == "auto" and method == "rosenstein":
+            # the estimator's bias, measured on the validation corpus (Kantz widens the
+            # interval of its median over radii, in lyap_kantz)
+            lo, hi = widen(slope, lo, hi, method)
     if divergence == "bounded" and np.isfinite(lo) and lo > 0:
         # a slow rise that the interval says is real, but not straight: not "bounded" after all
         divergence = "non-exponential"

@@ -413,3 +413,20 @@ def test_quasi_periodic_signal_is_not_chaos():
     assert res.divergence in ("bounded", "non-exponential")
     assert not res.fit.scaling_region
     assert not (res.exponent > 0.02)  # NaN or about 0
+
+
+@pytest.mark.parametrize("fit_range", [None, (1, 8)])
+def test_halves_that_disagree_are_warned_about(fit_range):
+    """A record whose halves are two different maps (logistic r = 4, exponent ln 2; tent map of
+    slope 1.5, exponent ln 1.5, both analytic): the halves' exponents differ by 0.29 per step,
+    far more than the interval is wide, with an automatic or a given fit range."""
+    a = datasets.logistic(10_000, random_state=1)
+    b = np.empty(10_000)
+    v = 0.3
+    for i in range(b.size):
+        v = 1.5 * min(v, 1.0 - v) + 0.25 * (1.0 - 1.5 / 2.0)  # tent map of slope 1.5 on [0.125, 0.875]
+        b[i] = v
+    res = lyap_rosenstein(np.concatenate([a, b]), dim=1, fit_range=fit_range)
+    h1, h2 = res.half_exponents
+    assert h1 > h2 + 0.2
+    assert any("the two halves of the record give different exponents" in w for w in res.warnings)
