@@ -26,13 +26,16 @@ import math
 
 __all__ = ["SYSTEMATIC", "widen"]
 
-#: Relative (1 sigma) systematic error of each estimator on the validation corpus; regenerate
-#: with ``python benchmarks/bench_corpus.py calibrate`` (docs/validation.md).
+#: Relative (1 sigma) systematic error of each estimator on the validation corpus. Measured on
+#: the corpus run of 2026-12-16 when it held the noise-free 10^4 and 4x10^4 records and the first
+#: three 1 % records (81 Rosenstein records with a number); the complete noise-free records give
+#: 0.075, 0.091, 0.138, 0.207 (``python benchmarks/bench_corpus.py calibrate``), within 6 % of
+#: these. docs/validation.md shows the coverage they give, in and out of sample.
 SYSTEMATIC = {
-    "rosenstein": 0.077,  # 81 records: 43 of 4x10^4 samples, 38 of 10^4 (noise-free)
-    "kantz": 0.093,  # 82 records
-    "wolf": 0.133,  # 99 records
-    "spectrum": 0.219,  # 114 records (lambda_1)
+    "rosenstein": 0.077,
+    "kantz": 0.093,
+    "wolf": 0.133,
+    "spectrum": 0.219,
 }
 
 
