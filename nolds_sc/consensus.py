@@ -77,10 +77,8 @@ def _run_members(x, *, dim, tau, dt, theiler, random_state, members):
                     lam = float(r.exponents[0]) if not bool(r.spurious[0]) else math.nan
                     out[name] = _member_row(name, m, lam, tuple(r.ci95[0]),
                                             "spurious" if bool(r.spurious[0]) else "spectrum", r)
-                else:
-                    raise ValueError(f"unknown member {name!r}; use some of {MEMBERS}")
             except ValueError as exc:
-                if "unknown member" in str(exc) or name == members[0]:
+                if name == members[0]:
                     raise  # the series does not suit the requested embedding: say so
                 out[name] = _member_row(name, m, math.nan, (math.nan, math.nan),
                                         f"failed: {exc}", None)

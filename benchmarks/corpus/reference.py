@@ -6,7 +6,7 @@ map_spectrum           Benettin/QR spectrum of a map
 flow_trajectory        samples of a flow every m RK4 steps
 map_trajectory         iterates of a map
 reference_spectrum     the converged spectrum of one corpus system (two halves within 2 %)
-kaplan_yorke           Kaplan-Yorke dimension of a spectrum
+kaplan_yorke           Kaplan-Yorke dimension of a spectrum (nolds_sc.spectrum_lyap's)
 
 Method (Benettin et al. 1980; Shimada & Nagashima 1979). The state and k tangent vectors are
 integrated together; the tangent vectors obey the variational equation dv/dt = J(x) v, where
@@ -30,12 +30,14 @@ import math
 import numpy as np
 from numba import njit
 
+from nolds_sc.spectrum_lyap import kaplan_yorke  # the package's, re-exported for the tests
+
 __all__ = ["flow_spectrum", "map_spectrum", "flow_trajectory", "map_trajectory",
            "integrator_step", "reference_spectrum", "kaplan_yorke"]
 
 
 @njit
-def _jvp(f, s, t, p, v, f0_unused):
+def _jvp(f, s, t, p, v):
     nv = math.sqrt((v * v).sum())
     if nv == 0.0:
         return np.zeros_like(s)
@@ -48,7 +50,7 @@ def _tangent_rhs(f, s, t, p, V):
     ds = f(s, t, p)
     dV = np.empty_like(V)
     for j in range(V.shape[1]):
-        dV[:, j] = _jvp(f, s, t, p, V[:, j].copy(), ds)
+        dV[:, j] = _jvp(f, s, t, p, V[:, j].copy())
     return ds, dV
 
 
@@ -115,7 +117,7 @@ def _map_spectrum(g, s, p, n_steps, V):
     for _ in range(n_steps):
         W = np.empty_like(V)
         for j in range(V.shape[1]):
-            W[:, j] = _jvp(g, s, 0.0, p, V[:, j].copy(), s)
+            W[:, j] = _jvp(g, s, 0.0, p, V[:, j].copy())
         s = g(s, 0.0, p)
         V = W
         _mgs(V, logs)
@@ -202,18 +204,6 @@ def integrator_step(rhs, s0, p, *, period, scale, t0=0.0, start=200, tol=1e-6, m
             return h, dev
         n *= 2
     return h, dev
-
-
-def kaplan_yorke(exponents) -> float:
-    """Kaplan-Yorke (Lyapunov) dimension j + sum_{i<=j} l_i / |l_{j+1}|."""
-    lam = np.sort(np.asarray(exponents, float))[::-1]
-    c = np.cumsum(lam)
-    if lam.size == 0 or lam[0] < 0:
-        return 0.0
-    j = int(np.flatnonzero(c >= 0)[-1])
-    if j == lam.size - 1:
-        return float(lam.size)
-    return float(j + 1 + c[j] / abs(lam[j + 1]))
 
 
 def reference_spectrum(system, *, start_periods=1000, max_periods=64000, rtol=0.02,
