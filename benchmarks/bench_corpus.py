@@ -7,6 +7,8 @@ Run by hand (2 worker processes; the machine has 2 cores):
     python benchmarks/bench_corpus.py run         # every record x method -> benchmarks/corpus/results.csv
     python benchmarks/bench_corpus.py page        # tables -> docs/validation.md
     python benchmarks/bench_corpus.py run --only rosenstein --lengths 40000 --noise 0
+    python benchmarks/bench_corpus.py annotate    # add the records' noise estimates to a table
+                                                  # written before the estimators made them (~6 min)
 
 Records (benchmarks/corpus/systems.py, System.record): the first coordinate; 10^4, 4x10^4 and
 10^5 samples; flows at 25, 35, 50, 70 or 100 samples per mean period (assigned to the systems in
@@ -141,7 +143,7 @@ def _run_one(task):
         # they can be measured from, and re-applied to, the same run
         from nolds_sc import calibration
 
-        calibration.SYSTEMATIC.update({k: (0.0, 0.0) for k in calibration.SYSTEMATIC})
+        calibration.SYSTEMATIC.update({k: (0.0, 0.0, 0.0) for k in calibration.SYSTEMATIC})
     s = _system_from_reference(name, ref)
     # a few flows (HyperLu) escape to infinity from rare points of their attractor: such a
     # record is drawn again from the next start (97 mean periods later; recorded in `seed`)
@@ -151,22 +153,68 @@ def _run_one(task):
             break
         seed += 1
     rows, emb = [], None
+    noise_est = math.nan
     for m in methods:
         if m == "consensus":
             new, emb = estimate_consensus(x, dt, emb)
         else:
             row, emb = estimate(x, dt, m, emb)
             new = [row]
+        if emb is not None and not math.isfinite(noise_est):
+            noise_est = _noise_estimate(x, emb.theiler)
         for row in new:
             row.update(system=name, n=n, spp=spp, noise=noise, seed=seed, dt=dt,
-                       truth=ref["exponents"][0], chaotic=chaotic(ref))
+                       truth=ref["exponents"][0], chaotic=chaotic(ref), noise_est=noise_est)
         rows.extend(new)
     return rows
 
 
+def _noise_estimate(x, theiler):
+    """The record's noise estimate as every estimator computes it (with the Theiler window of
+    the automatic embedding, which the corpus passes to all of them)."""
+    from nolds_sc.calibration import record_noise
+
+    return record_noise(x, theiler)[0]
+
+
+def _annotate_one(task):
+    os.environ.setdefault("NUMBA_NUM_THREADS", "1")
+    import numpy as np
+
+    (name, n, spp, noise, seed, theiler), ref = task
+    s = _system_from_reference(name, ref)
+    x, _ = s.record(n, samples_per_period=spp, noise=noise, seed=seed)
+    return _noise_estimate(x, theiler) if np.all(np.isfinite(x)) and theiler >= 0 else math.nan
+
+
+def cmd_annotate(args):
+    """Add (or recompute) the `noise_est` column of a results table: each record drawn again
+    (same system, length, rate, noise and seed) and its noise estimate computed with the Theiler
+    window the run used."""
+    ref = load_reference()
+    path = Path(args.results)
+    rows = read_results(path)
+    keys = sorted({(r["system"], r["n"], r["spp"], r["noise"], r["seed"], r["theiler"])
+                   for r in rows if r["dim"] > 0})
+    t0 = time.perf_counter()
+    with ProcessPoolExecutor(args.workers) as pool:
+        est = dict(zip(keys, pool.map(_annotate_one, [(k, ref[k[0]]) for k in keys], chunksize=4)))
+    for r in rows:
+        r["noise_est"] = est.get((r["system"], r["n"], r["spp"], r["noise"], r["seed"], r["theiler"]),
+                                 math.nan)
+    tmp = path.with_suffix(".tmp")
+    with open(tmp, "w", newline="") as fh:
+        w = csv.DictWriter(fh, FIELDS, extrasaction="ignore")
+        w.writeheader()
+        w.writerows(rows)
+    tmp.replace(path)
+    print(f"{len(keys)} records annotated in {time.perf_counter() - t0:.0f} s -> {path}")
+
+
 METHOD_ORDER = ("consensus", "rosenstein", "kantz", "wolf", "spectrum", "rosenstein_d1", "kantz_d1")
 FIELDS = ("system", "n", "spp", "noise", "seed", "dt", "method", "truth", "chaotic", "exponent",
-          "lo", "hi", "divergence", "dim", "tau", "theiler", "n_warnings", "seconds", "reason")
+          "lo", "hi", "divergence", "dim", "tau", "theiler", "n_warnings", "seconds", "reason",
+          "noise_est")
 
 
 def cmd_run(args):
@@ -203,8 +251,9 @@ def read_results(path=RESULTS):
         for r in csv.DictReader(fh):
             for k in ("n", "spp", "seed", "dim", "tau", "theiler", "n_warnings"):
                 r[k] = int(r[k])
-            for k in ("noise", "dt", "truth", "exponent", "lo", "hi", "seconds"):
-                r[k] = float(r[k]) if r[k] not in ("", "nan") else math.nan
+            for k in ("noise", "dt", "truth", "exponent", "lo", "hi", "seconds", "noise_est"):
+                v = r.get(k)
+                r[k] = float(v) if v not in (None, "", "nan") else math.nan
             r["chaotic"] = r["chaotic"] == "True"
             rows.append(r)
     return rows
@@ -234,13 +283,16 @@ def main(argv=None):
     c.add_argument("--before", default=None,
                    help="results of an earlier run, for the 'what moved' table")
     sub.add_parser("escapes", help="mark the systems whose records escape to infinity")
+    e = sub.add_parser("annotate", help="add the records' noise estimates to a results table")
+    e.add_argument("--results", default=str(RESULTS))
+    e.add_argument("--workers", type=int, default=2)
     d = sub.add_parser("calibrate", help="print the systematic spreads for nolds_sc/calibration.py")
     d.add_argument("--results", default=str(RESULTS))
     args = ap.parse_args(argv)
     from benchmarks.corpus import page  # the tables and the page
 
     {"reference": cmd_reference, "run": cmd_run, "page": page.cmd_page,
-     "calibrate": page.cmd_calibrate, "escapes": cmd_escapes}[args.cmd](args)
+     "calibrate": page.cmd_calibrate, "escapes": cmd_escapes, "annotate": cmd_annotate}[args.cmd](args)
 
 
 if __name__ == "__main__":

@@ -1,9 +1,12 @@
 """The systematic uncertainty of each exponent estimator, measured on the validation corpus.
 
-SYSTEMATIC   (floor, per_sample) of each estimator: its relative systematic error against length
+SYSTEMATIC   (floor, per_sample, noise_coef) of each estimator: its relative systematic error
+             against record length and measurement noise
 systematic   the relative 1-sigma systematic error of an estimator on a record of n samples
+             whose noise estimate is eps
 widen        add the systematic term to an interval, in quadrature on each side
 widen_by     the same for a given relative term
+record_noise the noise estimate of a record (1-D or multichannel) and its warning, if any
 
 Why. An estimator's own interval holds what it can see of its uncertainty: the spread over
 reference points (block bootstrap), the choice of the fit window, the record-length trend of the
@@ -28,8 +31,13 @@ robust spread 0.089, 0.057, 0.043 at the three lengths) but their tail does not 
 0.092, 0.061, 0.079): a few systems keep a bias of 20-50 % however long the record, so the
 floor is set by them. A first version took the floor from the spread at 4x10^4 samples and gave
 84 % coverage on the 10^5-sample records it had not seen.
-Measurement noise biases the estimates low (Kantz by about 9 % at 1 % noise); that bias is not
-in the term, so intervals from noisy records hold the truth less often (docs/validation.md).
+Measurement noise biases the estimates (Rosenstein, Kantz and Wolf low, by 3-9 % at 1 % noise
+and 11-22 % at 5 %; the spectrum's lambda_1 high, by 12 % and 35 %), and the noise-free terms
+held the truth on only 38 % (Rosenstein) and 17 % (Kantz) of the records with 5 % noise. So
+the term has a third part, from the record's own noise estimate eps (`noise_fraction`, a
+fraction of the standard deviation): sigma^2 = floor^2 + per_sample / n + (noise_coef x
+eps^NOISE_POWER)^2, noise_coef measured so that the records with 1 % and with 5 % noise each
+reach COVERAGE_TARGET. On a noise-free record eps is 0.0001-0.015 and the part is small.
 Only automatically fitted estimates are widened (a user's fit range is the user's), and for
 the spectrum only lambda_1 (the one calibrated).
 """
@@ -37,34 +45,50 @@ from __future__ import annotations
 
 import math
 
-__all__ = ["SYSTEMATIC", "COVERAGE_TARGET", "systematic", "widen", "widen_by"]
+__all__ = ["SYSTEMATIC", "NOISE_POWER", "NOISE_WARN", "COVERAGE_TARGET", "systematic", "widen",
+           "widen_by", "record_noise"]
 
 #: The share of the calibration records whose widened 95 % interval must hold the reference.
 COVERAGE_TARGET = 0.90
 
-#: (floor, per_sample) of each estimator: sigma(n)^2 = floor^2 + per_sample / n, n in samples.
+#: (floor, per_sample, noise_coef) of each estimator: sigma(n, eps)^2 = floor^2 + per_sample / n
+#: + (noise_coef eps^NOISE_POWER)^2, n in samples, eps the record's `noise_fraction`.
 #: Measured on the corpus runs of 2026-12-16/17 (benchmarks/corpus/results.csv) with
 #: ``python benchmarks/bench_corpus.py calibrate``.
 SYSTEMATIC = {
-    "rosenstein": (0.0771, 25.4),
-    "kantz": (0.0627, 149.6),
-    "wolf": (0.2019, 601.4),
-    "spectrum": (0.3046, 290.8),
+    "rosenstein": (0.0716, 10.7, 2.565),
+    "kantz": (0.0627, 145.8, 2.259),
+    "wolf": (0.1991, 589.7, 1.471),
+    "spectrum": (0.3016, 163.0, 4.630),
 }
 
+#: The power of the noise estimate in the noise part of the term. The needed term grows more
+#: slowly than eps (Rosenstein's needed term at 1 % and 5 % noise: 0.12 and 0.30, Kantz's 0.08
+#: and 0.30); of the powers 0.5-1.0 tried on the corpus, 0.7 gave the narrowest intervals over
+#: the four conditions (noise-free 10^4 and 4x10^4, 1 % and 5 % noise) for Rosenstein, Kantz
+#: and Wolf together.
+NOISE_POWER = 0.7
 
-def systematic(method: str, n_samples: int, terms: dict | None = None) -> float:
+#: A noise estimate at or above this (1 % of the standard deviation) is reported in a warning.
+NOISE_WARN = 0.01
+
+
+def systematic(method: str, n_samples: int, terms: dict | None = None, noise: float = 0.0) -> float:
     """The relative 1-sigma systematic error of `method` on a record of `n_samples` samples
-    (`terms`: another table like SYSTEMATIC, e.g. one measured on part of the corpus)."""
-    floor, per_sample = (SYSTEMATIC if terms is None else terms)[method]
-    return math.sqrt(floor * floor + per_sample / max(int(n_samples), 1))
+    whose noise estimate (`noise_fraction`) is `noise` (`terms`: another table like SYSTEMATIC,
+    e.g. one measured on part of the corpus). A NaN noise estimate counts as none."""
+    floor, per_sample, noise_coef = (SYSTEMATIC if terms is None else terms)[method]
+    eps = float(noise) if math.isfinite(noise) and noise > 0 else 0.0
+    part = noise_coef * eps**NOISE_POWER
+    return math.sqrt(floor * floor + per_sample / max(int(n_samples), 1) + part * part)
 
 
-def widen(estimate: float, lo: float, hi: float, method: str, n_samples: int) -> tuple[float, float]:
-    """(lo, hi) with 1.96 x systematic(method, n_samples) x |estimate| added in quadrature on
-    each side. Non-finite estimates or bounds are returned unchanged.
+def widen(estimate: float, lo: float, hi: float, method: str, n_samples: int,
+          noise: float = 0.0) -> tuple[float, float]:
+    """(lo, hi) with 1.96 x systematic(method, n_samples, noise=noise) x |estimate| added in
+    quadrature on each side. Non-finite estimates or bounds are returned unchanged.
     """
-    return widen_by(estimate, lo, hi, systematic(method, n_samples))
+    return widen_by(estimate, lo, hi, systematic(method, n_samples, noise=noise))
 
 
 def widen_by(estimate: float, lo: float, hi: float, rel: float) -> tuple[float, float]:
@@ -75,3 +99,26 @@ def widen_by(estimate: float, lo: float, hi: float, rel: float) -> tuple[float, 
     add = 1.96 * rel * abs(estimate)
     return (estimate - math.hypot(max(estimate - lo, 0.0), add),
             estimate + math.hypot(max(hi - estimate, 0.0), add))
+
+
+def record_noise(raw, theiler: int) -> tuple[float, str | None]:
+    """(eps, warning or None): the `noise_fraction` of a record (the largest over the channels of
+    a multichannel one) with the Theiler window of the estimate, and the warning that reports it
+    when it reaches NOISE_WARN."""
+    import numpy as np
+
+    from .noise_reduction import noise_fraction
+
+    arr = np.asarray(raw, dtype=float)
+    cols = [arr] if arr.ndim == 1 else [np.ascontiguousarray(arr[:, c]) for c in range(arr.shape[1])]
+    vals = [noise_fraction(c, theiler=theiler) for c in cols]
+    vals = [v for v in vals if math.isfinite(v)]
+    eps = max(vals) if vals else float("nan")
+    if not (math.isfinite(eps) and eps >= NOISE_WARN):
+        return eps, None
+    return eps, (
+        f"the record carries noise of about {eps:.1%} of its standard deviation (a sample against "
+        "its nearest neighbour in the context of its neighbours in time): noise biases the "
+        "divergence-based exponents low and the spectrum's high (by 10-35 % at 5 % noise on the "
+        "validation corpus), so the interval includes a term for it; nolds-sc denoise may help "
+        "(or, if the record is clean, the attractor is sparsely sampled: a longer record)")

@@ -248,12 +248,13 @@ def bounded_min_steps(first) -> int:
 
 def assemble_result(y, cnt, sat, *, dt, fit_range, n_boot, rng, detector, params, n_points,
                     n_samples, notes, blocks, halves=None, method="rosenstein",
-                    bounded_steps=0):
+                    bounded_steps=0, noise=float("nan")):
     """Choose the fit range, fit, build the interval and the warnings, and return the result.
 
     `bounded_steps`: a curve without a scaling region that stays flat is reported as bounded
     (with its overall slope as the exponent) only when it spans at least this many steps
-    (`bounded_min_steps`); a shorter flat curve is "not determined" (NaN)."""
+    (`bounded_min_steps`); a shorter flat curve is "not determined" (NaN). `noise`: the
+    record's noise estimate (`calibration.record_noise`), for the systematic term."""
     cfg = dict(DETECTOR_DEFAULTS)
     cfg.update(detector or {})
     warn = list(notes)
@@ -311,7 +312,7 @@ def assemble_result(y, cnt, sat, *, dt, fit_range, n_boot, rng, detector, params
         if chosen == "auto" and method == "rosenstein":
             # the estimator's bias, measured on the validation corpus (Kantz widens the
             # interval of its median over radii, in lyap_kantz)
-            lo, hi = widen(slope, lo, hi, method, n_samples)
+            lo, hi = widen(slope, lo, hi, method, n_samples, noise=noise)
     if divergence == "bounded" and np.isfinite(lo) and lo > 0:
         # a slow rise that the interval says is real, but not straight: not "bounded" after all
         divergence = "non-exponential"

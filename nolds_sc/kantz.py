@@ -31,7 +31,7 @@ from . import _kernels
 from ._validation import as_rng, check_int, check_min_length, check_positive
 from .divergence import (assemble_result, bounded_min_steps, default_windows, saturation_level,
                          short_record, still_rising)
-from .calibration import widen
+from .calibration import record_noise, widen
 from .fit import MeanBlocks
 from .neighbors import metric_code
 from .results import LN2, LyapunovResult
@@ -136,9 +136,10 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
         if new <= steps:
             break
         steps = new
+    noise, noise_msg = record_noise(raw, theiler)
     params = dict(dim=dim, tau=tau, theiler=theiler, dt=dt, max_steps=steps, metric=metric,
                   statistic="mean", n_blocks=n_blocks, max_neighbors=max_neighbors,
-                  n_refs=int(refs.size), radii=r_arr.tolist(),
+                  n_refs=int(refs.size), radii=r_arr.tolist(), noise_fraction=noise,
                   auto=auto + ([] if radii_given else ["radii"]))
     per_radius = []
     flat_steps = bounded_min_steps(first)
@@ -156,13 +157,14 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
     good = [(r, res) for r, res in per_radius
             if res.fit.scaling_region and np.isfinite(res.exponent)]
     warn = []
+    tail = (noise_msg,) if noise_msg else ()  # after the estimate's own warnings
     if fit_range is not None:
         good = [(r, res) for r, res in per_radius if np.isfinite(res.exponent)]
     if not good:
         rep = per_radius[len(per_radius) // 2][1]
         warn.append("no radius gives a scaling region: " + (rep.warnings[0] if rep.warnings else
                                                             "no exponent can be estimated"))
-        return dataclasses.replace(rep, by_radius=table, warnings=tuple(warn) + rep.warnings)
+        return dataclasses.replace(rep, by_radius=table, warnings=tuple(warn) + rep.warnings + tail)
     exps = np.array([res.exponent for _, res in good])
     order = np.argsort(exps)
     rep = good[order[(len(good) - 1) // 2]][1]
@@ -170,7 +172,7 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
     lo = float(min(res.ci95[0] for _, res in good))
     hi = float(max(res.ci95[1] for _, res in good))
     if fit_range is None:  # the estimator's bias, measured on the validation corpus
-        lo, hi = widen(lam, lo, hi, "kantz", n)
+        lo, hi = widen(lam, lo, hi, "kantz", n, noise=noise)
     if len(good) < len(per_radius):
         warn.append(f"{len(per_radius) - len(good)} of {len(per_radius)} radii have no scaling "
                     "region and were left out of the median")
@@ -179,4 +181,4 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
                     "time unit): the scaling is not clean; see by_radius")
     return short_record(dataclasses.replace(
         rep, exponent=lam, exponent_per_sample=lam * dt, exponent_bits=lam / LN2, ci95=(lo, hi),
-        by_radius=table, params=params, warnings=tuple(warn) + rep.warnings))
+        by_radius=table, params=params, warnings=tuple(warn) + rep.warnings + tail))

@@ -2,6 +2,9 @@
 
 denoise          ``denoise(x, method="ghkss"|"lazy") -> DenoiseResult``: the cleaned series
 noise_level      rough noise amplitude from nearest-neighbour distances (the default radius)
+noise_fraction   measurement noise as a fraction of the standard deviation, from the residual
+                 of a sample against its nearest neighbour in the context of its neighbours in
+                 time (what the exponent estimators widen their intervals by)
 DenoiseResult    the cleaned series, the corrections, the radius and per-iteration diagnostics
 plot_denoise     delay plot (x_t, x_{t+tau}) of the record and of the cleaned series
 
@@ -53,7 +56,7 @@ from .embed import delay_embed, min_length_for_embedding
 from .neighbors import nearest_neighbors
 from .results import EstimateWarning, _plain, _readonly
 
-__all__ = ["denoise", "noise_level", "DenoiseResult", "plot_denoise", "RADIUS_FACTOR",
+__all__ = ["denoise", "noise_level", "noise_fraction", "DenoiseResult", "plot_denoise", "RADIUS_FACTOR",
            "METHODS"]
 
 #: Default radius = RADIUS_FACTOR x noise_level(x).
@@ -126,6 +129,51 @@ def noise_level(x, *, dim: int = 7, tau: int = 1) -> float:
     _, dist = nearest_neighbors(pts, theiler=0, metric="chebyshev")
     dist = dist[np.isfinite(dist)]
     return float(np.median(dist) / math.sqrt(2.0)) if dist.size else 0.0
+
+
+#: Context of a sample for `noise_fraction`: its neighbours in time at these lags (samples).
+NOISE_CONTEXT = (-2, -1, 1, 2)
+#: `noise_fraction` reads at most this many samples (the first ones) of a longer record.
+NOISE_MAX_SAMPLES = 200_000
+
+
+def noise_fraction(x, *, theiler: int = 0) -> float:
+    """Measurement noise of a record as a fraction of its standard deviation.
+
+    Every sample x[i] is compared with the sample x[j] whose context (x[j-2], x[j-1], x[j+1],
+    x[j+2]) is nearest (Euclidean) to its own (x[i-2], x[i-1], x[i+1], x[i+2]), with
+    |i - j| > max(theiler, 4) so that no two contexts share the sample they predict. For a
+    deterministic record the context determines the sample (a flow: it interpolates; a map: the
+    state is in the delays), so x[i] - x[j] shrinks with the spacing of the contexts; white
+    measurement noise of standard deviation sigma does not shrink, and the difference of two
+    noisy samples has standard deviation sqrt(2) sigma. Returned: median |x[i] - x[j]| /
+    (0.6745 sqrt 2) / std(x), a robust sigma / std(x).
+
+    On the validation corpus (docs/validation.md; 4x10^4 samples, 25-100 samples per mean
+    period or maps) it reads 0.01-0.9 % on the noise-free records (the spacing of the clean
+    contexts; up to 1.5 % at 10^4 samples of high-dimensional flows), 1.0-1.7 % with 1 % added
+    noise and 5.2-6.7 % with 5 %. A record longer than NOISE_MAX_SAMPLES is read on its first
+    NOISE_MAX_SAMPLES samples. The exponent estimators add a term for the bias noise causes to
+    their intervals from this value (`nolds_sc.calibration`).
+
+    Unlike `noise_level` (an absolute amplitude in the units of x, the default radius of
+    `denoise`), this estimate is relative and does not include the spacing of the clean points
+    to first order, so it is near zero on a clean record.
+    """
+    x = as_series(x)[:NOISE_MAX_SAMPLES]
+    theiler = check_int(theiler, "theiler", minimum=0)
+    lo, hi = -min(NOISE_CONTEXT), max(NOISE_CONTEXT)
+    sd = float(np.std(x))
+    if x.size < lo + hi + 3 * (max(theiler, hi + lo) + 1) or not sd > 0:
+        return float("nan")
+    idx = np.arange(lo, x.size - hi)
+    context = np.ascontiguousarray(np.stack([x[idx + k] for k in NOISE_CONTEXT], axis=1))
+    nn, _ = nearest_neighbors(context, theiler=max(theiler, hi + lo))
+    ok = nn >= 0
+    if not ok.any():
+        return float("nan")
+    resid = x[idx[ok]] - x[idx[nn[ok]]]
+    return float(np.median(np.abs(resid)) / (0.6745 * math.sqrt(2.0)) / sd)
 
 
 def denoise(x, *, method: str = "ghkss", dim: int = 7, tau: int = 1, q: int = 3,

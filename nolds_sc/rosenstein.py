@@ -23,6 +23,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _kernels
+from .calibration import record_noise
 from ._validation import as_points, as_rng, as_series, check_int, check_min_length, check_positive
 from .embed import delay_embed, embed_multivariate
 from .divergence import (assemble_result, bounded_min_steps, default_windows, saturation_level,
@@ -321,11 +322,14 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
             f"the divergence curve has not saturated by max_steps={steps}: the scaling region may "
             "extend further; raise max_steps"
         )
+    noise, noise_msg = record_noise(raw, theiler)
+    if noise_msg:
+        notes.append(noise_msg)
     result = assemble_result(
         y, cnt, sat, dt=dt, fit_range=fit_range, n_boot=n_boot, rng=rng, detector=detector,
         params=dict(dim=dim, tau=tau, theiler=theiler, dt=dt, max_steps=steps, metric=metric,
                     statistic=statistic, subsample=subsample, n_blocks=int(blocks.n_blocks),
-                    auto=auto),
+                    noise_fraction=noise, auto=auto), noise=noise,
         n_points=n_ref, n_samples=n, notes=notes, blocks=blocks, halves=halves,
         bounded_steps=bounded_min_steps(first),
     )

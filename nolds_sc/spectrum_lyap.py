@@ -42,7 +42,7 @@ import numpy as np
 
 from . import _kernels
 from ._validation import check_int, check_min_length, check_positive
-from .calibration import widen
+from .calibration import record_noise, widen
 from .results import LN2, EstimateWarning, SpectrumResult
 from .rosenstein import _embed
 from .theiler import default_theiler
@@ -186,12 +186,15 @@ def lyap_spectrum(x, *, dim: int, tau: int = 1, dt: float = 1.0, n_neighbors: in
     # lambda_1's interval holds the estimator's bias measured on the validation corpus (after
     # the zero-exponent test, which reads the statistical intervals)
     ci = np.array(ci, float)
-    ci[0] = widen(float(lam[0]), float(ci[0, 0]), float(ci[0, 1]), "spectrum", n)
+    noise, noise_msg = record_noise(raw, theiler)
+    if noise_msg:
+        warn.append(noise_msg)
+    ci[0] = widen(float(lam[0]), float(ci[0, 0]), float(ci[0, 1]), "spectrum", n, noise=noise)
     for w in warn:
         _warnings.warn(w, EstimateWarning, stacklevel=2)
     params = dict(dim=dim, tau=tau, dt=dt, n_neighbors=n_neighbors, theiler=theiler,
                   evolve=evolve, ridge=ridge, reverse=reverse, sign_tol=sign_tol,
-                  n_blocks=n_blocks, fit_residual=residual, auto=auto)
+                  n_blocks=n_blocks, fit_residual=residual, noise_fraction=noise, auto=auto)
     return SpectrumResult(exponents=lam, ci95=ci, exponents_reversed=rev, spurious=spurious,
                           ridge_sensitivity=sensitivity,
                           zero=zero, kaplan_yorke=ky, exponents_bits=lam / LN2, params=params,

@@ -31,7 +31,7 @@ import numpy as np
 
 from . import _kernels
 from ._validation import check_int, check_min_length, check_positive
-from .calibration import widen
+from .calibration import record_noise, widen
 from .divergence import short_record
 from .neighbors import metric_code
 from .results import LN2, EstimateWarning, WolfResult
@@ -139,7 +139,10 @@ def lyap_wolf(x, *, dim: int, tau: int = 1, dt: float = 1.0, evolve: int | None 
     half = 1.96 * block_rates.std(ddof=1) / math.sqrt(n_blocks)
     drift = float(np.max(np.abs(running[len(running) // 2 :] - lam)))
     lo, hi = lam - math.hypot(half, drift), lam + math.hypot(half, drift)
-    lo, hi = widen(lam, lo, hi, "wolf", n)  # the estimator's bias, measured on the corpus
+    noise, noise_msg = record_noise(raw, theiler)
+    if noise_msg:
+        warn.append(noise_msg)
+    lo, hi = widen(lam, lo, hi, "wolf", n, noise=noise)  # the estimator's bias (the corpus)
     n_rep, n_kept = int((flag == 0).sum()), int((flag == 1).sum())
     n_fail = int((flag >= 2).sum())
     if n_fail > 0.2 * flag.size:
@@ -158,7 +161,7 @@ def lyap_wolf(x, *, dim: int, tau: int = 1, dt: float = 1.0, evolve: int | None 
         _warnings.warn(w, EstimateWarning, stacklevel=2)
     params = dict(dim=dim, tau=tau, dt=dt, evolve=evolve, theiler=theiler, scale_min=scale_min,
                   scale_max=scale_max, max_angle=max_angle, n_candidates=n_candidates,
-                  metric=metric, auto=auto)
+                  metric=metric, noise_fraction=noise, auto=auto)
     return short_record(WolfResult(
         exponent=lam, exponent_per_sample=lam * dt, exponent_bits=lam / LN2, ci95=(lo, hi),
         method="wolf", times=times, running=running, n_replacements=n_rep, n_kept=n_kept,

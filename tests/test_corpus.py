@@ -151,28 +151,28 @@ def test_default_estimate_on_a_corpus_subset(name):
 
 def test_shipped_systematic_terms_are_those_the_stored_run_gives():
     # nolds_sc/calibration.py's terms are measured, not chosen: recomputing them from the
-    # stored raw corpus run (benchmarks/corpus/results.csv, its noise-free records)
+    # stored raw corpus run (benchmarks/corpus/results.csv: its noise-free records of the
+    # calibration lengths and its noisy 4x10^4-sample records, with their noise estimates)
     # gives the shipped numbers, rounded up as `bench_corpus.py calibrate` prints them
-    from benchmarks.bench_corpus import chaotic, load_reference, read_results
-    from benchmarks.corpus.page import CALIBRATION_LENGTHS, calibrated_terms, recalibrate
+    from benchmarks.corpus.page import (CALIBRATION_LENGTHS, NOISE_CALIBRATION_LENGTH,
+                                        calibrated_terms, calibration_rows, recalibrate, rounded)
     from nolds_sc.calibration import COVERAGE_TARGET, SYSTEMATIC
 
-    table = load_reference()
-    rows = [r for r in read_results() if r["noise"] == 0 and r["n"] in CALIBRATION_LENGTHS]
-    for r in rows:
-        r["chaotic"] = chaotic(table[r["system"]])
-    terms = calibrated_terms(rows)
-    for method, (floor, per) in terms.items():
-        assert SYSTEMATIC[method][0] == pytest.approx(math.ceil(floor * 1e4) / 1e4, abs=1e-12)
-        assert SYSTEMATIC[method][1] == pytest.approx(math.ceil(per * 10) / 10, abs=1e-9)
+    rows = calibration_rows()
+    terms = rounded(calibrated_terms(rows))
+    assert set(terms) == set(SYSTEMATIC)
+    for method, shipped in terms.items():
+        assert SYSTEMATIC[method] == pytest.approx(shipped, abs=1e-12), method
     # and with them the widened intervals hold the reference on COVERAGE_TARGET of the
-    # calibration records at each length (in sample, by construction)
+    # calibration records of each length and noise level (in sample, by construction)
     decided = recalibrate(rows, SYSTEMATIC)
+    conditions = [(n, 0.0) for n in CALIBRATION_LENGTHS] + [(NOISE_CALIBRATION_LENGTH, 0.01),
+                                                             (NOISE_CALIBRATION_LENGTH, 0.05)]
     for method in ("rosenstein", "kantz", "wolf", "spectrum"):
-        for n in CALIBRATION_LENGTHS:
+        for n, noise in conditions:
             sel = [r for r in decided if r["method"] == method and r["n"] == n and r["chaotic"]
-                   and math.isfinite(r["exponent"])]
+                   and r["noise"] == noise and math.isfinite(r["exponent"])]
             if not sel:  # Kantz was not run on 10^5 samples
                 continue
             hit = sum(r["lo"] <= r["truth"] <= r["hi"] for r in sel)
-            assert hit / len(sel) >= COVERAGE_TARGET, (method, n, hit, len(sel))
+            assert hit / len(sel) >= COVERAGE_TARGET, (method, n, noise, hit, len(sel))

@@ -9,8 +9,8 @@ from nolds_sc import _kernels, datasets, lyap_rosenstein
 from nolds_sc import _kernels_noise_reduction as _knr
 from nolds_sc.cli import main
 from nolds_sc.embed import delay_embed
-from nolds_sc.noise_reduction import (END_WEIGHT, DenoiseResult, denoise, noise_level,
-                                      plot_denoise)
+from nolds_sc.noise_reduction import (END_WEIGHT, DenoiseResult, denoise, noise_fraction,
+                                      noise_level, plot_denoise)
 
 
 # ---------------------------------------------------------------- naive twins of the kernels
@@ -161,6 +161,47 @@ def test_noise_level_is_near_the_added_noise(henon):
     for level in (0.01, 0.05):
         y, sigma = _noisy(henon, level)
         assert 0.5 * sigma < noise_level(y) < 2.0 * sigma
+
+
+def test_noise_fraction_of_white_noise_is_one():
+    """White noise has no context: x_i - x_j is the difference of two independent N(0, 1)
+    samples, whose |.| / sqrt 2 has median 0.6745 (the Gaussian MAD), so the estimate is 1 up
+    to the sampling error of a median of 10^4 values (about 1.2 %)."""
+    for seed in range(3):
+        assert abs(noise_fraction(np.random.default_rng(seed).normal(size=10_000)) - 1) < 0.05
+
+
+@pytest.mark.parametrize("level", [0.01, 0.05, 0.2])
+def test_noise_fraction_reads_the_added_noise(henon, lorenz, level):
+    """Clean Hénon and Lorenz: a deterministic context leaves almost nothing (< 0.5 %); with
+    white noise the estimate is the added noise, read slightly high (1.1-1.2x: the clean
+    spacing of the contexts and the noise in the neighbour's own context add to it)."""
+    for clean, theiler in ((henon, 1), (lorenz, 30)):
+        assert noise_fraction(clean, theiler=theiler) < 0.005
+        y, sigma = _noisy(clean, level)
+        assert 0.9 < noise_fraction(y, theiler=theiler) / (sigma / clean.std()) < 1.35
+
+
+def test_noise_widens_the_exponent_interval_not_the_estimate(henon, monkeypatch):
+    """The noise part of the systematic term (nolds_sc.calibration): same estimate, wider
+    interval than without it, the noise estimate in params, and a warning that names it."""
+    import warnings
+
+    from nolds_sc import calibration
+
+    y, sigma = _noisy(henon, 0.05)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        res = lyap_rosenstein(y, dim=2, tau=1)
+        monkeypatch.setitem(calibration.SYSTEMATIC, "rosenstein",
+                            calibration.SYSTEMATIC["rosenstein"][:2] + (0.0,))
+        without = lyap_rosenstein(y, dim=2, tau=1)
+    assert res.exponent == without.exponent
+    assert res.ci95[0] < without.ci95[0] and res.ci95[1] > without.ci95[1]
+    assert res.params["noise_fraction"] == pytest.approx(sigma / henon.std(), rel=0.35)
+    assert any("noise of about" in w for w in res.warnings)
+    clean = lyap_rosenstein(henon, dim=2, tau=1)
+    assert not any("noise of about" in w for w in clean.warnings)
 
 
 def test_result_and_errors(henon):

@@ -173,7 +173,9 @@ and its members, each as it runs alone: `rosenstein` (the `nolds-sc lyap` defaul
 `spectrum` (lambda_1 of `nolds-sc lyapspec`, NaN when flagged spurious), `rosenstein_d1` and
 `kantz_d1` (the same one embedding dimension higher); `wolf` (`--method wolf`). "n.d." means
 the estimator reported NaN (not determined) and says why. The systematic terms of
-`nolds_sc/calibration.py` in force (relative 1-sigma at 10^4 / 4x10^4 / 10^5 samples): {systematic}.
+`nolds_sc/calibration.py` in force (relative 1-sigma at 10^4 / 4x10^4 / 10^5 samples of a
+noise-free record, noise estimate 0): {systematic}; on a 4x10^4-sample record with 1 % / 5 % noise
+(noise estimate 0.012 / 0.057, the corpus's medians): {noisy}.
 """
 
 MOVED_TEXT = """Before: the estimators as they were before this work (the same records, run with the
@@ -215,16 +217,31 @@ def _widened(r, rel):
     return widen_by(r["exponent"], r["lo"], r["hi"], rel)
 
 
-def needed_term(rows, target):
+def _noise_part(r, terms):
+    """The noise part of the term (`calibration.systematic`'s third part) for row r."""
+    from nolds_sc.calibration import NOISE_POWER
+
+    base = _BASE.get(r["method"], r["method"])
+    coef = terms.get(base, (0.0, 0.0, 0.0))[2] if terms else 0.0
+    eps = r.get("noise_est", math.nan)
+    return coef * eps**NOISE_POWER if coef and math.isfinite(eps) and eps > 0 else 0.0
+
+
+def needed_term(rows, target, extra=None):
     """The smallest relative term with which the widened intervals of `rows` (chaotic, with a
-    number) hold the reference on the share `target` of them (bisection to 1e-4)."""
+    number) hold the reference on the share `target` of them (bisection to 1e-4). `extra(r)`:
+    a part of the term already known for row r, added in quadrature (the noise part when the
+    length parts are fitted, the length parts when the noise part is)."""
     sel = [r for r in rows if r["chaotic"] and all(math.isfinite(r[k]) for k in ("exponent", "lo", "hi"))]
     if not sel:
         return math.nan
+    extra = extra or (lambda r: 0.0)
+    known = [extra(r) for r in sel]
 
     def coverage(rel):  # as `recalibrate` widens: not a "bounded" curve's slope
-        return sum(lo <= r["truth"] <= hi for r in sel for lo, hi in
-                   [(r["lo"], r["hi"]) if r["divergence"] == "bounded" else _widened(r, rel)]) / len(sel)
+        return sum(lo <= r["truth"] <= hi for r, k in zip(sel, known) for lo, hi in
+                   [(r["lo"], r["hi"]) if r["divergence"] == "bounded"
+                    else _widened(r, math.hypot(rel, k))]) / len(sel)
 
     a, b = 0.0, 4.0
     if coverage(a) >= target:
@@ -236,20 +253,29 @@ def needed_term(rows, target):
 
 
 CALIBRATION_LENGTHS = (10_000, 40_000, 100_000)
+#: The noise part is measured on the noisy records of this length (1 % and 5 % noise).
+NOISE_CALIBRATION_LENGTH = 40_000
 
 
-def fit_terms(rows, target=None):
-    """(floor, per_sample) of each estimator from its noise-free records of the
-    CALIBRATION_LENGTHS it has (at least two). sigma(n)^2 = floor^2 + per_sample / n, with
-    per_sample from the needed terms (`needed_term`) at the shortest and the longest length, and
-    the floor the smallest that keeps sigma(n) at or above the needed term at every length (and
-    not below the robust error spread at the longest): the intervals hold the reference on
-    `target` of the records at each length. The tail of the errors (persistent biases of a few
-    systems) does not shrink with n as the bulk does, so the floor comes from the quantile, not
-    from the spread."""
-    from nolds_sc.calibration import COVERAGE_TARGET
+def fit_terms(rows, target=None, previous=None):
+    """(floor, per_sample, noise_coef) of each estimator.
+
+    floor and per_sample from its noise-free records of the CALIBRATION_LENGTHS it has (at
+    least two): sigma(n)^2 = floor^2 + per_sample / n, with per_sample from the needed terms
+    (`needed_term`) at the shortest and the longest length, and the floor the smallest that
+    keeps sigma(n) at or above the needed term at every length (and not below the robust error
+    spread at the longest): the intervals hold the reference on `target` of the records at each
+    length. The tail of the errors (persistent biases of a few systems) does not shrink with n
+    as the bulk does, so the floor comes from the quantile, not from the spread. The noise part
+    of `previous` (a noise-free record has a small noise estimate too) is added in quadrature.
+
+    noise_coef from its noisy records of NOISE_CALIBRATION_LENGTH samples: the smallest with
+    which the records of each noise level reach `target`, with the length parts just fitted.
+    """
+    from nolds_sc.calibration import COVERAGE_TARGET, NOISE_POWER, systematic
 
     target = COVERAGE_TARGET if target is None else target
+    previous = previous or {}
     out = {}
     for m in ("rosenstein", "kantz", "wolf", "spectrum"):
         at = {n: [r for r in rows if r["method"] == m and r["noise"] == 0 and r["n"] == n]
@@ -257,25 +283,54 @@ def fit_terms(rows, target=None):
         at = {n: v for n, v in at.items() if any(math.isfinite(r["exponent"]) for r in v)}
         if len(at) < 2:
             continue
-        need = {n: needed_term(v, target) for n, v in at.items()}
+        need = {n: needed_term(v, target, lambda r: _noise_part(r, previous)) for n, v in at.items()}
         n1, n2 = min(need), max(need)
         per = max((need[n1] ** 2 - need[n2] ** 2) / (1 / n1 - 1 / n2), 0.0)
         floor = max([math.sqrt(max(s * s - per / n, 0.0)) for n, s in need.items()]
                     + [robust_spread(at[n2], m)[0]])
-        out[m] = (floor, per)
+        coef = 0.0
+        length_terms = {m: (floor, per, 0.0)}
+        for nz in sorted({r["noise"] for r in rows if r["noise"] > 0}):
+            sel = [r for r in rows if r["method"] == m and r["noise"] == nz
+                   and r["n"] == NOISE_CALIBRATION_LENGTH and math.isfinite(r.get("noise_est", math.nan))]
+            if not any(math.isfinite(r["exponent"]) for r in sel):
+                continue
+            # the part differs per record (coef x eps^p), so the bisection is on coef itself
+            def part_rows(c, sel=sel):
+                return [dict(r, _known=systematic(m, r["n"], length_terms),
+                             _part=c * r["noise_est"] ** NOISE_POWER) for r in sel]
+            lo_c, hi_c = 0.0, 100.0
+            if _coverage_with(part_rows(0.0)) < target:
+                while hi_c - lo_c > 1e-4:
+                    mid = 0.5 * (lo_c + hi_c)
+                    lo_c, hi_c = (lo_c, mid) if _coverage_with(part_rows(mid)) >= target else (mid, hi_c)
+                coef = max(coef, hi_c)
+        out[m] = (floor, per, coef)
     return out
 
 
-def calibrated_terms(raw, rounds=4):
+def _coverage_with(rows):
+    """Coverage of rows widened by hypot(_known, _part) (chaotic, with a number)."""
+    sel = [r for r in rows if r["chaotic"] and all(math.isfinite(r[k]) for k in ("exponent", "lo", "hi"))]
+    if not sel:
+        return 1.0
+    return sum(lo <= r["truth"] <= hi for r in sel for lo, hi in
+               [(r["lo"], r["hi"]) if r["divergence"] == "bounded"
+                else _widened(r, math.hypot(r["_known"], r["_part"]))]) / len(sel)
+
+
+def calibrated_terms(raw, rounds=8):
     """fit_terms on the raw rows as the package decides them with those same terms: the
     record-span rule reads the widened interval, so which rows have a number depends on the
-    terms; a few rounds of (decide with the terms, fit the terms on the raw intervals of the
-    rows that keep a number) reach a fixed point."""
+    terms, and the noise part and the length parts each enter the other's fit; a few rounds of
+    (decide with the terms, fit the terms on the raw intervals of the rows that keep a number)
+    reach a fixed point."""
     terms = {}
     for _ in range(rounds):
         decided = recalibrate(raw, terms)
         has = {_key(r) for r in decided if math.isfinite(r["exponent"])}
-        new = fit_terms([r if _key(r) in has else dict(r, exponent=math.nan) for r in raw])
+        new = fit_terms([r if _key(r) in has else dict(r, exponent=math.nan) for r in raw],
+                        previous=terms)
         if new == terms:
             break
         terms = new
@@ -308,7 +363,7 @@ def recalibrate(rows, terms, rules=True):
         # the package widens fitted estimates only: not a "bounded" curve's overall slope
         if (base in terms and r["divergence"] != "bounded"
                 and all(math.isfinite(r[k]) for k in ("exponent", "lo", "hi"))):
-            rel = _sigma(base, r["n"], terms)
+            rel = _sigma(base, r["n"], terms, noise=r.get("noise_est", math.nan))
             if rel > 0:
                 r["lo"], r["hi"] = _widened(r, rel)
         if rules and base in ("rosenstein", "kantz", "wolf") and r["divergence"] in ("exponential", ""):
@@ -339,26 +394,40 @@ def split_coverage(rows, methods):
     half = {n: i % 2 for i, n in enumerate(names)}
     scored = []
     for h in (0, 1):
-        # measured as the shipped terms are: on the other half's noise-free records
+        # measured as the shipped terms are: on the other half's calibration records
         train = [r for r in rows if half[r["system"]] != h]
         test = [r for r in rows if half[r["system"]] == h]
         scored += recalibrate(test, calibrated_terms(train))
     return scored
 
 
-def cmd_calibrate(args):
-    """The terms for nolds_sc/calibration.py from the noise-free CALIBRATION_LENGTHS records,
-    with the current table's chaotic flags, and the robust error spreads for comparison."""
+def calibration_rows(path=None):
+    """The rows the terms are measured on: the noise-free CALIBRATION_LENGTHS records and the
+    noisy NOISE_CALIBRATION_LENGTH ones, with the current table's chaotic flags."""
     ref = load_reference()
-    rows = [r for r in read_results(args.results) if r["noise"] == 0 and r["n"] in CALIBRATION_LENGTHS]
+    rows = [r for r in read_results(*([path] if path else []))
+            if (r["noise"] == 0 and r["n"] in CALIBRATION_LENGTHS)
+            or (r["noise"] > 0 and r["n"] == NOISE_CALIBRATION_LENGTH)]
     for r in rows:
         r["chaotic"] = chaotic(ref[r["system"]])
-    for m, (floor, per) in calibrated_terms(rows).items():
-        spreads = ", ".join(f"{n}: {robust_spread([r for r in rows if r['n'] == n], m)[0]:.3f}"
+    return rows
+
+
+def rounded(terms):
+    """The terms as shipped: rounded up (the needed term sits on the edge of a step in coverage)."""
+    return {m: (math.ceil(f * 1e4) / 1e4, math.ceil(p * 10) / 10, math.ceil(c * 1e3) / 1e3)
+            for m, (f, p, c) in terms.items()}
+
+
+def cmd_calibrate(args):
+    """The terms for nolds_sc/calibration.py from the calibration records (`calibration_rows`),
+    and the robust error spreads for comparison."""
+    rows = calibration_rows(args.results)
+    for m, (floor, per, coef) in rounded(calibrated_terms(rows)).items():
+        spreads = ", ".join(f"{n}: {robust_spread([r for r in rows if r['n'] == n and r['noise'] == 0], m)[0]:.3f}"
                             for n in CALIBRATION_LENGTHS)
-        # rounded up: the needed term sits on the edge of a step in coverage
-        floor, per = math.ceil(floor * 1e4) / 1e4, math.ceil(per * 10) / 10
-        print(f"    {m!r}: ({floor:.4f}, {per:.1f}),  # robust spread of all the raw estimates {spreads}")
+        print(f"    {m!r}: ({floor:.4f}, {per:.1f}, {coef:.3f}),  # robust spread of all the raw "
+              f"noise-free estimates {spreads}")
 
 
 def cmd_page(args):
@@ -377,7 +446,10 @@ def cmd_page(args):
                               n_maps=sum(r["kind"] == "map" for r in ref.values()),
                               systematic=", ".join(
                                   f"{k} {systematic(k, 10_000):.3f} / {systematic(k, 40_000):.3f} / "
-                                  f"{systematic(k, 100_000):.3f}" for k in SYSTEMATIC)),
+                                  f"{systematic(k, 100_000):.3f}" for k in SYSTEMATIC),
+                              noisy=", ".join(
+                                  f"{k} {systematic(k, 40_000, noise=0.012):.3f} / "
+                                  f"{systematic(k, 40_000, noise=0.057):.3f}" for k in SYSTEMATIC)),
              "## Summary: every method, every condition\n",
              "Chaotic systems only (reference converged, lambda_1 above 0.01 nats per mean period). "
              "Intervals as the package reports them (with the calibrated systematic term).\n",
@@ -385,12 +457,12 @@ def cmd_page(args):
              "\n## Calibration: coverage against nominal\n",
              "The 95 % intervals scaled to 50 % and 80 % (half-widths x z_p / 1.96). With the "
              "shipped systematic terms (measured on the noise-free records of 10^4, 4x10^4 and 10^5 "
-             "samples of all the systems here, see nolds_sc/calibration.py; so in-sample for "
-             "those three conditions):\n",
+             "samples and the 4x10^4-sample records with 1 % and 5 % noise of all the systems "
+             "here, see nolds_sc/calibration.py; so in-sample for those five conditions):\n",
              calibration_table(rows, methods),
              "\nOut of sample (the systems split alternately in alphabetical order; each half "
-             "scored with the terms measured on the other half's noise-free 10^4, 4x10^4 and 10^5 "
-             "records):\n",
+             "scored with the terms measured on the other half's records of the same five "
+             "conditions):\n",
              calibration_table(split_coverage(raw, methods), methods),
              "\nWithout the systematic term (the estimators' own intervals):\n",
              calibration_table(recalibrate(raw, {}), methods)]
