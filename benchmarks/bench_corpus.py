@@ -211,7 +211,7 @@ def cmd_annotate(args):
     print(f"{len(keys)} records annotated in {time.perf_counter() - t0:.0f} s -> {path}")
 
 
-METHOD_ORDER = ("consensus", "rosenstein", "kantz", "wolf", "spectrum", "rosenstein_d1", "kantz_d1")
+METHOD_ORDER = ("consensus", "default", "rosenstein", "kantz", "wolf", "spectrum", "rosenstein_d1", "kantz_d1")
 FIELDS = ("system", "n", "spp", "noise", "seed", "dt", "method", "truth", "chaotic", "exponent",
           "lo", "hi", "divergence", "dim", "tau", "theiler", "n_warnings", "seconds", "reason",
           "noise_est")

@@ -4,6 +4,9 @@ lyap_consensus    Rosenstein, Kantz and the spectrum's lambda_1 on one embedding
                   Kantz again one dimension higher; the combined exponent, an interval that holds
                   their systematic differences, or "not determined" with the reason
 CONSENSUS_RTOL    how far apart (relative) the estimates may be and still count as agreeing
+contradiction     the reason a member's number is contradicted by another's (intervals that
+                  exclude each other), or None: what turns the default `nolds-sc lyap`
+                  number into "not determined"
 
 Why. Each estimator has biases of its own that its interval does not hold: Rosenstein's curve
 bends where pairs saturate, Kantz's depends on the neighbourhood radius, the local linear maps
@@ -39,7 +42,7 @@ import numpy as np
 from ._validation import check_int, check_positive
 from .results import LN2, ConsensusResult, EstimateWarning
 
-__all__ = ["lyap_consensus", "CONSENSUS_RTOL", "MEMBERS"]
+__all__ = ["lyap_consensus", "CONSENSUS_RTOL", "MEMBERS", "contradiction", "CONTRADICTING"]
 
 #: Estimates agree when the largest is at most (1 + CONSENSUS_RTOL) times the smallest, and the
 #: estimate one dimension higher is within CONSENSUS_RTOL of the estimate at the dimension.
@@ -131,6 +134,42 @@ def _decide(rows, rtol):
     lo = min(min(v[0] for v in spans if math.isfinite(v[0])), min(r["exponent"] for r in members))
     hi = max(max(v[1] for v in spans if math.isfinite(v[1])), max(r["exponent"] for r in members))
     return est, (float(lo), float(hi)), "", tuple(r["name"] for r in members)
+
+
+#: The members whose numbers can contradict the default (Rosenstein) estimate.
+CONTRADICTING = ("kantz", "spectrum")
+
+_LABEL = {"rosenstein": "Rosenstein", "kantz": "Kantz", "spectrum": "the spectrum's lambda_1"}
+
+
+def contradiction(members, name: str = "rosenstein", others=CONTRADICTING) -> str | None:
+    """Why the number of member `name` is contradicted, or None.
+
+    `members`: the rows of a consensus (`ConsensusResult.members`, dicts with name, dim,
+    exponent, ci95). Contradicted: another member of `others` has a number whose 95 % interval
+    (with its calibrated systematic term) does not overlap this one's. Two intervals that
+    exclude each other cannot both hold the exponent, and nothing in one record says which
+    does. On the validation corpus (docs/validation.md) this happens to none of the noise-free
+    Rosenstein numbers at 10^4 and 4x10^4 samples and to one at 1 % noise, whose interval
+    missed the reference; on the simulator's link-5 records (docs/reproduction.md) it is what
+    separates the numbers that miss the model's exponent."""
+    rows = {m["name"]: m for m in members}
+    me = rows.get(name)
+    if not _finite(me) or not all(math.isfinite(v) for v in me["ci95"]):
+        return None
+    lo, hi = me["ci95"]
+    against = [rows[o] for o in others if _finite(rows.get(o))
+               and all(math.isfinite(v) for v in rows[o]["ci95"])
+               and (rows[o]["ci95"][1] < lo or rows[o]["ci95"][0] > hi)]
+    if not against:
+        return None
+    listing = " and ".join(f"{_LABEL.get(r['name'], r['name'])}'s {r['exponent']:.4g} "
+                           f"[{r['ci95'][0]:.4g}, {r['ci95'][1]:.4g}]" for r in against)
+    return (f"not determined: the 95 % intervals of {_LABEL.get(name, name)}'s {me['exponent']:.4g} "
+            f"[{lo:.4g}, {hi:.4g}] and of {listing} do not overlap, so the record does not "
+            f"determine the exponent at this embedding (dim={me['dim']}). A longer record, more "
+            "channels recorded together (--column a,b) or a record with less noise may; "
+            "`--method consensus` shows every method's estimate")
 
 
 def _agreeing(main, rtol):

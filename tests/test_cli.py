@@ -292,6 +292,22 @@ def test_default_lyap_reports_its_cross_check(capsys):
     assert json.loads(out)["exponent"] == pytest.approx(d["exponent"])
 
 
+def test_default_lyap_declines_a_contradicted_number(capsys, monkeypatch):
+    """When the cross-check's intervals exclude Rosenstein's (consensus.contradiction), the
+    default call reports no exponent (JSON null), says why, and keeps the curve and the fit."""
+    from nolds_sc import consensus
+
+    monkeypatch.setattr(consensus, "contradiction", lambda members: "not determined: test reason")
+    code, out, err = run(["lyap", HENON, "--column", "0", "--json"], capsys)
+    assert code == 0, err
+    d = json.loads(out)
+    assert d["exponent"] is None and d["divergence"] == "contradicted"
+    assert "not determined: test reason" in d["warnings"]
+    assert d["cross_check"]["members"][0]["exponent"] > 0  # Rosenstein's number is still shown there
+    code, out, _ = run(["lyap", HENON, "--column", "0"], capsys)
+    assert "not determined: the other methods' intervals exclude" in out
+
+
 def test_lyap_method_consensus(capsys):
     code, out, err = run(["lyap", HENON, "--column", "0", "--method", "consensus", "--json"],
                          capsys)

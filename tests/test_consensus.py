@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from nolds_sc import datasets
-from nolds_sc.consensus import CONSENSUS_RTOL, _decide, lyap_consensus
+from nolds_sc.consensus import CONSENSUS_RTOL, _decide, contradiction, lyap_consensus
 from nolds_sc.results import ConsensusResult, EstimateWarning
 
 
@@ -27,6 +27,23 @@ def _rows(r, k, s, r1, k1):
         out[name] = _row(name, v, v * 0.95, v * 1.05, dim) if v is not None else _row(
             name, math.nan, math.nan, math.nan, dim, "bounded")
     return out
+
+
+def test_contradiction_needs_intervals_that_do_not_overlap():
+    """Two 95 % intervals that do not overlap cannot both hold the exponent: the default
+    estimate is then "not determined"; touching, overlapping or absent ones contradict nothing."""
+    ros = _row("rosenstein", 0.15, -0.05, 0.22)
+    far = [ros, _row("kantz", math.nan, math.nan, math.nan, status="bounded"),
+           _row("spectrum", 0.9, 0.32, 1.49)]
+    why = contradiction(far)
+    assert why.startswith("not determined") and "lambda_1's 0.9" in why and "Kantz" not in why
+    assert contradiction([ros, _row("spectrum", 0.9, 0.22, 1.49)]) is None  # touching
+    assert contradiction([ros, _row("kantz", 0.2, 0.1, 0.3)]) is None
+    assert contradiction([ros]) is None
+    # a number that is not the default's own: nothing to contradict
+    assert contradiction([_row("rosenstein", math.nan, math.nan, math.nan), far[2]]) is None
+    both = contradiction([ros, _row("kantz", 0.5, 0.4, 0.6), far[2]])
+    assert "Kantz's 0.5" in both and "lambda_1's 0.9" in both
 
 
 def test_agreeing_members_give_their_median_and_the_hull_of_their_intervals():

@@ -168,8 +168,11 @@ or 100 samples per mean period (the power-weighted mean period of the first coor
 `nolds_sc.theiler.mean_period`; assigned to the flows in turn), maps every iterate; noise-free
 and with 1 % and 5 % Gaussian white measurement noise (of the record's standard deviation).
 
-**The methods**: `consensus` (`nolds-sc lyap --method consensus`, `nolds_sc.lyap_consensus`),
-and its members, each as it runs alone: `rosenstein` (the `nolds-sc lyap` default), `kantz`,
+**The methods**: `consensus` (`nolds-sc lyap --method consensus`, `nolds_sc.lyap_consensus`);
+`default` (what `nolds-sc lyap` reports: Rosenstein's number, "not determined" when the
+cross-check's Kantz or spectrum interval excludes Rosenstein's, `consensus.contradiction`;
+replayed from the members' rows; at 10^5 samples, where Kantz was not run, the spectrum alone
+is the check); and the consensus's members, each as it runs alone: `rosenstein` (the `nolds-sc lyap` default), `kantz`,
 `spectrum` (lambda_1 of `nolds-sc lyapspec`, NaN when flagged spurious), `rosenstein_d1` and
 `kantz_d1` (the same one embedding dimension higher); `wolf` (`--method wolf`). "n.d." means
 the estimator reported NaN (not determined) and says why. The systematic terms of
@@ -374,7 +377,19 @@ def recalibrate(rows, terms, rules=True):
         if r["method"] != "consensus":
             out.append(r)
         groups.setdefault((r["system"], r["n"], r["noise"], r["seed"]), {})[r["method"]] = r
+    from nolds_sc.consensus import CONTRADICTING, contradiction
+
     for key, m in groups.items():
+        if rules and "rosenstein" in m and any(o in m for o in CONTRADICTING):
+            # `nolds-sc lyap` (default): Rosenstein, "not determined" when the cross-check's
+            # Kantz or spectrum interval excludes its interval (consensus.contradiction)
+            ros = m["rosenstein"]
+            rows_ = [dict(name=inv[k], dim=v["dim"], exponent=v["exponent"], ci95=(v["lo"], v["hi"]))
+                     for k, v in m.items() if k in inv]
+            why = contradiction(rows_)
+            out.append(dict(ros, method="default", **(dict(exponent=math.nan, lo=math.nan, hi=math.nan,
+                                                          divergence="contradicted",
+                                                          reason=why[:300]) if why else {})))
         if "consensus" not in m:
             continue
         members = {inv[k]: dict(name=inv[k], dim=v["dim"], exponent=v["exponent"],

@@ -27,6 +27,7 @@ all. Ctrl-C prints ``nolds-sc: interrupted`` and returns 130 (SIGTERM during a p
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import importlib
 import io as _io
 import json
@@ -395,6 +396,9 @@ def _lyap_text(res, ts, emb, extra=(), surr_line=None) -> str:
     elif res.divergence == "short-record":
         lines.append("  exponent   not determined: the record is too short for the exponent its curve "
                      "shows; see the warnings")
+    elif res.divergence == "contradicted":
+        lines.append("  exponent   not determined: the other methods' intervals exclude this estimate's; "
+                     "see the warnings")
     else:
         lines.append("  exponent   none: the divergence curve has no scaling region "
                      f"({res.divergence} divergence); see the warnings")
@@ -615,11 +619,17 @@ def _cmd_lyap(args) -> int:
         _check_fit(args, len(ts), emb)
         estimator = lyap_kantz if args.method == "kantz" else lyap_rosenstein
         if cross:  # the same Rosenstein estimate, with Kantz and the spectrum beside it
-            from ..consensus import lyap_consensus
+            from ..consensus import contradiction, lyap_consensus
 
             check = lyap_consensus(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt,
                                    theiler=emb.theiler, members=CROSS_CHECK_MEMBERS)
             res = check.rosenstein
+            why = contradiction(check.members) if res is not None else None
+            if why:  # a number the other methods' intervals exclude is not reported
+                nan = float("nan")
+                res = dataclasses.replace(res, exponent=nan, exponent_per_sample=nan,
+                                          exponent_bits=nan, ci95=(nan, nan),
+                                          divergence="contradicted", warnings=(why,) + res.warnings)
         if res is None:  # no cross-check, or Rosenstein itself failed: its error speaks
             check = None
             res = estimator(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler,
