@@ -61,6 +61,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "corrdim",
     "rqa",
     "denoise",
+    "warmup",
 )
 
 
@@ -1359,6 +1360,7 @@ def main(argv=None) -> int:
 
             files = expand_paths(args.file)
         _check_outputs(args, files)  # every output path, before anything is read
+        _first_run_notice(args)
         if getattr(args, "batch", None) is not None:
             if len(files) > 1 or getattr(args, "table", None):
                 return _run_batch(args, files)
@@ -1377,6 +1379,18 @@ def main(argv=None) -> int:
         if _from_interrupt(exc):
             return _interrupted(exc)
         raise
+
+
+def _first_run_notice(args) -> None:
+    """One line on stderr when the command's kernels are not in numba's cache yet."""
+    from ..warmup import first_run_notice
+
+    command = getattr(args, "command", None) or getattr(args, "cmd", None)
+    if command is None:
+        return
+    msg = first_run_notice(command)
+    if msg:
+        print(msg, file=sys.stderr, flush=True)
 
 
 def _from_interrupt(exc: BaseException) -> bool:
