@@ -56,7 +56,7 @@ def _member_row(name, dim, exponent, ci95, status, result):
                 ci95=(float(ci95[0]), float(ci95[1])), status=status, result=result)
 
 
-def _run_members(x, *, dim, tau, dt, theiler, random_state, members):
+def _run_members(x, *, dim, tau, dt, theiler, random_state, members, others_max_samples=None):
     from .kantz import lyap_kantz
     from .rosenstein import lyap_rosenstein
     from .spectrum_lyap import lyap_spectrum
@@ -68,15 +68,17 @@ def _run_members(x, *, dim, tau, dt, theiler, random_state, members):
             base, _, plus = name.partition("_dim+")
             m = dim + (int(plus) if plus else 0)
             kw = dict(dim=m, tau=tau, dt=dt, theiler=theiler)
+            xm = (x if name == "rosenstein" or others_max_samples is None
+                  else np.asarray(x)[:others_max_samples])
             try:
                 if base == "rosenstein":
-                    r = lyap_rosenstein(x, random_state=random_state, check_halves=not plus, **kw)
+                    r = lyap_rosenstein(xm, random_state=random_state, check_halves=not plus, **kw)
                     out[name] = _member_row(name, m, r.exponent, r.ci95, r.divergence, r)
                 elif base == "kantz":
-                    r = lyap_kantz(x, random_state=random_state, **kw)
+                    r = lyap_kantz(xm, random_state=random_state, **kw)
                     out[name] = _member_row(name, m, r.exponent, r.ci95, r.divergence, r)
                 elif base == "spectrum":
-                    r = lyap_spectrum(x, **kw)
+                    r = lyap_spectrum(xm, **kw)
                     lam = float(r.exponents[0]) if not bool(r.spurious[0]) else math.nan
                     out[name] = _member_row(name, m, lam, tuple(r.ci95[0]),
                                             "spurious" if bool(r.spurious[0]) else "spectrum", r)
@@ -189,7 +191,7 @@ def _agreeing(main, rtol):
 
 def lyap_consensus(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int | None = None,
                    rtol: float = CONSENSUS_RTOL, members=MEMBERS,
-                   random_state=0) -> ConsensusResult:
+                   random_state=0, others_max_samples: int | None = None) -> ConsensusResult:
     """Largest Lyapunov exponent agreed by several estimators (see the module docstring).
 
     Parameters
@@ -208,6 +210,10 @@ def lyap_consensus(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int |
         Which estimators to run (a subset of `MEMBERS`).
     random_state : None, int or Generator
         Seeds the members' bootstraps.
+    others_max_samples : int or None
+        Run every member but Rosenstein at `dim` on at most this many (the first) samples; None:
+        all. The default `nolds-sc lyap` cross-check uses `CROSS_CHECK_MAX_SAMPLES` so that a
+        10^6-sample record is checked in seconds (the spectrum alone takes 19 s there).
 
     Returns
     -------
@@ -230,8 +236,11 @@ def lyap_consensus(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int |
     for name in members:
         if name not in MEMBERS:
             raise ValueError(f"unknown member {name!r}; use some of {MEMBERS}")
+    if others_max_samples is not None:
+        others_max_samples = check_int(others_max_samples, "others_max_samples", minimum=1)
     rows = _run_members(x, dim=dim, tau=tau, dt=dt, theiler=theiler,
-                        random_state=random_state, members=tuple(members))
+                        random_state=random_state, members=tuple(members),
+                        others_max_samples=others_max_samples)
     est, ci, reason, trusted = _decide(rows, float(rtol))
     warn = []
     if reason:
@@ -245,5 +254,5 @@ def lyap_consensus(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int |
         determined=bool(math.isfinite(est)), reason=reason, trusted=trusted, members=table,
         rosenstein=ros,
         params=dict(dim=dim, tau=tau, dt=dt, theiler=theiler_used, rtol=float(rtol),
-                    members=list(members)),
+                    members=list(members), others_max_samples=others_max_samples),
         warnings=tuple(warn))

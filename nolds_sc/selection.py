@@ -15,7 +15,7 @@ period and the 1/e autocorrelation time). Every fallback is a warning in the res
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 
 from ._validation import as_series
@@ -62,6 +62,14 @@ class EmbeddingChoice:
             "dimension": None if self.dimension is None else self.dimension.to_dict(),
             "warnings": list(self.warnings),
         }
+
+
+#: The dimension is chosen on at most this many samples (the first ones). False nearest
+#: neighbours over dims 1-10 cost ten neighbour searches over the whole record: 32.5 s for 10^6
+#: Hénon samples against 5.5 s for 2x10^5 (docs/performance.md); 2x10^5 samples resolve the
+#: dimension of the attractors this package is validated on (the corpus's records have at most
+#: 10^5, so none of its choices changes).
+DIM_MAX_SAMPLES = 200_000
 
 
 def default_max_lag(x) -> int:
@@ -116,15 +124,19 @@ def choose_embedding(x, *, tau: int | None = None, dim: int | None = None,
     if dim is None:
         if method not in ("fnn", "cao"):
             raise ValueError(f"unknown method {method!r}; use 'fnn' or 'cao'")
+        xd = x[:DIM_MAX_SAMPLES]  # see DIM_MAX_SAMPLES
         try:
             if method == "fnn":
-                res = false_nearest_neighbors(x, tau=tau, dims=dims, theiler=theiler)
+                res = false_nearest_neighbors(xd, tau=tau, dims=dims, theiler=theiler)
             else:
-                res = cao(x, tau=tau, dims=dims, theiler=theiler)
+                res = cao(xd, tau=tau, dims=dims, theiler=theiler)
         except ValueError as exc:
             raise ValueError(f"choosing the embedding dimension automatically failed: {exc}; "
                              "or give the dimension (dim=, --dim) yourself") from None
         dimension = select_dimension(res)
+        if xd.size < x.size:
+            dimension = replace(dimension, rule=f"{dimension.rule}, on the first {xd.size:,} of "
+                                                f"{x.size:,} samples")
         dim = dimension.dim
         auto.append("dim")
         warn.extend(dimension.warnings)

@@ -130,3 +130,17 @@ def test_bad_parameters_and_too_short_series_are_rejected():
         lyap_consensus(x, dim=2, members=("wolf",))
     with pytest.raises(ValueError, match="rtol"):
         lyap_consensus(x, dim=2, rtol=-1)
+
+
+def test_the_cross_check_members_can_read_the_first_samples_only():
+    """others_max_samples: every member but Rosenstein at dim runs on the first samples (what
+    the default `nolds-sc lyap` does above 2x10^5 samples): the Kantz member is then exactly
+    lyap_kantz of the shortened record, Rosenstein that of the whole one."""
+    from nolds_sc import lyap_kantz, lyap_rosenstein
+
+    x = datasets.henon(8000, random_state=4)[:, 0]
+    res = lyap_consensus(x, dim=2, members=("rosenstein", "kantz"), others_max_samples=3000)
+    rows = {m["name"]: m for m in res.members}
+    assert rows["kantz"]["exponent"] == lyap_kantz(x[:3000], dim=2).exponent
+    assert rows["rosenstein"]["exponent"] == lyap_rosenstein(x, dim=2).exponent
+    assert res.params["others_max_samples"] == 3000

@@ -93,3 +93,17 @@ def test_bad_inputs():
         false_nearest_neighbors(np.arange(100.0), dims=[])
     with pytest.raises(TypeError, match="FNNResult or a CaoResult"):
         select_dimension(object())
+
+
+def test_the_dimension_of_a_long_record_is_chosen_on_its_first_samples(monkeypatch):
+    """Above DIM_MAX_SAMPLES the false-nearest-neighbour search reads only the first ones (its
+    cost grows with N); the choice is then that of the shortened record, and says so."""
+    from nolds_sc import selection
+
+    x = datasets.henon(6000, random_state=3)[:, 0]
+    monkeypatch.setattr(selection, "DIM_MAX_SAMPLES", 2500)
+    long_ = choose_embedding(x)
+    short = choose_embedding(x[:2500], theiler=long_.theiler, tau=long_.tau)
+    assert long_.dim == short.dim == 2  # Hénon: two dimensions
+    assert long_.dimension.rule.endswith("on the first 2,500 of 6,000 samples")
+    np.testing.assert_array_equal(long_.dimension.values, short.dimension.values)

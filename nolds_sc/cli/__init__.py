@@ -623,7 +623,8 @@ def _cmd_lyap(args) -> int:
             from ..consensus import contradiction, lyap_consensus
 
             check = lyap_consensus(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt,
-                                   theiler=emb.theiler, members=CROSS_CHECK_MEMBERS)
+                                   theiler=emb.theiler, members=CROSS_CHECK_MEMBERS,
+                                   others_max_samples=CROSS_CHECK_MAX_SAMPLES)
             res = check.rosenstein
             why = contradiction(check.members) if res is not None else None
             if why:  # a number the other methods' intervals exclude is not reported
@@ -730,6 +731,10 @@ def _check_fit(args, n, emb=None):
 #: The default `lyap` (Rosenstein) runs beside it what the consensus needs, except Kantz one
 #: dimension higher (the slowest member), and reports their agreement.
 CROSS_CHECK_MEMBERS = ("rosenstein", "kantz", "spectrum", "rosenstein_dim+1")
+#: ... and on at most this many (the first) samples: the check of a 10^6-sample record takes
+#: seconds instead of half a minute; records up to 2x10^5 samples (the whole validation corpus)
+#: are checked on all of them.
+CROSS_CHECK_MAX_SAMPLES = 200_000
 
 
 def _json_float(v):
