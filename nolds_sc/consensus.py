@@ -153,8 +153,9 @@ def contradiction(members, name: str = "rosenstein", others=CONTRADICTING) -> st
     exclude each other cannot both hold the exponent, and nothing in one record says which
     does. On the validation corpus (docs/validation.md) this happens to none of the noise-free
     Rosenstein numbers at 10^4 and 4x10^4 samples and to one at 1 % noise, whose interval
-    missed the reference; on the simulator's link-5 records (docs/reproduction.md) it is what
-    separates the numbers that miss the model's exponent."""
+    missed the reference; on the simulator's shipped link-5 records (docs/reproduction.md) it
+    declines two of the three default numbers that missed the model's exponent (the third is
+    confirmed by Kantz and one dimension higher, and no cross-check catches it)."""
     rows = {m["name"]: m for m in members}
     me = rows.get(name)
     if not _finite(me) or not all(math.isfinite(v) for v in me["ci95"]):

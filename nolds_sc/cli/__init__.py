@@ -752,7 +752,8 @@ def _cross_check(res, check):
         return f"  check      {others}", None
     if check.determined and "rosenstein" in check.trusted:
         return (f"  check      agrees with {others}: consensus {_fmt(check.exponent)} "
-                f"[{_fmt(check.ci95[0])}, {_fmt(check.ci95[1])}] (--method consensus)"), None
+                f"[{_fmt(check.ci95[0])}, {_fmt(check.ci95[1])}] (--method consensus also "
+                "checks Kantz one dimension higher)"), None
     if check.determined:
         return (f"  check      {others}: they agree on {_fmt(check.exponent)} without Rosenstein",
                 f"cross-check: Rosenstein ({_fmt(res.exponent)}) disagrees with the other methods, "
