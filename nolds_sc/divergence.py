@@ -6,6 +6,8 @@ classify_curve     what a curve without a scaling region shows (bounded, immedia
 half_slopes        slopes of the two half-record curves over a fit range
 assemble_result    fit range, fit, interval and warnings of a curve -> LyapunovResult
 short_record       a result whose record spans too few Lyapunov times -> "not determined"
+not_determined     a result with its exponent NaN and the reason (short_record's, the CLI's
+                   contradicted cross-check)
 
 The interval of `assemble_result` combines (in quadrature, per side) the block bootstrap over
 reference points and the spread of slopes when the ends of the fit window move by about 10 %;
@@ -79,8 +81,6 @@ def short_record(result):
     excludes zero; else unchanged.
     Applies to automatically fitted estimates of exponential divergence only (a "bounded" curve
     has no e-folding time, a user's fit range is the user's)."""
-    import dataclasses
-
     if getattr(result, "divergence", "exponential") != "exponential":
         return result
     if getattr(getattr(result, "fit", None), "chosen", "auto") == "user":
@@ -89,11 +89,20 @@ def short_record(result):
     if msg is None:
         return result
     _warnings.warn(msg, NoScalingRegionWarning, stacklevel=3)
+    return not_determined(result, msg, "short-record")
+
+
+def not_determined(result, reason: str, divergence: str):
+    """`result` (a LyapunovResult or WolfResult) with its exponent and interval NaN, `reason`
+    first among its warnings and (where it has one) its divergence label set to `divergence`;
+    the curve, the fit and the parameters are kept for the diagnosis."""
+    import dataclasses
+
     nan = float("nan")
     changes = dict(exponent=nan, exponent_per_sample=nan, exponent_bits=nan, ci95=(nan, nan),
-                   warnings=(msg,) + tuple(result.warnings))
+                   warnings=(reason,) + tuple(result.warnings))
     if hasattr(result, "divergence"):
-        changes["divergence"] = "short-record"
+        changes["divergence"] = divergence
     return dataclasses.replace(result, **changes)
 
 

@@ -27,7 +27,6 @@ all. Ctrl-C prints ``nolds-sc: interrupted`` and returns 130 (SIGTERM during a p
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import importlib
 import io as _io
 import json
@@ -621,6 +620,7 @@ def _cmd_lyap(args) -> int:
         estimator = lyap_kantz if args.method == "kantz" else lyap_rosenstein
         if cross:  # the same Rosenstein estimate, with Kantz and the spectrum beside it
             from ..consensus import contradiction, lyap_consensus
+            from ..divergence import not_determined
 
             check = lyap_consensus(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt,
                                    theiler=emb.theiler, members=CROSS_CHECK_MEMBERS,
@@ -628,10 +628,7 @@ def _cmd_lyap(args) -> int:
             res = check.rosenstein
             why = contradiction(check.members) if res is not None else None
             if why:  # a number the other methods' intervals exclude is not reported
-                nan = float("nan")
-                res = dataclasses.replace(res, exponent=nan, exponent_per_sample=nan,
-                                          exponent_bits=nan, ci95=(nan, nan),
-                                          divergence="contradicted", warnings=(why,) + res.warnings)
+                res = not_determined(res, why, "contradicted")
         if res is None:  # no cross-check, or Rosenstein itself failed: its error speaks
             check = None
             res = estimator(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler,
