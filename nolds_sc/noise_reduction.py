@@ -43,6 +43,7 @@ methods: The TISEAN package. Chaos 9, 413-435.
 """
 from __future__ import annotations
 
+import hashlib
 import math
 import warnings as _warnings
 from dataclasses import dataclass
@@ -160,8 +161,20 @@ def noise_fraction(x, *, theiler: int = 0) -> float:
     `denoise`), this estimate is relative and does not include the spacing of the clean points
     to first order, so it is near zero on a clean record.
     """
-    x = as_series(x)[:NOISE_MAX_SAMPLES]
+    x = np.ascontiguousarray(as_series(x)[:NOISE_MAX_SAMPLES])
     theiler = check_int(theiler, "theiler", minimum=0)
+    # the estimators of one `lyap_consensus` call each ask for the same record's value
+    key = (hashlib.blake2b(x.view(np.uint8), digest_size=16).digest(), x.size, theiler)
+    if key not in _NOISE_MEMO:
+        _NOISE_MEMO.clear()  # one entry: the record being analysed
+        _NOISE_MEMO[key] = _noise_fraction(x, theiler)
+    return _NOISE_MEMO[key]
+
+
+_NOISE_MEMO: dict = {}
+
+
+def _noise_fraction(x, theiler):
     lo, hi = -min(NOISE_CONTEXT), max(NOISE_CONTEXT)
     sd = float(np.std(x))
     if x.size < lo + hi + 3 * (max(theiler, hi + lo) + 1) or not sd > 0:
