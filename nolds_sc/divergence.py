@@ -6,6 +6,8 @@ classify_curve     what a curve without a scaling region shows (bounded, immedia
 half_slopes        slopes of the two half-record curves over a fit range
 assemble_result    fit range, fit, interval and warnings of a curve -> LyapunovResult
 short_record       a result whose record spans too few Lyapunov times -> "not determined"
+stalled            a result whose curve stops rising far below saturation after its straight
+                   part -> "not determined"
 not_determined     a result with its exponent NaN and the reason (short_record's, the CLI's
                    contradicted cross-check)
 
@@ -50,9 +52,26 @@ STILL_RISING_NATS = 0.1
 #: neighbours found are not close enough for the divergence to be followed.
 MIN_LYAPUNOV_TIMES = 50
 
+#: After its straight part an exponentially diverging curve goes on rising to the saturation
+#: level. A curve that, with room to do so
+#: (at least 1 nat below saturation and enough steps for its slope to get there), rises by less
+#: than this fraction of that is "stalled": what was fitted is the separation of a small
+#: component that saturates at its own amplitude (a small chaotic oscillation riding on a large
+#: regular motion, as the rod's bending on the crank kinematics of the slider-crank records), or
+#: a transient, not the divergence of the motion. On the validation corpus (Rosenstein and Kantz
+#: numbers from 10^4 and 4x10^4 noise-free samples and 4x10^4 with 5 % noise, those with room to
+#: judge, benchmarks/bench_stall.py) two were below 0.3: Kantz's 0.010 on ForcedBrusselator, a
+#: quasi-periodic flow (reference exponent 0), and Rosenstein's 0.022 on SprottK with 5 % noise
+#: (reference 0.037); the next smallest were 0.34 (Rosenstein, ForcedBrusselator), 0.38 (with
+#: noise) and 0.43 (noise-free, chaotic). On the shipped slider-crank records it is 0.12 and
+#: 0.21, with Rosenstein numbers a tenth and a third of the model's exponent (docs/validation.md,
+#: docs/reproduction.md).
+STALL_FRACTION = 0.3
+STALL_MIN_GAP = 1.0
+
 __all__ = ["saturation_level", "still_rising", "classify_curve", "half_slopes", "assemble_result",
-           "default_windows", "bounded_min_steps", "short_record", "BOUNDED_MIN_PERIODS",
-           "MIN_LYAPUNOV_TIMES"]
+           "default_windows", "bounded_min_steps", "short_record", "stalled", "stall_message",
+           "BOUNDED_MIN_PERIODS", "MIN_LYAPUNOV_TIMES", "STALL_FRACTION"]
 
 
 def lyapunov_times(exponent: float, n_samples: int, dt: float) -> float:
@@ -90,6 +109,49 @@ def short_record(result):
         return result
     _warnings.warn(msg, NoScalingRegionWarning, stacklevel=3)
     return not_determined(result, msg, "short-record")
+
+
+def stall_message(result) -> str | None:
+    """Why an automatically fitted exponential curve is not trusted because it stalls after its
+    straight part (`STALL_FRACTION`), or None."""
+    fit, curve = getattr(result, "fit", None), getattr(result, "curve", None)
+    if fit is None or curve is None or fit.range is None or fit.chosen != "auto":
+        return None
+    y = np.asarray(curve.log_divergence, dtype=float)
+    sat, slope = float(curve.saturation_level), float(fit.slope)
+    b = int(fit.range[1])
+    if not (np.isfinite(sat) and np.isfinite(slope) and slope > 0 and b < y.size - 1
+            and np.isfinite(y[b])):
+        return None
+    gap = sat - y[b]
+    room = y.size - 1 - b
+    if gap < STALL_MIN_GAP or slope * room < gap:
+        return None  # near saturation already, or not followed far enough to tell
+    after = float(np.nanmax(y[b:]) - y[b])
+    if after >= STALL_FRACTION * gap:
+        return None
+    dt = float(result.params["dt"])
+    return (f"the divergence curve stalls after its straight part (k = {fit.range[0]}..{b}, slope "
+            f"{slope / dt:.4g} per time unit): it ends {gap:.1f} nats below the saturation level, and "
+            f"in the {room} steps after it, in which that slope would have reached saturation, it "
+            f"rises by only {after:.2f} nats; the fitted part is the separation of a small component "
+            "that saturates at its own amplitude (e.g. a small chaotic oscillation on a large regular "
+            "motion) or a transient, not the divergence of the whole motion: not determined. A "
+            "record of that component alone, or one whose neighbours are much closer (far longer), "
+            "may determine it; --fit forces a fit")
+
+
+def stalled(result):
+    """`result` with its exponent NaN and the reason (divergence "stalled") when its curve stalls
+    far below saturation after the automatically found straight part (`stall_message`); else
+    unchanged. Applies to "exponential" curves only."""
+    if getattr(result, "divergence", "exponential") != "exponential":
+        return result
+    msg = stall_message(result)
+    if msg is None:
+        return result
+    _warnings.warn(msg, NoScalingRegionWarning, stacklevel=3)
+    return not_determined(result, msg, "stalled")
 
 
 def not_determined(result, reason: str, divergence: str):

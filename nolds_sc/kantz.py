@@ -30,7 +30,7 @@ import numpy as np
 from . import _kernels
 from ._validation import as_rng, check_int, check_min_length, check_positive
 from .divergence import (assemble_result, bounded_min_steps, default_windows, saturation_level,
-                         short_record, still_rising)
+                         short_record, stalled, still_rising)
 from .calibration import record_noise, widen
 from .fit import MeanBlocks
 from .neighbors import metric_code
@@ -179,6 +179,6 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
     if len(good) > 1 and (exps.max() - exps.min()) > 0.2 * abs(lam):
         warn.append(f"the exponent depends on the radius ({exps.min():.4g} to {exps.max():.4g} per "
                     "time unit): the scaling is not clean; see by_radius")
-    return short_record(dataclasses.replace(
+    return short_record(stalled(dataclasses.replace(
         rep, exponent=lam, exponent_per_sample=lam * dt, exponent_bits=lam / LN2, ci95=(lo, hi),
-        by_radius=table, params=params, warnings=tuple(warn) + rep.warnings + tail))
+        by_radius=table, params=params, warnings=tuple(warn) + rep.warnings + tail)))

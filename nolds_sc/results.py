@@ -203,7 +203,10 @@ class LyapunovResult:
         the exponent), ``"flat-short"`` (flat, but over fewer than 20 mean periods: neither an
         exponent nor "bounded" can be claimed), ``"short-record"`` (exponential, but the record
         spans fewer than `divergence.MIN_LYAPUNOV_TIMES` e-folding times of the estimate: not
-        determined) or ``"user-range"``.
+        determined), ``"stalled"`` (exponential, but after the straight part the curve stops rising far
+        below saturation: the fit followed a small component, not the whole motion; not
+        determined, `divergence.STALL_FRACTION`), ``"contradicted"`` (the CLI's cross-check) or
+        ``"user-range"``.
     curve : DivergenceCurve
         The diagnostic curve the exponent was read from.
     fit : FitInfo

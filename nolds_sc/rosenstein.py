@@ -27,7 +27,7 @@ from .calibration import record_noise
 from ._validation import as_points, as_rng, as_series, check_int, check_min_length, check_positive
 from .embed import delay_embed, embed_multivariate
 from .divergence import (assemble_result, bounded_min_steps, default_windows, saturation_level,
-                         short_record, still_rising)
+                         short_record, stalled, still_rising)
 from .fit import MeanBlocks, MedianBlocks
 from .neighbors import metric_code
 from .results import LyapunovResult
@@ -333,7 +333,7 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
         n_points=n_ref, n_samples=n, notes=notes, blocks=blocks, halves=halves,
         bounded_steps=bounded_min_steps(first),
     )
-    return short_record(result)
+    return short_record(stalled(result))
 
 
 def _near_window_fraction(nn, theiler):

@@ -176,3 +176,21 @@ def test_shipped_systematic_terms_are_those_the_stored_run_gives():
                 continue
             hit = sum(r["lo"] <= r["truth"] <= r["hi"] for r in sel)
             assert hit / len(sel) >= COVERAGE_TARGET, (method, n, noise, hit, len(sel))
+
+
+def test_stall_rule_declines_only_what_the_stored_corpus_measurement_says():
+    """The stall rule (`divergence.STALL_FRACTION`) against the stored measurement of how far each
+    corpus curve rises after its fit (benchmarks/bench_stall.py -> benchmarks/corpus/stall.csv):
+    of the Rosenstein and Kantz numbers it can judge, it declines the two the constant's comment
+    names and no other; every other judged number lies above it with a margin."""
+    import pandas as pd
+
+    from nolds_sc.divergence import STALL_FRACTION, STALL_MIN_GAP
+
+    d = pd.read_csv(ROOT / "benchmarks" / "corpus" / "stall.csv")
+    judged = d[(d.gap_end >= STALL_MIN_GAP) & (d.room_ratio >= 1)]
+    assert len(judged) >= 100
+    hit = judged[judged.ratio < STALL_FRACTION]
+    assert sorted(zip(hit.system, hit.method)) == [("ForcedBrusselator", "kantz"),
+                                                   ("SprottK", "rosenstein")]
+    assert judged[judged.ratio >= STALL_FRACTION].ratio.min() >= 1.1 * STALL_FRACTION

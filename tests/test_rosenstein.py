@@ -456,3 +456,39 @@ def test_lorenz_record_of_30_lyapunov_times_is_not_determined():
     long = lyap_rosenstein(datasets.lorenz(20_000, dt=0.01, random_state=1)[:, 0], dim=3,
                            tau=10, dt=0.01)
     assert long.divergence == "exponential" and math.isfinite(long.exponent)
+
+
+def _curve_result(y, sat):
+    """A LyapunovResult fitted automatically to the curve y (no bootstrap), for the rule tests."""
+    from nolds_sc.divergence import assemble_result
+
+    return assemble_result(np.asarray(y, float), np.full(len(y), 1000), sat, dt=0.01,
+                           fit_range=None, n_boot=0, rng=np.random.default_rng(0), detector=None,
+                           params=dict(dim=1, tau=1, dt=0.01), n_points=1000, n_samples=100_000,
+                           notes=(), blocks=None)
+
+
+def test_curve_that_stalls_far_below_saturation_is_not_determined():
+    from nolds_sc.divergence import STALL_FRACTION, stalled
+
+    k = np.arange(1201)
+    # straight for 200 steps (3 nats), then flat 4 nats below the saturation level for 1000
+    # steps, in which its slope would have covered those 4 nats 3.75 times over
+    y = np.where(k <= 200, -8.0 + 0.015 * k, -5.0 + 1e-4 * (k - 200))
+    res = _curve_result(y, sat=-1.0)
+    assert res.divergence == "exponential" and 150 <= res.fit.range[1] <= 205
+    with pytest.warns(NoScalingRegionWarning, match="stalls after its straight part"):
+        out = stalled(res)
+    assert out.divergence == "stalled" and np.isnan(out.exponent) and np.isnan(out.ci95[0])
+    assert "stalls" in out.warnings[0] and out.curve is res.curve  # the curve kept for diagnosis
+    # the same straight part, then rising on to saturation: untouched
+    y2 = np.minimum(-8.0 + 0.015 * k, -1.0)
+    res2 = _curve_result(y2, sat=-1.0)
+    assert stalled(res2) is res2
+    # rising after the fit by just more than STALL_FRACTION of the gap: untouched
+    y3 = np.where(k <= 200, -8.0 + 0.015 * k, -5.0 + (STALL_FRACTION + 0.02) * 4.0 * (k - 200) / 1000)
+    res3 = _curve_result(y3, sat=-1.0)
+    assert stalled(res3) is res3
+    # not followed far enough for the slope to reach saturation: cannot tell, untouched
+    res4 = _curve_result(y[:400], sat=-1.0)
+    assert stalled(res4) is res4

@@ -396,6 +396,9 @@ def _lyap_text(res, ts, emb, extra=(), surr_line=None) -> str:
     elif res.divergence == "short-record":
         lines.append("  exponent   not determined: the record is too short for the exponent its curve "
                      "shows; see the warnings")
+    elif res.divergence == "stalled":
+        lines.append("  exponent   not determined: the curve stalls far below saturation after its straight "
+                     "part; see the warnings")
     elif res.divergence == "contradicted":
         lines.append("  exponent   not determined: the other methods' intervals exclude this estimate's; "
                      "see the warnings")
