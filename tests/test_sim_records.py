@@ -1,0 +1,56 @@
+"""The shipped slider-crank records (data/sim_*.csv) analysed as data, against the model's own
+exponent (issue #15): the default `nolds-sc lyap` reports no number whose 95 % interval
+excludes the model's exponent. Either it gives a number that holds the truth or it says "not
+determined" / "none" with the reason.
+
+The model's exponents are the long ground-truth runs of docs/reproduction/ground_truth_8000.csv
+(`sc-sim lyap --revolutions 8000`, impact-synchronised renormalisation of the model itself;
+docs/reproduction.md "The model's own exponent"), with their run-to-run spread.
+"""
+from __future__ import annotations
+
+import csv
+import json
+import math
+from pathlib import Path
+
+import pytest
+
+from nolds_sc.cli import main
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _truths():
+    out = {}
+    with open(ROOT / "docs" / "reproduction" / "ground_truth_8000.csv", encoding="utf-8") as fh:
+        for r in csv.DictReader(fh):
+            key = (r["material"], int(float(r["omega0_rad_s"])))
+            if int(r["revolutions"]) >= out.get(key, (0, 0, 0))[0]:  # the longest run
+                out[key] = (int(r["revolutions"]), float(r["exponent_nats_s"]), float(r["spread_rel"]))
+    return out
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("column", ["x_c5_m", "y_c5_m"])
+def test_default_lyap_reports_no_number_that_excludes_the_models_exponent(column, capsys):
+    truths = _truths()
+    files = sorted(str(p) for p in (ROOT / "data").glob("sim_*.csv"))
+    assert len(files) == 6
+    main(["lyap", *files, "--column", column, "--json", "--workers", "1"])
+    out = json.loads(capsys.readouterr().out)
+    results = out["files"]
+    assert len(results) == 6
+    wrong = []
+    for res in results:
+        name = Path(res["file"]).stem  # sim_<material>_w<omega0>
+        _, material, w = name.split("_")
+        _, truth, spread = truths[(material, int(w[1:]))]
+        lam, (lo, hi) = res["exponent"], res["ci95"]
+        if lam is None or not math.isfinite(lam):
+            assert res["warnings"], f"{name}: no number and no reason"
+            continue
+        # the truth with its own spread (two spreads) must touch the interval
+        if hi < truth * (1 - 2 * spread) or lo > truth * (1 + 2 * spread):
+            wrong.append((name, lam, lo, hi, truth))
+    assert not wrong, f"numbers whose interval excludes the model's exponent: {wrong}"
