@@ -329,3 +329,36 @@ def test_lyap_method_consensus_too_short_exits_2(tmp_path, capsys):
     code, _, err = run(["lyap", str(f), "--column", "x", "--dim", "5", "--method", "consensus",
                         "--curve", str(out)], capsys)
     assert code == 2 and "series has 40 samples" in err and not out.exists()
+
+
+def test_every_option_of_both_command_lines_has_a_help_text():
+    # issue #18: options without help (--metric, plot --kind, poincare --phase0, ...) left the
+    # user guessing; argparse prints nothing for them
+    import argparse
+
+    from nolds_sc.cli import build_parser
+    from sim.cli import _build as sim_parser
+
+    missing = []
+
+    def walk(p, name):
+        for a in p._actions:
+            if isinstance(a, argparse._SubParsersAction):
+                for n, sp in a.choices.items():
+                    walk(sp, f"{name} {n}")
+            elif not a.help:
+                missing.append(f"{name} {'/'.join(a.option_strings) or a.dest}")
+
+    walk(build_parser(), "nolds-sc")
+    walk(sim_parser(), "sc-sim")
+    assert not missing, missing
+
+
+def test_version_of_both_command_lines(capsys):
+    from nolds_sc import __version__
+    from sim.cli import main as sim_main
+
+    assert main(["--version"]) == 0  # both mains return argparse's exit code
+    assert sim_main(["--version"]) == 0
+    out = capsys.readouterr().out
+    assert f"nolds-sc {__version__}" in out and "sc-sim " in out

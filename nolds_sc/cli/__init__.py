@@ -169,7 +169,9 @@ def _add_output(p, plot_help):
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="nolds-sc", description="Nonlinear time-series analysis of recorded signals.")
-    parser.add_argument("--version", action="version", version="nolds-sc 0.1.0")
+    from .. import __version__
+
+    parser.add_argument("--version", action="version", version=f"nolds-sc {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
     p = sub.add_parser(
@@ -183,7 +185,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="steps to follow neighbours (default: until the curve saturates)")
     p.add_argument("--fit", type=_fit_range, default=None, metavar="K0:K1",
                    help="fit range in steps, inclusive (default: automatic scaling region)")
-    p.add_argument("--metric", choices=("euclidean", "chebyshev"), default="euclidean")
+    p.add_argument("--metric", choices=("euclidean", "chebyshev"), default="euclidean",
+                   help="distance between delay vectors: euclidean (default) or chebyshev (maximum norm, as TISEAN)")
     p.add_argument("--method", choices=("rosenstein", "kantz", "wolf", "consensus"),
                    default="rosenstein",
                    help="Rosenstein et al. 1993 (nearest neighbour, default), Kantz 1994 "
@@ -194,8 +197,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--statistic", choices=("auto", "mean", "median"), default="auto",
                    help="Rosenstein: the curve as the mean of ln d (Rosenstein 1993, nolds, "
                         "TISEAN) or its median (not bent by the pairs that saturate first); "
-                        "auto (default): the median from 500 reference points per Theiler "
-                        "window on")
+                        "auto (default): the median when there are at least 500 reference "
+                        "points per Theiler window, else the mean")
     p.add_argument("--subsample", choices=("auto", "on", "off"), default="auto",
                    help="Rosenstein: follow each neighbour from its closest approach between "
                         "samples (on) or from the nearest sample (off, as nolds and TISEAN); "
@@ -252,16 +255,22 @@ def build_parser() -> argparse.ArgumentParser:
         description="Draw one figure of FILE: a 3-D or 2-D phase portrait (delay coordinates of "
                     "--column, or up to three --columns), the time series, its power spectrum "
                     "or a Poincaré section through the mean of the first coordinate.")
-    p.add_argument("file", metavar="FILE")
+    p.add_argument("file", metavar="FILE", help="CSV, whitespace text (.txt/.dat) or .npy record")
     p.add_argument("--kind", choices=("phase3d", "phase2d", "series", "spectrum", "section"),
-                   default="phase3d")
-    p.add_argument("--column", type=_column, default=None)
+                   default="phase3d",
+                   help="phase3d (default) / phase2d: phase portrait; series: the record against "
+                        "time; spectrum: power spectral density; section: Poincaré section")
+    p.add_argument("--column", type=_column, default=None,
+                   help="column name or 0-based index (default: first non-time column)")
     p.add_argument("--columns", default=None, help="comma-separated columns for a phase portrait")
     g = p.add_mutually_exclusive_group()
-    g.add_argument("--time-column", type=_column, default=None)
-    g.add_argument("--dt", type=float, default=None)
+    g.add_argument("--time-column", type=_column, default=None,
+                   help="time column (default: one named t, time, time_s or t_s, if any)")
+    g.add_argument("--dt", type=float, default=None,
+                   help="sampling interval in time units (default: from the time column, else 1)")
     _add_embedding(p, ("tau",))
-    p.add_argument("-o", "--output", required=True, metavar="OUT.png")
+    p.add_argument("-o", "--output", required=True, metavar="OUT.png",
+                   help="figure file (.png, .pdf or .svg)")
     p.set_defaults(func=_cmd_plot)
 
     p = sub.add_parser(
@@ -269,7 +278,9 @@ def build_parser() -> argparse.ArgumentParser:
         description="One-sided power spectral density of one column (Welch or periodogram), its "
                     "largest peaks, and whether it is periodic, quasi-periodic or broad-band.")
     _add_input(p)
-    p.add_argument("--method", choices=("welch", "periodogram"), default="welch")
+    p.add_argument("--method", choices=("welch", "periodogram"), default="welch",
+                   help="welch (default: averaged over overlapping segments, less variance) or "
+                        "periodogram (one segment, finest resolution)")
     p.add_argument("--nperseg", type=_int_at_least(2), default=None,
                    help="Welch segment length (samples, at most the record's length)")
     p.add_argument("--peaks", type=_int_at_least(0), default=10,
@@ -282,21 +293,27 @@ def build_parser() -> argparse.ArgumentParser:
         description="Points where the trajectory of the chosen columns crosses a section: a "
                     "plane through one coordinate (--plane J:VALUE), once per period "
                     "(--period P), or at the crossings of an angle column (--phase-column C).")
-    p.add_argument("file", metavar="FILE")
+    p.add_argument("file", metavar="FILE", help="CSV, whitespace text (.txt/.dat) or .npy record")
     p.add_argument("--columns", default=None,
                    help="comma-separated state columns (default: every non-time column)")
     g = p.add_mutually_exclusive_group()
-    g.add_argument("--time-column", type=_column, default=None)
-    g.add_argument("--dt", type=float, default=None)
+    g.add_argument("--time-column", type=_column, default=None,
+                   help="time column (default: one named t, time, time_s or t_s, if any)")
+    g.add_argument("--dt", type=float, default=None,
+                   help="sampling interval in time units (default: from the time column, else 1)")
     how = p.add_mutually_exclusive_group(required=True)
     how.add_argument("--plane", default=None, metavar="J:VALUE",
                      help="section p_J = VALUE (J = 0-based index into --columns)")
     how.add_argument("--period", type=float, default=None, help="stroboscopic, every P time units")
     how.add_argument("--phase-column", type=_column, default=None,
                      help="stroboscopic, where this angle column (radians) passes --phase0 + 2 pi k")
-    p.add_argument("--phase0", type=float, default=0.0)
-    p.add_argument("--direction", type=int, choices=(1, -1, 0), default=1)
-    p.add_argument("--interpolation", choices=("cubic", "linear"), default="cubic")
+    p.add_argument("--phase0", type=float, default=0.0,
+                   help="with --period: the first sample time after the record's start (time "
+                        "units); with --phase-column: the section angle (radians); default 0")
+    p.add_argument("--direction", type=int, choices=(1, -1, 0), default=1,
+                   help="--plane: keep crossings upwards (1, default), downwards (-1) or both (0)")
+    p.add_argument("--interpolation", choices=("cubic", "linear"), default="cubic",
+                   help="how the state at a crossing is interpolated between samples (default cubic)")
     _add_output(p, "write a figure of the section")
     p.set_defaults(func=_cmd_poincare)
 
@@ -321,7 +338,8 @@ def build_parser() -> argparse.ArgumentParser:
         description="False nearest neighbours (Kennel et al. 1992) or Cao's E1/E2 (1997) of one "
                     "column against the embedding dimension, and the dimension chosen.")
     _add_input(p)
-    p.add_argument("--method", choices=("fnn", "cao"), default="fnn")
+    p.add_argument("--method", choices=("fnn", "cao"), default="fnn",
+                   help="fnn: false nearest neighbours, Kennel et al. 1992 (default); cao: Cao 1997")
     _add_embedding(p, ("tau", "theiler"))
     p.add_argument("--max-dim", type=_int_at_least(1), default=10,
                    help="largest dimension tested (default 10)")

@@ -49,7 +49,8 @@ def register(sub) -> None:
     p.add_argument("--method", choices=("gp", "takens"), default="gp",
                    help="estimate reported as the dimension: the Grassberger-Procaccia slope "
                         "(default) or the Takens-Theiler maximum-likelihood estimate")
-    p.add_argument("--metric", choices=("euclidean", "chebyshev"), default="euclidean")
+    p.add_argument("--metric", choices=("euclidean", "chebyshev"), default="euclidean",
+                   help="distance between delay vectors: euclidean (default) or chebyshev (maximum norm)")
     p.add_argument("--n-ref", type=int, default=None, metavar="N",
                    help="reference points (default: all, or a seeded random subset that keeps the "
                         "pair counts near 1e7 per dimension)")

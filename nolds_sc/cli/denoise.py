@@ -20,7 +20,9 @@ def register(sub) -> None:
     p.add_argument("-o", "--output", required=True, metavar="OUT.csv", help="cleaned CSV")
     p.add_argument("--column", type=_column, action="append", default=None,
                    help="column to filter (repeat for several; default: every non-time column)")
-    p.add_argument("--method", choices=("ghkss", "lazy"), default="ghkss")
+    p.add_argument("--method", choices=("ghkss", "lazy"), default="ghkss",
+                   help="ghkss: local projection (Grassberger et al. 1993, default); lazy: simple "
+                        "nonlinear noise reduction (Schreiber 1993, TISEAN's lazy)")
     p.add_argument("--dim", type=int, default=7, help="embedding dimension (default 7)")
     p.add_argument("--tau", type=int, default=1, help="delay in samples (default 1)")
     p.add_argument("--q", type=int, default=3, help="ghkss: local manifold dimension (default 3)")

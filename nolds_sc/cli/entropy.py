@@ -13,7 +13,9 @@ def register(sub) -> None:
                     "--definition nolds), approximate entropy (Pincus 1991) or permutation "
                     "entropy (Bandt & Pompe 2002) of one column of FILE, in nats.")
     _add_input(p)
-    p.add_argument("--kind", choices=("sample", "approximate", "permutation"), default="sample")
+    p.add_argument("--kind", choices=("sample", "approximate", "permutation"), default="sample",
+                   help="sample (Richman & Moorman 2000, default), approximate (Pincus 1991) or "
+                        "permutation entropy (Bandt & Pompe 2002)")
     p.add_argument("--dim", type=int, default=None,
                    help="template length / pattern order (default 2; permutation 3)")
     p.add_argument("--tau", type=int, default=1, help="delay in samples (default 1)")

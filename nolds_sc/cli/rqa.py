@@ -28,7 +28,8 @@ def register(sub) -> None:
     how.add_argument("--rate", type=float, default=None, metavar="RR",
                      help="target recurrence rate in (0, 1) (default 0.01)")
     _add_embedding(p)
-    p.add_argument("--metric", choices=("euclidean", "chebyshev"), default="euclidean")
+    p.add_argument("--metric", choices=("euclidean", "chebyshev"), default="euclidean",
+                   help="distance between delay vectors: euclidean (default) or chebyshev (maximum norm)")
     p.add_argument("--lmin", type=int, default=2, help="shortest diagonal line (default 2)")
     p.add_argument("--vmin", type=int, default=2, help="shortest vertical line (default 2)")
     _add_output(p, "write the recurrence plot (block-averaged for long records)")
