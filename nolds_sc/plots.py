@@ -9,6 +9,7 @@ plot_running      running estimate of Wolf's algorithm
 plot_spectrum_lyap  the Lyapunov spectrum with intervals, spurious exponents marked
 plot_power_spectrum the PSD with its peaks
 plot_section      Poincaré / stroboscopic section points, or a first-return map
+section_coordinates  the in-plane coordinates of a section
 plot_phase_portrait  2-D / 3-D phase portrait from delay coordinates or columns
 plot_series       the record against time, with optional markers
 plot_surrogates   surrogate statistics against the data's
@@ -18,7 +19,7 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = ["plot", "plot_divergence", "plot_delay", "plot_dimension", "plot_spacetime", "plot_running",
-           "plot_spectrum_lyap", "plot_power_spectrum", "plot_section",
+           "plot_spectrum_lyap", "plot_power_spectrum", "plot_section", "section_coordinates",
            "plot_phase_portrait", "plot_series", "plot_surrogates"]
 
 
@@ -131,18 +132,41 @@ def plot_power_spectrum(result, ax=None, *, freq_unit: str = "cycles per time un
     return ax
 
 
-def plot_section(result, ax=None, *, labels=("coordinate 0", "coordinate 1")):
-    """Points of a Poincaré or stroboscopic section (first two coordinates)."""
+def section_coordinates(result, labels=None):
+    """(values, labels) of the in-plane coordinates of a section: for a plane section the
+    coordinate the plane fixes is left out (p_j = value for a plane normal to axis j; otherwise
+    an orthonormal basis of the plane, "in-plane 1", "in-plane 2", ...); a stroboscopic section
+    keeps every coordinate. `labels` names the state's coordinates (default "coordinate j")."""
+    pts = np.asarray(result.points, dtype=float).reshape(len(result.points), -1)
+    d = pts.shape[1]
+    labels = list(labels) if labels is not None else []
+    labels = labels[:d] + [f"coordinate {j}" for j in range(len(labels), d)]
+    if result.kind != "plane" or d < 2:
+        return pts, labels
+    normal = np.asarray(result.params["normal"], dtype=float)
+    axis = np.flatnonzero(normal)
+    if axis.size == 1:
+        keep = [j for j in range(d) if j != axis[0]]
+        return pts[:, keep], [labels[j] for j in keep]
+    # the plane's own orthonormal basis: the last d-1 right singular vectors of the normal
+    basis = np.linalg.svd(normal[None, :])[2][1:]
+    return pts @ basis.T, [f"in-plane {k + 1}" for k in range(d - 1)]
+
+
+def plot_section(result, ax=None, *, labels=None):
+    """Points of a Poincaré or stroboscopic section in the section's own coordinates: the first
+    two in-plane coordinates (`section_coordinates`), or the first-return map of the only one.
+    `labels` names the coordinates of the state (one per column of `result.points`)."""
     ax = _axes(ax)
-    pts = result.points
+    pts, names = section_coordinates(result, labels)
     if pts.shape[1] >= 2:
         ax.plot(pts[:, 0], pts[:, 1], ".", ms=3, color="C0")
-        ax.set_xlabel(labels[0])
-        ax.set_ylabel(labels[1])
+        ax.set_xlabel(names[0])
+        ax.set_ylabel(names[1])
     else:
         ax.plot(pts[:-1, 0], pts[1:, 0], ".", ms=3, color="C0")
-        ax.set_xlabel(f"{labels[0]} at crossing n")
-        ax.set_ylabel(f"{labels[0]} at crossing n + 1 (first-return map)")
+        ax.set_xlabel(f"{names[0]} at crossing n")
+        ax.set_ylabel(f"{names[0]} at crossing n + 1 (first-return map)")
     ax.set_title(f"{result.kind.capitalize()} section: {result.n_points} points")
     ax.grid(True, alpha=0.3)
     return ax

@@ -131,7 +131,8 @@ def build_report(ts, *, phase=None, period=None, surrogates: int = 19, progress=
         progress("section")
         from .embed import delay_embed
 
-        pts = np.asarray(delay_embed(x, max(2, min(emb.dim, 3)), emb.tau))
+        # three delay coordinates: a plane through the first leaves a two-dimensional picture
+        pts = np.asarray(delay_embed(x, 3, emb.tau))
         if phase is not None or period is not None:
             t = ts.time[: pts.shape[0]]
             sec = stroboscopic_section(t, pts, phase=None if phase is None else phase[: pts.shape[0]],
@@ -153,7 +154,8 @@ def build_report(ts, *, phase=None, period=None, surrogates: int = 19, progress=
     files["surrogates.png"] = _fig(plots.plot_surrogates, sur) if surrogates else None
     for name, (plotter, res) in toolbox_figures.items():
         files[name] = _fig(plotter, res)
-    files["section.png"] = _fig(plots.plot_section, sec, labels=("x(t)", f"x(t + {emb.tau} dt)"))
+    files["section.png"] = _fig(plots.plot_section, sec,
+                                labels=("x(t)", f"x(t + {emb.tau} dt)", f"x(t + {2 * emb.tau} dt)"))
     ax = plots.plot_phase_portrait(x, dim=3, tau=emb.tau, title=f"Phase portrait (tau = {emb.tau})")
     files["phase3d.png"] = _png(ax.figure)
     plt.close("all")

@@ -84,3 +84,34 @@ def test_bad_inputs():
         poincare_section(np.zeros((10, 2)), plane=(3, 0.0))
     with pytest.raises(ValueError, match="unknown interpolation"):
         poincare_section(np.zeros((10, 2)), plane=(0, 0.0), interpolation="spline")
+
+
+def test_section_figure_shows_the_in_plane_coordinates():
+    # issue #18: the plane x = mean was drawn as (x, y), every point on one vertical line
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from nolds_sc.plots import plot_section, section_coordinates
+
+    X = datasets.lorenz(5000, dt=0.01, random_state=1)
+    res = poincare_section(X, plane=(0, float(X[:, 0].mean())))
+    pts, names = section_coordinates(res, ["x", "y", "z"])
+    assert names == ["y", "z"] and pts.shape == (res.n_points, 2)
+    ax = plot_section(res, labels=["x", "y", "z"])
+    u, v = ax.lines[0].get_xdata(), ax.lines[0].get_ydata()
+    assert np.ptp(u) > 1.0 and np.ptp(v) > 1.0  # a two-dimensional cloud, not a line
+    assert ax.get_xlabel() == "y" and ax.get_ylabel() == "z"
+    # a tilted plane: coordinates in the plane's own basis, orthogonal to its normal
+    normal = np.array([1.0, 1.0, 0.0])
+    tilted = poincare_section(X, plane=(normal, float(X[:, :2].sum(axis=1).mean())))
+    q, qn = section_coordinates(tilted)
+    assert qn == ["in-plane 1", "in-plane 2"]
+    rebuilt = q @ np.linalg.svd(normal[None, :])[2][1:]  # back to 3-D, up to the normal part
+    resid = tilted.points - rebuilt
+    assert np.allclose(np.cross(resid, normal), 0.0, atol=1e-9)  # what was left out is along it
+    # a two-dimensional state: one in-plane coordinate, drawn as its first-return map
+    ax2 = plot_section(poincare_section(X[:, :2], plane=(0, 0.0)), labels=["x", "y"])
+    assert "first-return map" in ax2.get_ylabel() and ax2.get_xlabel().startswith("y")
+    plt.close("all")

@@ -1017,8 +1017,15 @@ def _cmd_plot(args) -> int:
         from ..embed import delay_embed
         from ..poincare import poincare_section
 
-        pts = x if x.ndim == 2 else np.asarray(delay_embed(x, 2, tau or 1))
-        data = _render(poincare_section(pts, plane=(0, float(pts[:, 0].mean())), dt=ts.dt))
+        if x.ndim == 2:
+            pts, labels = x, list(ts.columns)
+        else:  # three delay coordinates: the plane through the first leaves a 2-D picture
+            t_ = tau or 1
+            pts = np.asarray(delay_embed(x, 3, t_))
+            c = ts.columns[0]
+            labels = [f"{c}(t)", f"{c}(t + {t_} dt)", f"{c}(t + {2 * t_} dt)"]
+        data = _render(poincare_section(pts, plane=(0, float(pts[:, 0].mean())), dt=ts.dt),
+                       labels=labels)
     plt.close("all")
     _write_all({args.output: data})
     print(f"wrote {args.output}")
@@ -1115,10 +1122,22 @@ def _cmd_poincare(args) -> int:
     payload = {"file": ts.path, "columns": list(columns), "kind": res.kind,
                "n_points": res.n_points, "times": res.times.tolist(), "points": res.points.tolist(),
                "params": res.params, "warnings": list(ts.notes) + list(res.warnings)}
-    text = (f"{res.kind.capitalize()} section of {', '.join(columns)} in {ts.path}: "
-            f"{res.n_points} points" + "".join(f"\n  warning    {w}" for w in payload["warnings"]))
-    labels = (list(columns) + [""])[:2]
-    outputs = {args.plot: _render(res, labels=tuple(labels))} if args.plot else {}
+    lines = [f"{res.kind.capitalize()} section of {', '.join(columns)} in {ts.path}: "
+             f"{res.n_points} points"]
+    if res.n_points:
+        pts_ = res.points.reshape(res.n_points, -1)
+        lines.append("  range      " + ", ".join(
+            f"{c} [{_fmt(float(pts_[:, j].min()))}, {_fmt(float(pts_[:, j].max()))}]"
+            for j, c in enumerate(columns)))
+        if res.n_points > 1:
+            gaps = np.diff(res.times)
+            lines.append(f"  times      {_fmt(float(res.times[0]))} .. {_fmt(float(res.times[-1]))}, "
+                         f"mean return time {_fmt(float(gaps.mean()))} "
+                         f"(min {_fmt(float(gaps.min()))}, max {_fmt(float(gaps.max()))})")
+        lines.append("  points     --json lists them all; --plot draws them in the section's "
+                     "own coordinates")
+    text = "\n".join(lines) + "".join(f"\n  warning    {w}" for w in payload["warnings"])
+    outputs = {args.plot: _render(res, labels=list(columns))} if args.plot else {}
     return _emit(args, payload, text, outputs)
 
 
