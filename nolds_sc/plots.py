@@ -107,7 +107,10 @@ def plot_spectrum_lyap(result, ax=None, *, time_unit: str = "time units"):
     ax.set_xticks(idx, [f"λ{i}" for i in idx])
     ax.set_xlabel("exponent index")
     ax.set_ylabel(f"exponent (nats per {time_unit})")
-    ax.set_title(f"Lyapunov spectrum (grey: spurious); Kaplan-Yorke {result.kaplan_yorke:.3g}")
+    from .spectrum_lyap import kaplan_yorke_text
+
+    ky = kaplan_yorke_text(result.kaplan_yorke, result.kaplan_yorke_kind).split(" (")[0]
+    ax.set_title(f"Lyapunov spectrum (grey: spurious); Kaplan-Yorke dimension {ky}")
     ax.grid(True, axis="y", alpha=0.3)
     return ax
 

@@ -111,6 +111,7 @@ def build_report(ts, *, phase=None, period=None, surrogates: int = 19, progress=
         summary["spectrum"] = {"exponents": spec.exponents.tolist(), "ci95": spec.ci95.tolist(),
                                "spurious": spec.spurious.tolist(), "zero": spec.zero,
                                "kaplan_yorke": _num(spec.kaplan_yorke),
+                               "kaplan_yorke_kind": spec.kaplan_yorke_kind,
                                "warnings": list(spec.warnings)}
         if surrogates:
             progress("surrogates")
@@ -216,6 +217,10 @@ def _html(s, figures):
         f"{fmt(r['ci95'][1])}]</td><td>{fmt(r['exponent_bits'])}</td>"
         f"<td>{e('; '.join(r['warnings'])) or 'none'}</td></tr>" for m, r in ex.items())
     sp = s["spectrum"]
+    from .spectrum_lyap import kaplan_yorke_text
+
+    ky = sp["kaplan_yorke"]
+    ky_text = kaplan_yorke_text(float("nan") if ky is None else ky, sp.get("kaplan_yorke_kind", "value"))
     spec_rows = "".join(
         f"<tr><td>&lambda;<sub>{i + 1}</sub></td><td>{fmt(v)}</td><td>[{fmt(c[0])}, {fmt(c[1])}]</td>"
         f"<td>{'spurious / not determined' if sp['spurious'][i] else ''}"
@@ -265,7 +270,7 @@ Embedding: tau = {emb['tau']} samples, dim = {emb['dim']}, Theiler window = {emb
 <p>Surrogate test: {sur_text}.</p>
 <h2>Lyapunov spectrum</h2>
 <table><tr><th></th><th>exponent</th><th>95 % interval</th><th></th></tr>{spec_rows}</table>
-<p>Kaplan-Yorke dimension: {fmt(sp['kaplan_yorke'])}.</p>
+<p>Kaplan-Yorke dimension: {e(ky_text)}.</p>
 <h2>Dimension, 0-1 test and recurrence</h2>
 <p>Correlation dimension: {cd_text}.</p>
 <p>0-1 test for chaos: {z1_text}.</p>

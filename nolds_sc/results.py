@@ -634,7 +634,11 @@ class SpectrumResult(_Serializable):
         Index of the exponent identified as the zero exponent of a flow (its interval contains
         0 and it is the closest to 0), or None.
     kaplan_yorke : float
-        Kaplan-Yorke dimension from the exponents not flagged spurious.
+        Kaplan-Yorke dimension, read with `kaplan_yorke_kind`.
+    kaplan_yorke_kind : str
+        ``"value"`` (every exponent it needs is determined), ``"lower bound"`` (an exponent it
+        needs is spurious, but the ones before it already sum to >= 0: D_KY >= kaplan_yorke) or
+        ``"not determined"`` (lambda_1 is spurious; kaplan_yorke is NaN).
     exponents_bits : ndarray
         `exponents` in bits per time unit.
     params : dict
@@ -650,6 +654,7 @@ class SpectrumResult(_Serializable):
     ridge_sensitivity: np.ndarray
     zero: int | None
     kaplan_yorke: float
+    kaplan_yorke_kind: str = "value"
     exponents_bits: np.ndarray
     params: dict
     n_points: int

@@ -2,6 +2,7 @@
 
 lyap_spectrum     all m exponents from local linear maps and QR; intervals; time-reversal screen
 kaplan_yorke      Kaplan-Yorke (Lyapunov) dimension of a spectrum
+kaplan_yorke_estimate  the same from a spectrum with undetermined exponents: value, bound or none
 
 Algorithm (Eckmann, Kamphorst, Ruelle & Ciliberto 1986; Sano & Sawada 1985). Delay-embed in m
 dimensions. Along the trajectory, every `evolve` samples, fit the local linear map J_i with
@@ -47,7 +48,8 @@ from .results import LN2, EstimateWarning, SpectrumResult
 from .rosenstein import _embed
 from .theiler import default_theiler
 
-__all__ = ["lyap_spectrum", "kaplan_yorke", "RIDGE_FACTOR"]
+__all__ = ["lyap_spectrum", "kaplan_yorke", "kaplan_yorke_estimate", "kaplan_yorke_text",
+           "RIDGE_FACTOR"]
 
 #: The regularisation test repeats the fit with the ridge multiplied by this factor.
 RIDGE_FACTOR = 100.0
@@ -69,6 +71,39 @@ def kaplan_yorke(exponents) -> float:
     if j == lam.size:
         return float(lam.size)
     return float(j + csum[j - 1] / abs(lam[j]))
+
+
+def kaplan_yorke_text(value: float, kind: str) -> str:
+    """How a Kaplan-Yorke estimate reads: "2.06", ">= 2 (a lower bound: ...)" or "not determined"."""
+    if kind == "not determined" or not np.isfinite(value):
+        return "not determined (lambda_1 is not determined by the data)"
+    if kind == "lower bound":
+        return (f">= {value:.0f} (a lower bound: lambda_{value + 1:.0f}, which the formula needs, is "
+                "not determined by the data)")
+    return f"{value:.4g}"
+
+
+def kaplan_yorke_estimate(exponents, spurious) -> tuple[float, str]:
+    """The Kaplan-Yorke dimension a spectrum with undetermined exponents supports: (value, kind).
+
+    `exponents` in the order of the spectrum (largest first), `spurious` flags those the data
+    do not determine. kind is "value" when every exponent the formula needs (lambda_1 ..
+    lambda_{j+1}) is determined; "lower bound" when the first undetermined one, lambda_{p+1},
+    comes while lambda_1 + ... + lambda_p is still >= 0 (then j >= p whatever the others are, so
+    D_KY >= p, and the value is p); "not determined" (NaN) when lambda_1 itself is.
+    """
+    lam = np.asarray(exponents, float)
+    bad = np.asarray(spurious, bool) | ~np.isfinite(lam)
+    if lam.size == 0 or bad[0]:
+        return float("nan"), "not determined"
+    p = int(np.argmax(bad)) if bad.any() else lam.size
+    head = lam[:p]
+    if head[0] < 0:
+        return 0.0, "value"
+    csum = np.cumsum(head)
+    if csum[-1] >= 0 and p < lam.size:
+        return float(p), "lower bound"  # lambda_{p+1}, which the formula needs, is undetermined
+    return kaplan_yorke(head), "value"
 
 
 def _spectrum(points, theiler, n_neighbors, evolve, ridge, n_blocks):
@@ -181,8 +216,7 @@ def lyap_spectrum(x, *, dim: int, tau: int = 1, dt: float = 1.0, n_neighbors: in
     cands = [a for a in range(dim) if not spurious[a] and ci[a, 0] <= 0 <= ci[a, 1]]
     if cands:
         zero = min(cands, key=lambda a: abs(lam[a]))
-    true = lam[~spurious]
-    ky = kaplan_yorke(true) if true.size else float("nan")
+    ky, ky_kind = kaplan_yorke_estimate(lam, spurious)
     # lambda_1's interval holds the estimator's bias measured on the validation corpus (after
     # the zero-exponent test, which reads the statistical intervals)
     ci = np.array(ci, float)
@@ -197,5 +231,6 @@ def lyap_spectrum(x, *, dim: int, tau: int = 1, dt: float = 1.0, n_neighbors: in
                   n_blocks=n_blocks, fit_residual=residual, noise_fraction=noise, auto=auto)
     return SpectrumResult(exponents=lam, ci95=ci, exponents_reversed=rev, spurious=spurious,
                           ridge_sensitivity=sensitivity,
-                          zero=zero, kaplan_yorke=ky, exponents_bits=lam / LN2, params=params,
+                          zero=zero, kaplan_yorke=ky, kaplan_yorke_kind=ky_kind,
+                          exponents_bits=lam / LN2, params=params,
                           n_points=int(steps), warnings=tuple(warn))

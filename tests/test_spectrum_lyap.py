@@ -80,3 +80,33 @@ def test_round_trip_and_bad_input():
         lyap_spectrum(np.arange(100.0), dim=3)
     with pytest.raises(ValueError, match="n_neighbors must be >= 4"):
         lyap_spectrum(datasets.henon(5000, random_state=2)[:, 0], dim=3, n_neighbors=3)
+
+
+def test_kaplan_yorke_with_undetermined_exponents_is_a_bound_or_not_determined():
+    # issue #18: "Kaplan-Yorke dimension 2" was printed for Lorenz x with lambda_3 flagged: the
+    # formula needs lambda_3, so the data support only D_KY >= 2
+    from nolds_sc.spectrum_lyap import kaplan_yorke_estimate, kaplan_yorke_text
+
+    lorenz = [0.9056, 0.0, -14.5723]  # Sprott 2003; D_KY = 2 + 0.9056 / 14.5723 = 2.0621
+    v, kind = kaplan_yorke_estimate(lorenz, [False, False, False])
+    assert kind == "value" and v == pytest.approx(2.0621, abs=1e-4)
+    assert kaplan_yorke_estimate(lorenz, [False, False, True]) == (2.0, "lower bound")
+    assert ">= 2" in kaplan_yorke_text(2.0, "lower bound")
+    # the formula stops before the undetermined exponent: still a value
+    assert kaplan_yorke_estimate([0.42, -1.62, -3.0], [False, False, True]) == pytest.approx(
+        (1 + 0.42 / 1.62, "value"))
+    v, kind = kaplan_yorke_estimate(lorenz, [True, False, False])
+    assert kind == "not determined" and math.isnan(v)
+    assert "not determined" in kaplan_yorke_text(v, kind)
+
+
+def test_lyapspec_cli_prints_the_bound_when_an_exponent_it_needs_is_spurious(capsys):
+    from nolds_sc.cli import main
+
+    assert main(["lyapspec", "data/lorenz.csv", "--column", "x"]) == 0
+    out = capsys.readouterr().out
+    lines = out.splitlines()
+    ky_line = [ln for ln in lines if "Kaplan-Yorke" in ln][0]
+    # on this record the automatic embedding is 3-D and lambda_3 is flagged (its ridge test)
+    assert any(ln.strip().startswith("lambda_3") and "SPURIOUS" in ln for ln in lines)
+    assert "Kaplan-Yorke dimension >= 2 (a lower bound" in ky_line

@@ -924,7 +924,8 @@ def _cmd_lyapspec(args) -> int:
         "file": ts.path, "method": "local-linear-qr", "exponents": d["exponents"],
         "ci95": d["ci95"], "exponents_bits": d["exponents_bits"], "spurious": d["spurious"],
         "ridge_sensitivity": d["ridge_sensitivity"], "exponents_reversed": d["exponents_reversed"],
-        "zero": d["zero"], "kaplan_yorke": d["kaplan_yorke"], "params": params,
+        "zero": d["zero"], "kaplan_yorke": d["kaplan_yorke"],
+        "kaplan_yorke_kind": d["kaplan_yorke_kind"], "params": params,
         "n_points": d["n_points"], "selection": emb.to_dict(),
         "warnings": list(ts.notes) + list(emb.warnings) + list(d["warnings"]),
     }
@@ -938,7 +939,9 @@ def _cmd_lyapspec(args) -> int:
             tags.append("zero exponent (flow direction)")
         lines.append(f"  lambda_{a + 1}  {lam:+.4g} per time unit  [{lo:+.4g}, {hi:+.4g}]"
                      + (f"  {'; '.join(tags)}" if tags else ""))
-    lines.append(f"  Kaplan-Yorke dimension {_fmt(res.kaplan_yorke)} (from the exponents not flagged)")
+    from ..spectrum_lyap import kaplan_yorke_text
+
+    lines.append(f"  Kaplan-Yorke dimension {kaplan_yorke_text(res.kaplan_yorke, res.kaplan_yorke_kind)}")
     notes = payload["warnings"]
     lines.append("  warnings" + ("" if notes else "   none"))
     lines.extend(f"    - {w}" for w in notes)
