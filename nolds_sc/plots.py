@@ -115,17 +115,36 @@ def plot_spectrum_lyap(result, ax=None, *, time_unit: str = "time units"):
     return ax
 
 
+def _label_without_overlap(ax, points, fontsize="x-small"):
+    """Annotate (x, y, text) points, each label raised above the ones it would overprint."""
+    fig = ax.figure
+    fig.canvas.draw()  # the transforms and text extents need a laid-out figure
+    renderer = fig.canvas.get_renderer()
+    placed = []
+    for x, y, text in points:
+        dy = 4
+        while True:
+            t = ax.annotate(text, (x, y), textcoords="offset points", xytext=(4, dy),
+                            fontsize=fontsize)
+            box = t.get_window_extent(renderer).expanded(1.05, 1.1)
+            if not any(box.overlaps(o) for o in placed) or dy > 200:
+                placed.append(box)
+                break
+            t.remove()
+            dy += 9
+
+
 def plot_power_spectrum(result, ax=None, *, freq_unit: str = "cycles per time unit",
                         n_marked: int = 5):
     """PSD on a log scale with the strongest peaks marked (lines filled, bumps open)."""
     ax = _axes(ax)
     f, p = result.frequency[1:], result.power[1:]
     ax.semilogy(f, np.maximum(p, np.finfo(float).tiny), color="C0", lw=1.0, label="PSD")
-    for q in result.peaks[:n_marked]:
+    marked = sorted(result.peaks[:n_marked], key=lambda q: q["frequency"])
+    for q in marked:
         ax.plot(q["frequency"], q["power"], "v" if q["line"] else "o", color="C3",
                 mfc="C3" if q["line"] else "none", ms=7)
-        ax.annotate(f"{q['frequency']:.4g}", (q["frequency"], q["power"]), textcoords="offset points",
-                    xytext=(4, 4), fontsize="x-small")
+    _label_without_overlap(ax, [(q["frequency"], q["power"], f"{q['frequency']:.4g}") for q in marked])
     b = result.broadband
     ax.set_title(f"Power spectrum ({result.method}): {b['class']}, "
                  f"{100 * b['fraction_outside_lines']:.0f} % outside lines, flatness {b['flatness']:.2g}")

@@ -116,6 +116,9 @@ def power_spectrum(x, *, dt: float = 1.0, method: str = "welch", nperseg: int | 
         cls = "periodic" if harmonic else "quasi-periodic"
     else:
         cls = "broadband"
+    # listed by their share of the power, strongest first; a maximum whose whole window was
+    # already counted in a stronger peak's (share 0) is not a separate peak at this resolution
+    peaks = sorted((q for q in peaks if q["fraction"] > 0), key=lambda q: -q["fraction"])
     return PowerSpectrum(
         frequency=f, power=p, method=method, peaks=tuple(peaks),
         broadband=dict(flatness=flatness, fraction_outside_lines=outside, **{"class": cls}),

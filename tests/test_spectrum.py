@@ -68,3 +68,27 @@ def test_bad_inputs():
         power_spectrum(np.arange(5.0))
     with pytest.raises(ValueError, match="unknown method"):
         power_spectrum(np.arange(100.0), method="multitaper")
+
+
+def test_peaks_are_listed_by_their_share_of_the_power_and_labels_do_not_overprint():
+    # issue #18: peaks came in PSD-height order with their power share beside them (so the
+    # shares were unordered), maxima fully inside a stronger peak's window were listed at 0.0 %,
+    # and the figure's labels overprinted each other
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from nolds_sc import datasets
+    from nolds_sc.plots import plot_power_spectrum
+
+    x = datasets.lorenz(20_000, dt=0.01, random_state=2)[:, 0]
+    s = power_spectrum(x, dt=0.01)
+    shares = [q["fraction"] for q in s.peaks]
+    assert shares == sorted(shares, reverse=True) and min(shares) > 0
+    ax = plot_power_spectrum(s, n_marked=8)
+    renderer = ax.figure.canvas.get_renderer()
+    boxes = [t.get_window_extent(renderer) for t in ax.texts]
+    assert len(boxes) == min(8, len(s.peaks))
+    assert not any(a.overlaps(b) for i, a in enumerate(boxes) for b in boxes[i + 1:])
+    plt.close("all")
