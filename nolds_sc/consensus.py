@@ -171,7 +171,8 @@ def contradiction(members, name: str = "rosenstein", others=CONTRADICTING) -> st
     return (f"not determined: the 95 % intervals of {_LABEL.get(name, name)}'s {me['exponent']:.4g} "
             f"[{lo:.4g}, {hi:.4g}] and of {listing} do not overlap, so the record does not "
             f"determine the exponent at this embedding (dim={me['dim']}). A longer record, more "
-            "channels recorded together (--column a,b) or a record with less noise may; "
+            "channels recorded together (the library's multichannel embedding: an (n, c) array) "
+            "or a record with less noise may; "
             "`--method consensus` shows every method's estimate")
 
 

@@ -62,6 +62,60 @@ def _num(v):
     return None if v is None or (isinstance(v, float) and not math.isfinite(v)) else v
 
 
+#: The report's figures in the order they are shown, each with what it shows. The first is the
+#: main figure, shown beside the verdict.
+FIGURE_CAPTIONS = {
+    "rosenstein.png": "Rosenstein: median (or mean) ln distance of each point's nearest neighbour "
+                      "pair against time; the slope of the fitted straight part is the exponent, "
+                      "the dashed line the saturation level",
+    "kantz.png": "Kantz: ln of the mean distance within epsilon-neighbourhoods against time, for "
+                 "the representative radius",
+    "wolf.png": "Wolf (the paper's method): the running estimate against evolution time",
+    "lyapunov_spectrum.png": "Lyapunov spectrum from local linear maps, with 95 % intervals; grey: "
+                             "not determined by the data",
+    "phase3d.png": "Phase portrait in three delay coordinates",
+    "series.png": "The record against time (section crossings marked when few)",
+    "section.png": "Poincaré section in its own coordinates",
+    "power_spectrum.png": "Power spectral density; the strongest peaks marked (filled: spectral "
+                          "lines, open: broad bumps)",
+    "surrogates.png": "Surrogate test: the nonlinear prediction error of the record against its "
+                      "IAAFT surrogates",
+    "correlation_dimension.png": "Correlation dimension: local slopes of ln C(r) against ln r, "
+                                 "one curve per embedding dimension",
+    "chaos01.png": "0-1 test for chaos: K for each random frequency",
+    "recurrence.png": "Recurrence plot",
+    "delay.png": "Delay choice: mutual information against the delay; the chosen tau",
+    "dimension.png": "Dimension choice: false nearest neighbours against the embedding dimension",
+}
+
+
+def verdict(exponents, spectrum) -> str:
+    """One sentence: what the record says about its largest exponent, as `nolds-sc lyap` decides
+    it (Rosenstein's number unless Kantz's or the spectrum's interval excludes it,
+    `consensus.contradiction`), in plain words. `exponents` and `spectrum` as in summary.json."""
+    from .consensus import contradiction
+
+    ros = exponents["rosenstein"]
+    lam, (lo, hi) = ros["exponent"], ros["ci95"]
+    if lam is None:
+        why = ros["warnings"][0] if ros["warnings"] else ros.get("divergence", "")
+        return f"Largest Lyapunov exponent: not determined from this record ({why})."
+    members = [dict(name="rosenstein", dim=0, exponent=lam, ci95=(lo, hi))]
+    kan = exponents.get("kantz")
+    if kan and kan["exponent"] is not None and None not in kan["ci95"]:
+        members.append(dict(name="kantz", dim=0, exponent=kan["exponent"], ci95=tuple(kan["ci95"])))
+    if spectrum and not spectrum["spurious"][0]:
+        members.append(dict(name="spectrum", dim=0, exponent=spectrum["exponents"][0],
+                            ci95=tuple(spectrum["ci95"][0])))
+    why = contradiction(members)
+    if why:
+        return f"Largest Lyapunov exponent: {why.split(' at this embedding')[0]}."
+    sign = ("positive: nearby states separate exponentially, as in chaotic motion" if lo > 0 else
+            "consistent with zero or negative: no evidence of exponential divergence")
+    return (f"Largest Lyapunov exponent {lam:.4g} nats per time unit, 95 % interval [{lo:.4g}, "
+            f"{hi:.4g}] (Rosenstein, checked against Kantz and the spectrum): {sign}.")
+
+
 def build_report(ts, *, phase=None, period=None, surrogates: int = 19, progress=lambda s: None):
     """Analyse the TimeSeries `ts` (one column) and return (files, summary).
 
@@ -161,7 +215,9 @@ def build_report(ts, *, phase=None, period=None, surrogates: int = 19, progress=
     files["phase3d.png"] = _png(ax.figure)
     plt.close("all")
     files = {k: v for k, v in files.items() if v is not None}
-    summary["figures"] = sorted(files)
+    summary["figures"] = ([f for f in FIGURE_CAPTIONS if f in files]
+                          + sorted(f for f in files if f not in FIGURE_CAPTIONS))
+    summary["verdict"] = verdict(summary["exponents"], summary["spectrum"])
     files["summary.json"] = json.dumps(summary, indent=2, allow_nan=False).encode()
     files["index.html"] = _html(summary, [f for f in summary["figures"]]).encode()
     return files, summary
@@ -251,8 +307,13 @@ def _html(s, figures):
         f"RR {fmt(d['RR'], 3)}, DET {fmt(d['DET'], 3)}, L {fmt(d['L'], 3)}, Lmax {d['Lmax']}, "
         f"ENTR {fmt(d['ENTR'], 3)}, LAM {fmt(d['LAM'], 3)}, TT {fmt(d['TT'], 3)} "
         f"(radius {fmt(d['radius'], 3)}, first {d['samples_used']:,} samples)"))
-    imgs = "".join(f'<figure><img src="{e(f)}" alt="{e(f)}"><figcaption>{e(f)}</figcaption></figure>'
-                   for f in figures)
+    def fig(f):
+        cap = FIGURE_CAPTIONS.get(f, f)
+        return (f'<figure><img src="{e(f)}" alt="{e(cap)}"><figcaption>{e(cap)} '
+                f'(<code>{e(f)}</code>)</figcaption></figure>')
+
+    main_fig = fig(figures[0]) if figures else ""
+    imgs = "".join(fig(f) for f in figures[1:])
     pb = s["power_spectrum"]["broadband"]
     return f"""<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8">
@@ -262,6 +323,8 @@ table{{border-collapse:collapse;margin:1em 0}}td,th{{border:1px solid #ccc;paddi
 figure{{display:inline-block;margin:0.5em;vertical-align:top}}img{{max-width:520px;border:1px solid #ddd}}</style>
 </head><body data-images-loaded="0">
 <h1>Analysis of column <code>{e(s['column'])}</code> in <code>{e(s['file'])}</code></h1>
+<p class="verdict"><b>{e(s.get('verdict', ''))}</b></p>
+{main_fig}
 <p>{s['n_samples']:,} samples, dt = {s['dt']:.6g} ({e(s['dt_source'])}).
 Embedding: tau = {emb['tau']} samples, dim = {emb['dim']}, Theiler window = {emb['theiler']} samples
 (chosen automatically: {e(', '.join(emb['auto'])) or 'none'}).</p>
@@ -276,7 +339,7 @@ Embedding: tau = {emb['tau']} samples, dim = {emb['dim']}, Theiler window = {emb
 <p>0-1 test for chaos: {z1_text}.</p>
 <p>Recurrence quantification: {rq_text}.</p>
 <h2>Power spectrum</h2><p>Class: <b>{e(pb['class'])}</b>; {100 * pb['fraction_outside_lines']:.1f} % of the power outside spectral lines.</p>
-<h2>Figures</h2>{imgs}
+<h2>More figures</h2>{imgs}
 <script>
 (function () {{
   var imgs = document.images, done = 0, ok = 0;

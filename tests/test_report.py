@@ -47,7 +47,14 @@ def test_summary_matches_the_library(report_dir):
     assert s["exponents"]["rosenstein"]["exponent"] == lyap_rosenstein(ts.data, **kw).exponent
     assert s["exponents"]["kantz"]["exponent"] == lyap_kantz(ts.data, **kw).exponent
     assert s["surrogates"]["reject"] and s["surrogates"]["n"] == 19
-    assert s["figures"] == sorted(FIGURES)
+    from nolds_sc.report import FIGURE_CAPTIONS
+
+    assert sorted(s["figures"]) == sorted(FIGURES) and s["figures"][0] == "rosenstein.png"
+    assert s["figures"] == [f for f in FIGURE_CAPTIONS if f in FIGURES]
+    # the verdict is the default `nolds-sc lyap` answer: Lorenz x, 0.9056 (Sprott 2003) inside
+    r = s["exponents"]["rosenstein"]
+    assert s["verdict"].startswith(f"Largest Lyapunov exponent {r['exponent']:.4g} nats")
+    assert r["ci95"][0] <= 0.9056 <= r["ci95"][1] and "positive" in s["verdict"]
     from nolds_sc.zero_one import chaos01
     from nolds_sc.corrdim import correlation_dimension
     from nolds_sc.report import RQA_MAX_SAMPLES
@@ -97,3 +104,17 @@ def test_plot_command(tmp_path, kind):
     out = tmp_path / f"{kind}.png"
     assert main(["plot", LORENZ, "--column", "x", "--kind", kind, "-o", str(out)]) == 0
     assert out.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_report_opens_with_the_verdict_and_the_main_figure_and_captions_say_what_they_show(report_dir):
+    # issue #18: the figures came in alphabetical order with their file names as captions (the
+    # main exponent figure 7th) and the page had no verdict
+    from nolds_sc.report import FIGURE_CAPTIONS
+
+    html = (report_dir / "index.html").read_text()
+    s = json.loads((report_dir / "summary.json").read_text())
+    first_h2 = html.index("<h2>")
+    assert html.index(s["verdict"].split(" (")[0]) < first_h2
+    assert html.index('src="rosenstein.png"') < first_h2
+    for f in FIGURES:
+        assert f"<figcaption>{FIGURE_CAPTIONS[f].split(';')[0]}" in html.replace("&#x27;", "'"), f
