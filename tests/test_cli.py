@@ -362,3 +362,23 @@ def test_version_of_both_command_lines(capsys):
     assert sim_main(["--version"]) == 0
     out = capsys.readouterr().out
     assert f"nolds-sc {__version__}" in out and "sc-sim " in out
+
+
+def test_lyap_prints_progress_on_stderr_for_long_records_only(capsys, monkeypatch):
+    # issue #18 item 4: a long record showed nothing for tens of seconds
+    import nolds_sc.cli as cli
+
+    monkeypatch.setattr(cli, "PROGRESS_MIN_SAMPLES", 20_000)  # data/lorenz.csv has 20,000
+    assert main(["lyap", "data/lorenz.csv", "--column", "x"]) == 0
+    err = capsys.readouterr().err
+    stages = [ln for ln in err.splitlines() if ln.startswith("nolds-sc lyap: ")]
+    assert stages[0].startswith("nolds-sc lyap: choosing the embedding of 20,000 samples")
+    assert any("cross-check" in ln for ln in stages) and stages[-1].startswith("nolds-sc lyap: done")
+    assert main(["lyap", "data/henon.txt", "--column", "0"]) == 0  # 5,000 samples: quiet
+    assert "nolds-sc lyap: " not in capsys.readouterr().err
+
+
+def test_two_columns_for_lyap_say_that_it_takes_one_and_where_several_go(capsys):
+    assert main(["lyap", "data/lorenz.csv", "--column", "x,y"]) == 2
+    err = capsys.readouterr().err
+    assert "unknown column 'x,y'" in err and "analyses one column" in err and "(n, c)" in err

@@ -34,6 +34,7 @@ import math
 import os
 import sys
 import tempfile
+import time
 import warnings
 
 import numpy as np
@@ -598,8 +599,16 @@ def _read(args):
 
     if isinstance(args.column, list):
         raise CLIError("give one --column")
-    return read_series(args.file, column=args.column, time_column=args.time_column, dt=args.dt,
-                       time_as_data=False)
+    try:
+        return read_series(args.file, column=args.column, time_column=args.time_column,
+                           dt=args.dt, time_as_data=False)
+    except ValueError as exc:
+        if isinstance(args.column, str) and "," in args.column and "unknown column" in str(exc):
+            raise CLIError(
+                f"{exc}. This command analyses one column; to embed several channels together "
+                "use the library (e.g. nolds_sc.lyap_rosenstein on the (n, c) array of "
+                "read_series(path, column=['a', 'b']))") from None
+        raise
 
 
 def _emit(args, payload: dict, text: str, outputs: dict):
@@ -634,11 +643,16 @@ def _cmd_lyap(args) -> int:
     cross = (args.method == "rosenstein" and not args.no_cross_check and not options
              and args.fit is None and args.max_steps is None and args.metric == "euclidean")
     check = res = None
+    stage = _progress("lyap", len(ts))
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", EstimateWarning)
+        stage(f"choosing the embedding of {len(ts):,} samples")
         emb = choose_embedding(ts.data, tau=args.tau, dim=args.dim, theiler=args.theiler)
         _check_fit(args, len(ts), emb)
         estimator = lyap_kantz if args.method == "kantz" else lyap_rosenstein
+        stage(f"dim={emb.dim}, tau={emb.tau}; " + (
+            "Rosenstein, then the cross-check (Kantz, the spectrum, one dimension higher)"
+            if cross else f"{args.method.capitalize()}"))
         if cross:  # the same Rosenstein estimate, with Kantz and the spectrum beside it
             from ..consensus import contradiction, lyap_consensus
             from ..divergence import not_determined
@@ -666,7 +680,9 @@ def _cmd_lyap(args) -> int:
                                  max_steps=res.params["max_steps"], fit_range=args.fit,
                                  metric=args.metric, n_boot=0, **options).exponent
 
+        stage(f"{args.surrogates} surrogates")
         surr = surrogate_test(ts.data, exponent, n_surrogates=args.surrogates, random_state=0)
+    stage("done")
     outputs = {}
     if args.curve:
         outputs[args.curve] = _curve_csv(res)
@@ -753,6 +769,25 @@ CROSS_CHECK_MEMBERS = ("rosenstein", "kantz", "spectrum", "rosenstein_dim+1")
 #: seconds instead of half a minute; records up to 2x10^5 samples (the whole validation corpus)
 #: are checked on all of them.
 CROSS_CHECK_MAX_SAMPLES = 200_000
+
+
+#: Records of at least this many samples get a progress line on stderr at each stage of
+#: `lyap` (the fully automatic call on 10^5 samples takes a few seconds; numba kernels hold the
+#: interpreter, so a timer could not print while one runs).
+PROGRESS_MIN_SAMPLES = 100_000
+
+
+def _progress(command: str, n: int):
+    """A function stage(text) that prints "nolds-sc COMMAND: text (elapsed s)" on stderr for a
+    record of n >= PROGRESS_MIN_SAMPLES samples, and does nothing for a shorter one."""
+    t0 = time.perf_counter()
+    if n < PROGRESS_MIN_SAMPLES:
+        return lambda text: None
+
+    def stage(text):
+        print(f"nolds-sc {command}: {text} ({time.perf_counter() - t0:.1f} s)", file=sys.stderr,
+              flush=True)
+    return stage
 
 
 def _json_float(v):
@@ -861,10 +896,15 @@ def _cmd_consensus(args, ts) -> int:
                            "members choose their own); use --method rosenstein or kantz for it")
     if args.metric != "euclidean":
         raise CLIError("--metric applies to one estimator, not to --method consensus; leave it out")
+    stage = _progress("lyap", len(ts))
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", EstimateWarning)
+        stage(f"choosing the embedding of {len(ts):,} samples")
         emb = choose_embedding(ts.data, tau=args.tau, dim=args.dim, theiler=args.theiler)
+        stage(f"dim={emb.dim}, tau={emb.tau}; the consensus members (Rosenstein, Kantz, the "
+              "spectrum, each one dimension higher too)")
         res = lyap_consensus(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler)
+    stage("done")
     ros = res.rosenstein
     outputs = {}
     if ros is not None and args.curve:
