@@ -1,34 +1,79 @@
-"""Tier 5: one contract over every public estimator (extend ESTIMATORS as estimators arrive)."""
+"""Tier 5: one contract over every public estimator (extend ESTIMATORS as estimators arrive).
+
+Every estimator: returns its result dataclass, rejects NaN, text, a 3-D array and a series too
+short for its parameters with a message that says so, is deterministic for a given seed,
+records its parameters and its warnings, and (where the result keeps everything it reports)
+round-trips through to_dict / from_dict."""
 import numpy as np
 import pytest
 
-from nolds_sc import datasets, lyap_kantz, lyap_rosenstein, lyap_wolf
+from nolds_sc import (approximate_entropy, chaos01, correlation_dimension, datasets, dfa, hurst_rs,
+                      lyap_kantz, lyap_rosenstein, lyap_spectrum, lyap_wolf, permutation_entropy,
+                      rqa, sample_entropy)
 from nolds_sc.results import LyapunovResult, WolfResult
 
 X = datasets.henon(3000, random_state=0)[:, 0]
 
-# name -> (callable taking the series, result class, minimum-length callable or None)
+# name -> (callable taking the series, result class or its name, looked up in the modules)
 ESTIMATORS = {
     "rosenstein": (lambda x, **kw: lyap_rosenstein(x, dim=2, theiler=3, max_steps=20, **kw),
                    LyapunovResult),
     "kantz": (lambda x, **kw: lyap_kantz(x, dim=2, theiler=3, max_steps=20, **kw),
               LyapunovResult),
     "wolf": (lambda x, random_state=None: lyap_wolf(x, dim=2, theiler=3), WolfResult),
+    "spectrum": (lambda x, random_state=None: lyap_spectrum(x, dim=2, theiler=3), "SpectrumResult"),
+    "corrdim": (lambda x, random_state=None: correlation_dimension(x, dims=range(1, 4), tau=1,
+                                                                   theiler=3),
+                "CorrelationDimensionResult"),
+    "chaos01": (lambda x, random_state=0: chaos01(x, random_state=random_state), "Chaos01Result"),
+    "sample_entropy": (lambda x, random_state=None: sample_entropy(x), "EntropyResult"),
+    "approximate_entropy": (lambda x, random_state=None: approximate_entropy(x), "EntropyResult"),
+    "permutation_entropy": (lambda x, random_state=None: permutation_entropy(x), "EntropyResult"),
+    "hurst": (lambda x, random_state=None: hurst_rs(x), "HurstResult"),
+    "dfa": (lambda x, random_state=None: dfa(x), "DFAResult"),
+    "rqa": (lambda x, random_state=None: rqa(x, rate=0.05, dim=2, theiler=3), "RQAResult"),
 }
+#: a length below each estimator's minimum for the parameters above (30 samples are enough for
+#: the entropies and the recurrence quantification, which then warn instead)
+TOO_SHORT = {"sample_entropy": 3, "approximate_entropy": 2, "permutation_entropy": 2, "rqa": 4}
+#: parameters each result records (the embedding estimators: dim, tau, theiler, dt)
+PARAMS = {"chaos01": {"n_freq", "n_samples"}, "sample_entropy": {"dim", "tau", "tolerance"},
+          "approximate_entropy": {"dim", "tau", "tolerance"},
+          "permutation_entropy": {"dim", "tau"}, "hurst": {"scales", "n_samples"},
+          "dfa": {"order", "scales", "n_samples"}, "corrdim": {"dims", "dt", "metric"},
+          "rqa": {"dim", "tau", "theiler", "metric"}}
+#: results that leave something out of to_dict (the recurrence plot's picture)
+NO_ROUND_TRIP = {"rqa"}
 
 
 @pytest.fixture(params=sorted(ESTIMATORS))
 def estimator(request):
-    return ESTIMATORS[request.param]
+    fn, cls = ESTIMATORS[request.param]
+    if isinstance(cls, str):
+        cls = _find_class(cls)
+    return fn, cls, request.param
+
+
+def _find_class(name):
+    import importlib
+
+    for mod in ("corrdim", "zero_one", "entropy", "fluctuation", "recurrence", "results"):
+        try:
+            m = importlib.import_module(f"nolds_sc.{mod}")
+        except ImportError:
+            continue
+        if hasattr(m, name):
+            return getattr(m, name)
+    raise LookupError(name)
 
 
 def test_returns_its_dataclass(estimator):
-    fn, cls = estimator
+    fn, cls, name = estimator
     assert isinstance(fn(X), cls)
 
 
 def test_rejects_nan(estimator):
-    fn, _ = estimator
+    fn, _, name = estimator
     x = X.copy()
     x[100] = np.nan
     with pytest.raises(ValueError, match="NaN or infinite value.*index 100"):
@@ -36,37 +81,39 @@ def test_rejects_nan(estimator):
 
 
 def test_rejects_2d_with_a_clear_message(estimator):
-    fn, _ = estimator
+    fn, _, name = estimator
     with pytest.raises(ValueError, match="shape|dimensional"):
         fn(np.zeros((10, 10, 2)))
 
 
 def test_rejects_too_short(estimator):
-    fn, _ = estimator
-    with pytest.raises(ValueError, match="needs at least"):
-        fn(X[:30])
+    fn, _, name = estimator
+    with pytest.raises(ValueError, match="needs at least|leave no pair"):
+        fn(X[:TOO_SHORT.get(name, 30)])
 
 
 def test_rejects_text(estimator):
-    fn, _ = estimator
+    fn, _, name = estimator
     with pytest.raises(TypeError, match="numeric"):
         fn(np.array(["a", "b", "c"]))
 
 
 def test_deterministic(estimator):
-    fn, _ = estimator
+    fn, _, name = estimator
     a, b = fn(X, random_state=3), fn(X, random_state=3)
     assert a.to_dict() == b.to_dict()
 
 
 def test_to_dict_round_trips(estimator):
-    fn, cls = estimator
+    fn, cls, name = estimator
+    if name in NO_ROUND_TRIP:
+        pytest.skip(f"{name}: to_dict leaves the picture out by design")
     res = fn(X)
     assert cls.from_dict(res.to_dict()).to_dict() == res.to_dict()
 
 
 def test_records_parameters_and_warnings(estimator):
-    fn, _ = estimator
+    fn, _, name = estimator
     res = fn(X)
-    assert {"dim", "tau", "theiler", "dt"} <= set(res.params)
+    assert PARAMS.get(name, {"dim", "tau", "theiler", "dt"}) <= set(res.params)
     assert isinstance(res.warnings, tuple)
