@@ -24,6 +24,7 @@ Phys. Lett. A 185 (1994) 77-87.
 from __future__ import annotations
 
 import dataclasses
+import warnings as _warnings
 
 import numpy as np
 
@@ -34,7 +35,7 @@ from .divergence import (assemble_result, bounded_min_steps, default_windows, sa
 from .calibration import record_noise, widen
 from .fit import MeanBlocks
 from .neighbors import metric_code
-from .results import LN2, LyapunovResult
+from .results import LN2, EstimateWarning, LyapunovResult
 from .rosenstein import MAX_AUTO_STEPS, MIN_REFERENCES, _embed
 
 __all__ = ["lyap_kantz", "kantz_min_length"]
@@ -164,6 +165,7 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
         rep = per_radius[len(per_radius) // 2][1]
         warn.append("no radius gives a scaling region: " + (rep.warnings[0] if rep.warnings else
                                                             "no exponent can be estimated"))
+        _warn_all(warn + list(tail))
         return dataclasses.replace(rep, by_radius=table, warnings=tuple(warn) + rep.warnings + tail)
     exps = np.array([res.exponent for _, res in good])
     order = np.argsort(exps)
@@ -179,6 +181,14 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
     if len(good) > 1 and (exps.max() - exps.min()) > 0.2 * abs(lam):
         warn.append(f"the exponent depends on the radius ({exps.min():.4g} to {exps.max():.4g} per "
                     "time unit): the scaling is not clean; see by_radius")
+    _warn_all(warn + list(tail))
     return short_record(stalled(dataclasses.replace(
         rep, exponent=lam, exponent_per_sample=lam * dt, exponent_bits=lam / LN2, ci95=(lo, hi),
         by_radius=table, params=params, warnings=tuple(warn) + rep.warnings + tail)))
+
+
+def _warn_all(messages):
+    """Emit the median's own warnings (the per-radius curves emitted theirs) as Python warnings,
+    as every other estimator does with every warning it records."""
+    for msg in messages:
+        _warnings.warn(msg, EstimateWarning, stacklevel=3)

@@ -61,3 +61,14 @@ def test_white_noise_has_no_exponent(rng):
 def test_round_trip():
     res = lyap_kantz(datasets.henon(3000, random_state=2)[:, 0], dim=2)
     assert LyapunovResult.from_dict(res.to_dict()).to_dict() == res.to_dict()
+
+
+def test_the_medians_own_warnings_are_python_warnings_too():
+    # the noise warning (and the radius warnings) were recorded in .warnings but not emitted
+    from nolds_sc.results import EstimateWarning
+
+    x = datasets.henon(5000, random_state=1)[:, 0]
+    x = x + 0.05 * x.std() * np.random.default_rng(0).standard_normal(x.size)
+    with pytest.warns(EstimateWarning, match="the record carries noise of about"):
+        res = lyap_kantz(x, dim=2, tau=1)
+    assert any("the record carries noise" in w for w in res.warnings)
