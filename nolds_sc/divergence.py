@@ -53,9 +53,9 @@ STILL_RISING_NATS = 0.1
 MIN_LYAPUNOV_TIMES = 50
 
 #: After its straight part an exponentially diverging curve goes on rising to the saturation
-#: level. A curve that, with room to do so
-#: (at least 1 nat below saturation and enough steps for its slope to get there), rises by less
-#: than this fraction of that is "stalled": what was fitted is the separation of a small
+#: level. A curve that, with room to do so (at least STALL_MIN_GAP = 1 nat below saturation and
+#: enough steps for its slope to get there), rises by less than this fraction of that way is
+#: "stalled": what was fitted is the separation of a small
 #: component that saturates at its own amplitude (a small chaotic oscillation riding on a large
 #: regular motion, as the rod's bending on the crank kinematics of the slider-crank records), or
 #: a transient, not the divergence of the motion. On the validation corpus (Rosenstein and Kantz
@@ -71,7 +71,7 @@ STALL_MIN_GAP = 1.0
 
 __all__ = ["saturation_level", "still_rising", "classify_curve", "half_slopes", "assemble_result",
            "default_windows", "bounded_min_steps", "short_record", "stalled", "stall_message",
-           "BOUNDED_MIN_PERIODS", "MIN_LYAPUNOV_TIMES", "STALL_FRACTION"]
+           "BOUNDED_MIN_PERIODS", "MIN_LYAPUNOV_TIMES", "STALL_FRACTION", "STALL_MIN_GAP"]
 
 
 def lyapunov_times(exponent: float, n_samples: int, dt: float) -> float:
