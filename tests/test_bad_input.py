@@ -386,6 +386,15 @@ def test_ctrl_c_during_the_analysis_exits_130(tmp_path, after_s):
     from nolds_sc import datasets
 
     x = datasets.lorenz(100_000, random_state=0)[:, 0]
+    # the kernels compiled first (a cold numba cache in CI): Ctrl-C while numba compiles can be
+    # swallowed by llvmlite's ctypes callback and then only takes effect at the command's next
+    # check (tests/test_cli.py::test_ctrl_c_swallowed_by_a_callback_is_still_an_interrupt);
+    # this test is about an interrupt inside a running kernel
+    warm = tmp_path / "warm" / "w.npy"
+    warm.parent.mkdir()
+    np.save(warm, x[:3000])
+    subprocess.run([sys.executable, "-m", "nolds_sc", "lyap", str(warm), "--dim", "3", "--tau",
+                    "10"], cwd=ROOT, capture_output=True, check=True, timeout=600)
     p = tmp_path / "l.npy"
     np.save(p, x)
     curve = tmp_path / "c.csv"
@@ -405,7 +414,7 @@ def test_ctrl_c_during_the_analysis_exits_130(tmp_path, after_s):
             proc.wait()
     assert proc.returncode == 130, err
     assert "nolds-sc: interrupted" in err and "Traceback" not in err and "SystemError" not in err
-    assert not curve.exists() and sorted(os.listdir(tmp_path)) == ["l.npy"]
+    assert not curve.exists() and sorted(os.listdir(tmp_path)) == ["l.npy", "warm"]
 
 
 def _children(pid):

@@ -382,3 +382,34 @@ def test_two_columns_for_lyap_say_that_it_takes_one_and_where_several_go(capsys)
     assert main(["lyap", "data/lorenz.csv", "--column", "x,y"]) == 2
     err = capsys.readouterr().err
     assert "unknown column 'x,y'" in err and "analyses one column" in err and "(n, c)" in err
+
+
+def test_ctrl_c_swallowed_by_a_callback_is_still_an_interrupt(monkeypatch, capsys):
+    # CI, cold numba cache: SIGINT landed in llvmlite's ctypes cache callback, which swallowed the
+    # KeyboardInterrupt; numba then failed with "RuntimeError: no compiled object yet" and the
+    # CLI printed that traceback and exited 1
+    import os
+    import signal
+    import time
+
+    import nolds_sc.cli as cli
+
+    def command(args):
+        try:
+            os.kill(os.getpid(), signal.SIGINT)
+            time.sleep(1.0)
+        except KeyboardInterrupt:
+            pass  # what the ctypes callback does with it
+        raise RuntimeError("no compiled object yet for <Library 'kdtree_build'>")
+
+    monkeypatch.setattr(cli, "_cmd_lyap", command)
+    assert main(["lyap", "data/lorenz.csv", "--column", "x"]) == 130
+    assert "nolds-sc: interrupted" in capsys.readouterr().err
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # handler restored
+
+    def failing(args):
+        raise RuntimeError("a real error")
+
+    monkeypatch.setattr(cli, "_cmd_lyap", failing)
+    with pytest.raises(RuntimeError, match="a real error"):  # not an interrupt: not hidden
+        main(["lyap", "data/lorenz.csv", "--column", "x"])

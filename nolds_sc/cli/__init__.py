@@ -489,6 +489,7 @@ def _write_all(outputs: dict[str, bytes]) -> None:
     """Write every output to a temporary file beside it, then rename them all.
 
     A failure names the output (never the temporary file) and leaves nothing behind."""
+    _check_interrupt()
     staged = []
     path = None
     try:
@@ -785,6 +786,7 @@ def _progress(command: str, n: int):
         return lambda text: None
 
     def stage(text):
+        _check_interrupt()
         print(f"nolds-sc {command}: {text} ({time.perf_counter() - t0:.1f} s)", file=sys.stderr,
               flush=True)
     return stage
@@ -1438,6 +1440,7 @@ def main(argv=None) -> int:
         return int(exc.code) if isinstance(exc.code, int) else 2
     global _FIG_FORMAT
     _FIG_FORMAT = "png"
+    previous = _watch_interrupts()
     try:
         files = [args.file] if isinstance(getattr(args, "file", None), str) else \
             list(getattr(args, "file", None) or [])
@@ -1462,9 +1465,74 @@ def main(argv=None) -> int:
     except KeyboardInterrupt as exc:
         return _interrupted(exc)
     except SystemError as exc:  # Ctrl-C inside a numba kernel surfaces as a SystemError
-        if _from_interrupt(exc):
+        if _from_interrupt(exc) or _INTERRUPT["seen"]:
             return _interrupted(exc)
         raise
+    except Exception as exc:
+        # Ctrl-C while numba compiles can land in a ctypes callback, which swallows the
+        # KeyboardInterrupt ("Exception ignored on calling ctypes callback") and leaves numba to
+        # fail with an unrelated error (RuntimeError: no compiled object yet): it is still the
+        # user's interrupt
+        if _INTERRUPT["seen"]:
+            return _interrupted(KeyboardInterrupt())
+        raise
+    finally:
+        _restore_interrupts(previous)
+
+
+#: Whether SIGINT arrived during the current `main` call (set by `_on_sigint`).
+_INTERRUPT = {"seen": False}
+
+
+def _check_interrupt() -> None:
+    """Raise KeyboardInterrupt when a Ctrl-C was swallowed by a callback since `main` began
+    (called before outputs are written and between stages)."""
+    if _INTERRUPT["seen"]:
+        raise KeyboardInterrupt
+
+
+def _on_sigint(signum, frame):
+    _INTERRUPT["seen"] = True
+    raise KeyboardInterrupt
+
+
+def _watch_interrupts():
+    """Install `_on_sigint` for SIGINT (Python's own behaviour, plus a record that it came), and
+    an unraisable-exception hook for a KeyboardInterrupt that a callback swallowed ("Exception
+    ignored on calling ctypes callback", while numba compiles): no traceback, and the interrupt
+    is remembered instead of being lost. Returns what to restore: (previous SIGINT handler or
+    None where it cannot be set, previous hook)."""
+    import signal
+
+    _INTERRUPT["seen"] = False
+    hook = sys.unraisablehook
+
+    def unraisable(info):
+        if info.exc_type is not None and issubclass(info.exc_type, KeyboardInterrupt):
+            # swallowed inside a callback (delivering it again there crashed LLVM in tests):
+            # remember it; the command stops at its next check (`_check_interrupt`) and writes
+            # nothing
+            _INTERRUPT["seen"] = True
+            return
+        hook(info)
+
+    sys.unraisablehook = unraisable
+    try:
+        return signal.signal(signal.SIGINT, _on_sigint), hook
+    except ValueError:  # not the main thread
+        return None, hook
+
+
+def _restore_interrupts(previous) -> None:
+    import signal
+
+    handler, hook = previous
+    sys.unraisablehook = hook
+    if handler is not None:
+        try:
+            signal.signal(signal.SIGINT, handler)
+        except ValueError:
+            pass
 
 
 def _first_run_notice(args) -> None:
