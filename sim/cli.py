@@ -407,17 +407,22 @@ def _cmd_sweep(ns) -> int:
     return 0 if n_ok + n_later == len(rows) else 1
 
 
+def _version() -> str:
+    """The installed distribution's version: sim ships in nolds-sc (pyproject.toml) but does
+    not import nolds_sc."""
+    from importlib import metadata
+
+    try:
+        return metadata.version("nolds-sc")
+    except metadata.PackageNotFoundError:  # run from a source tree that was never installed
+        return "unknown (not installed)"
+
+
 def _build() -> argparse.ArgumentParser:
     ap = _Parser(prog="sc-sim", description="Flexible slider-crank hit by falling elastic "
                  "spheres (model-spec.md): simulate link-5 records and the model's own "
                  "Lyapunov exponent. SI units throughout.")
-    from importlib import metadata
-
-    try:  # sim ships in the nolds-sc distribution (pyproject.toml) but does not import nolds_sc
-        version = metadata.version("nolds-sc")
-    except metadata.PackageNotFoundError:  # run from a source tree that was never installed
-        version = "unknown (not installed)"
-    ap.add_argument("--version", action="version", version=f"sc-sim {version}")
+    ap.add_argument("--version", action="version", version=f"sc-sim {_version()}")
     sub = ap.add_subparsers(dest="cmd", required=True, parser_class=_Parser)
     run = sub.add_parser("run", help="simulate and write a CSV record",
                          description="Simulate and write t_s, x_c5_m, y_c5_m, ... as CSV.")

@@ -39,6 +39,10 @@ import warnings
 
 import numpy as np
 
+from .interrupts import (check_interrupt as _check_interrupt, from_interrupt as _from_interrupt,
+                         interrupted as _interrupted, restore_interrupts as _restore_interrupts,
+                         seen_interrupt as _seen_interrupt, watch_interrupts as _watch_interrupts)
+
 __all__ = ["main", "build_parser"]
 
 EPILOG = """\
@@ -1465,7 +1469,7 @@ def main(argv=None) -> int:
     except KeyboardInterrupt as exc:
         return _interrupted(exc)
     except SystemError as exc:  # Ctrl-C inside a numba kernel surfaces as a SystemError
-        if _from_interrupt(exc) or _INTERRUPT["seen"]:
+        if _from_interrupt(exc) or _seen_interrupt():
             return _interrupted(exc)
         raise
     except Exception as exc:
@@ -1473,66 +1477,11 @@ def main(argv=None) -> int:
         # KeyboardInterrupt ("Exception ignored on calling ctypes callback") and leaves numba to
         # fail with an unrelated error (RuntimeError: no compiled object yet): it is still the
         # user's interrupt
-        if _INTERRUPT["seen"]:
+        if _seen_interrupt():
             return _interrupted(KeyboardInterrupt())
         raise
     finally:
         _restore_interrupts(previous)
-
-
-#: Whether SIGINT arrived during the current `main` call (set by `_on_sigint`).
-_INTERRUPT = {"seen": False}
-
-
-def _check_interrupt() -> None:
-    """Raise KeyboardInterrupt when a Ctrl-C was swallowed by a callback since `main` began
-    (called before outputs are written and between stages)."""
-    if _INTERRUPT["seen"]:
-        raise KeyboardInterrupt
-
-
-def _on_sigint(signum, frame):
-    _INTERRUPT["seen"] = True
-    raise KeyboardInterrupt
-
-
-def _watch_interrupts():
-    """Install `_on_sigint` for SIGINT (Python's own behaviour, plus a record that it came), and
-    an unraisable-exception hook for a KeyboardInterrupt that a callback swallowed ("Exception
-    ignored on calling ctypes callback", while numba compiles): no traceback, and the interrupt
-    is remembered instead of being lost. Returns what to restore: (previous SIGINT handler or
-    None where it cannot be set, previous hook)."""
-    import signal
-
-    _INTERRUPT["seen"] = False
-    hook = sys.unraisablehook
-
-    def unraisable(info):
-        if info.exc_type is not None and issubclass(info.exc_type, KeyboardInterrupt):
-            # swallowed inside a callback (delivering it again there crashed LLVM in tests):
-            # remember it; the command stops at its next check (`_check_interrupt`) and writes
-            # nothing
-            _INTERRUPT["seen"] = True
-            return
-        hook(info)
-
-    sys.unraisablehook = unraisable
-    try:
-        return signal.signal(signal.SIGINT, _on_sigint), hook
-    except ValueError:  # not the main thread
-        return None, hook
-
-
-def _restore_interrupts(previous) -> None:
-    import signal
-
-    handler, hook = previous
-    sys.unraisablehook = hook
-    if handler is not None:
-        try:
-            signal.signal(signal.SIGINT, handler)
-        except ValueError:
-            pass
 
 
 def _first_run_notice(args) -> None:
@@ -1545,27 +1494,6 @@ def _first_run_notice(args) -> None:
     msg = first_run_notice(command)
     if msg:
         print(msg, file=sys.stderr, flush=True)
-
-
-def _from_interrupt(exc: BaseException) -> bool:
-    """Whether `exc` was caused by a KeyboardInterrupt (numba's "CPUDispatcher(...) returned a
-    result with an exception set")."""
-    seen = set()
-    while exc is not None and id(exc) not in seen:
-        if isinstance(exc, KeyboardInterrupt):
-            return True
-        seen.add(id(exc))
-        exc = exc.__cause__ or exc.__context__
-    return False
-
-
-def _interrupted(exc) -> int:
-    from ..engine import Terminated
-
-    term = isinstance(exc, Terminated)
-    print(f"nolds-sc: {'terminated' if term else 'interrupted'}; nothing was written",
-          file=sys.stderr)
-    return 143 if term else 130
 
 
 def main_entry() -> None:  # console-script entry point
