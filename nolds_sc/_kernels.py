@@ -28,13 +28,15 @@ CHEBYSHEV = 1
 
 
 @njit(cache=True)
-def _select(points, perm, dim, left, right, k):
-    """Reorder perm[left..right] (inclusive) so perm[k] holds the k-th smallest points[:, dim]."""
+def _select_rows(work, perm, dim, left, right, k):
+    """Reorder rows left..right (inclusive) of `work` (and perm with them) so that row k holds
+    the k-th smallest work[:, dim] (quickselect, median-of-three pivot)."""
+    d = work.shape[1]
     while right > left:
         mid = (left + right) >> 1
-        a = points[perm[left], dim]
-        b = points[perm[mid], dim]
-        c = points[perm[right], dim]
+        a = work[left, dim]
+        b = work[mid, dim]
+        c = work[right, dim]
         if a < b:
             if b < c:
                 pivot = b
@@ -52,14 +54,18 @@ def _select(points, perm, dim, left, right, k):
         i = left
         j = right
         while i <= j:
-            while points[perm[i], dim] < pivot:
+            while work[i, dim] < pivot:
                 i += 1
-            while points[perm[j], dim] > pivot:
+            while work[j, dim] > pivot:
                 j -= 1
             if i <= j:
                 t = perm[i]
                 perm[i] = perm[j]
                 perm[j] = t
+                for c2 in range(d):
+                    v = work[i, c2]
+                    work[i, c2] = work[j, c2]
+                    work[j, c2] = v
                 i += 1
                 j -= 1
         if k <= j:
@@ -71,41 +77,31 @@ def _select(points, perm, dim, left, right, k):
 
 
 @njit(cache=True)
-def kdtree_build(points, leaf_size):
-    """Build a kd-tree over the rows of `points` (n, d).
-
-    Returns (perm, start, end, left, right, lo, hi, pp): the permutation of the rows, per node
-    the slice [start, end) of perm it owns, its children (-1 for a leaf), its bounding box, and
-    pp = points[perm] (rows in tree order, for cache-friendly leaf scans).
-    """
-    n, d = points.shape
-    perm = np.arange(n)
-    half = max(1, (leaf_size + 1) // 2)
-    max_nodes = 2 * (n // half) + 3
-    start = np.empty(max_nodes, np.int64)
-    end = np.empty(max_nodes, np.int64)
-    left = np.full(max_nodes, -1, np.int64)
-    right = np.full(max_nodes, -1, np.int64)
-    lo = np.empty((max_nodes, d))
-    hi = np.empty((max_nodes, d))
+def _build_from(work, perm, leaf_size, root, first_free, start, end, left, right, lo, hi,
+                defer_size, deferred):
+    """Split node `root` (rows start[root]..end[root] of work/perm) down to leaves, numbering
+    new nodes from `first_free`; a node of at most `defer_size` rows is left unsplit and its id
+    appended to `deferred` (deferred[0] counts them). Returns the next free node id."""
+    d = work.shape[1]
     stack = np.empty(256, np.int64)
-    start[0] = 0
-    end[0] = n
-    n_nodes = 1
+    n_nodes = first_free
     top = 0
-    stack[0] = 0
+    stack[0] = root
     while top >= 0:
         node = stack[top]
         top -= 1
         s = start[node]
         e = end[node]
+        if e - s <= defer_size and node != root:
+            deferred[0] += 1
+            deferred[deferred[0]] = node
+            continue
         for k in range(d):
             lo[node, k] = np.inf
             hi[node, k] = -np.inf
         for p in range(s, e):
-            row = perm[p]
             for k in range(d):
-                v = points[row, k]
+                v = work[p, k]
                 if v < lo[node, k]:
                     lo[node, k] = v
                 if v > hi[node, k]:
@@ -122,7 +118,7 @@ def kdtree_build(points, leaf_size):
         if width <= 0.0:
             continue  # all points identical: keep as one (large) leaf
         mid = (s + e) >> 1
-        _select(points, perm, split, s, e - 1, mid)
+        _select_rows(work, perm, split, s, e - 1, mid)
         lc = n_nodes
         rc = n_nodes + 1
         n_nodes += 2
@@ -135,12 +131,110 @@ def kdtree_build(points, leaf_size):
         stack[top + 1] = rc
         stack[top + 2] = lc
         top += 2
-    pp = np.empty((n, d))
-    for p in range(n):
+    return n_nodes
+
+
+@njit(cache=True)
+def _max_nodes(n, leaf_size):
+    """An upper bound on the nodes of a tree over n rows (every leaf holds >= (leaf+1)//2)."""
+    return 2 * (n // max(1, (leaf_size + 1) // 2)) + 3
+
+
+@njit(parallel=True, cache=True)
+def kdtree_build(points, leaf_size):
+    """Build a kd-tree over the rows of `points` (n, d).
+
+    Returns (perm, start, end, left, right, lo, hi, pp): the permutation of the rows, per node
+    the slice [start, end) of perm it owns, its children (-1 for a leaf), its bounding box, and
+    pp = points[perm] (rows in tree order, for cache-friendly leaf scans).
+
+    Each node splits at the median of its widest coordinate. The rows are reordered in a
+    working copy (sequential scans); the top of the tree is split serially and the subtrees
+    below about n/16 rows are built in parallel, then the nodes are renumbered in the order of
+    a serial depth-first build (children after their parent, the left child's subtree first),
+    so the result is the same for any number of threads.
+    """
+    n, d = points.shape
+    perm = np.arange(n)
+    work = points.copy()
+    # the top of the tree, serially; subtrees of <= n/16 rows deferred
+    defer_size = max(n // 16, 4 * leaf_size)
+    max_nodes = _max_nodes(n, leaf_size)
+    start = np.empty(max_nodes, np.int64)
+    end = np.empty(max_nodes, np.int64)
+    left = np.full(max_nodes, -1, np.int64)
+    right = np.full(max_nodes, -1, np.int64)
+    lo = np.empty((max_nodes, d))
+    hi = np.empty((max_nodes, d))
+    start[0] = 0
+    end[0] = n
+    deferred = np.zeros(max_nodes + 1, np.int64)
+    n_top = _build_from(work, perm, leaf_size, 0, 1, start, end, left, right, lo, hi,
+                        defer_size, deferred)
+    n_def = deferred[0]
+    roots = deferred[1:n_def + 1].copy()
+    # each deferred subtree numbers its nodes in a private range of slots
+    base = np.empty(n_def + 1, np.int64)
+    base[0] = n_top
+    for t in range(n_def):
+        base[t + 1] = base[t] + _max_nodes(end[roots[t]] - start[roots[t]], leaf_size)
+    total = base[n_def]
+    if total > max_nodes:  # (the bound of the whole tree is not the sum of the subtrees')
+        start2 = np.empty(total, np.int64)
+        end2 = np.empty(total, np.int64)
+        left2 = np.full(total, -1, np.int64)
+        right2 = np.full(total, -1, np.int64)
+        lo2 = np.empty((total, d))
+        hi2 = np.empty((total, d))
+        start2[:n_top] = start[:n_top]
+        end2[:n_top] = end[:n_top]
+        left2[:n_top] = left[:n_top]
+        right2[:n_top] = right[:n_top]
+        lo2[:n_top] = lo[:n_top]
+        hi2[:n_top] = hi[:n_top]
+        start, end, left, right, lo, hi = start2, end2, left2, right2, lo2, hi2
+    used = np.empty(n_def, np.int64)
+    for t in prange(n_def):
+        no_defer = np.zeros(1, np.int64)
+        used[t] = _build_from(work, perm, leaf_size, roots[t], base[t], start, end, left,
+                              right, lo, hi, -1, no_defer)
+    # renumber in the order a serial depth-first build allocates: children pairs in the
+    # order their parents are visited (the left subtree first)
+    n_nodes = 1
+    for t in range(n_def):
+        n_nodes += used[t] - base[t]
+    n_nodes += n_top - 1
+    new_start = np.empty(n_nodes, np.int64)
+    new_end = np.empty(n_nodes, np.int64)
+    new_left = np.full(n_nodes, -1, np.int64)
+    new_right = np.full(n_nodes, -1, np.int64)
+    new_lo = np.empty((n_nodes, d))
+    new_hi = np.empty((n_nodes, d))
+    old_of = np.empty(256, np.int64)
+    new_of = np.empty(256, np.int64)
+    top = 0
+    old_of[0] = 0
+    new_of[0] = 0
+    count = 1
+    while top >= 0:
+        old = old_of[top]
+        nid = new_of[top]
+        top -= 1
+        new_start[nid] = start[old]
+        new_end[nid] = end[old]
         for k in range(d):
-            pp[p, k] = points[perm[p], k]
-    return (perm, start[:n_nodes].copy(), end[:n_nodes].copy(), left[:n_nodes].copy(),
-            right[:n_nodes].copy(), lo[:n_nodes].copy(), hi[:n_nodes].copy(), pp)
+            new_lo[nid, k] = lo[old, k]
+            new_hi[nid, k] = hi[old, k]
+        if left[old] >= 0:
+            new_left[nid] = count
+            new_right[nid] = count + 1
+            old_of[top + 1] = right[old]
+            new_of[top + 1] = count + 1
+            old_of[top + 2] = left[old]
+            new_of[top + 2] = count
+            top += 2
+            count += 2
+    return perm, new_start, new_end, new_left, new_right, new_lo, new_hi, work
 
 
 @njit(cache=True)

@@ -171,3 +171,60 @@ def kantz_curve(x, dim, tau, theiler, max_steps, radius, k):
                 y[s] += np.log(mean)
                 cnt[s] += 1
     return y / cnt, cnt
+
+
+def kdtree_build(points, leaf_size):
+    """The kd-tree of `_kernels.kdtree_build`, built serially in plain Python: depth-first from
+    the root, each node split at the median of its widest coordinate (quickselect with a
+    median-of-three pivot on an index permutation), children numbered in pairs in the order
+    their parents are visited. Returns the same 8 arrays."""
+    points = np.asarray(points, dtype=float)
+    n, d = points.shape
+    perm = list(range(n))
+
+    def select(dim, lo_, hi_, k):
+        while hi_ > lo_:
+            mid = (lo_ + hi_) >> 1
+            a, b, c = (points[perm[t], dim] for t in (lo_, mid, hi_))
+            pivot = sorted((a, b, c))[1]
+            i, j = lo_, hi_
+            while i <= j:
+                while points[perm[i], dim] < pivot:
+                    i += 1
+                while points[perm[j], dim] > pivot:
+                    j -= 1
+                if i <= j:
+                    perm[i], perm[j] = perm[j], perm[i]
+                    i += 1
+                    j -= 1
+            if k <= j:
+                hi_ = j
+            elif k >= i:
+                lo_ = i
+            else:
+                return
+
+    nodes = [[0, n, -1, -1, None, None]]  # start, end, left, right, lo, hi
+    stack = [0]
+    while stack:
+        node = stack.pop()
+        s, e = nodes[node][0], nodes[node][1]
+        rows = points[perm[s:e]]
+        nodes[node][4], nodes[node][5] = rows.min(axis=0), rows.max(axis=0)
+        if e - s <= leaf_size:
+            continue
+        width = nodes[node][5] - nodes[node][4]
+        if width.max() <= 0:
+            continue
+        split = int(np.argmax(width))
+        mid = (s + e) >> 1
+        select(split, s, e - 1, mid)
+        lc = len(nodes)
+        nodes.append([s, mid, -1, -1, None, None])
+        nodes.append([mid, e, -1, -1, None, None])
+        nodes[node][2], nodes[node][3] = lc, lc + 1
+        stack.extend([lc + 1, lc])
+    perm = np.array(perm, dtype=np.int64)
+    col = lambda k: np.array([nd[k] for nd in nodes], dtype=np.int64)  # noqa: E731
+    return (perm, col(0), col(1), col(2), col(3), np.array([nd[4] for nd in nodes]),
+            np.array([nd[5] for nd in nodes]), points[perm])
