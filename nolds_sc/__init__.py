@@ -26,38 +26,75 @@ rqa, radius_for_rate   recurrence quantification (RR, DET, L, ...) from sparse n
 denoise, noise_level   GHKSS locally projective and Schreiber's simple noise reduction (nolds_sc.noise_reduction)
 datasets           seeded Hénon, logistic, Lorenz, Rössler and AR(1) generators
 """
-from . import datasets
-from .embed import delay_embed, embed_multivariate
-from .neighbors import nearest_neighbors
-from .results import EstimateWarning, LyapunovResult, NoScalingRegionWarning
-from .delay import autocorrelation, mutual_information, select_delay
-from .fnn import cao, false_nearest_neighbors, select_dimension
-from .kantz import lyap_kantz
-from .consensus import lyap_consensus
-from .poincare import poincare_section, return_map, stroboscopic_section
-from .spectrum import harmonics, power_spectrum
-from .spectrum_lyap import kaplan_yorke, lyap_spectrum
-from .wolf import lyap_wolf
-from .rosenstein import lyap_rosenstein, refit_rosenstein, rosenstein_min_length
-from .selection import choose_embedding
-from .surrogates import iaaft, prediction_error, surrogate_test
-from .theiler import default_theiler, space_time_separation
-from .corrdim import correlation_dimension
-from .zero_one import chaos01
-from .entropy import approximate_entropy, permutation_entropy, sample_entropy
-from .fluctuation import dfa, hurst_rs
-from .recurrence import radius_for_rate, rqa
-from .noise_reduction import denoise, noise_level
+#: public name -> the submodule that defines it; imported on first use (PEP 562), so that
+#: `import nolds_sc` and the CLI's start-up load only what a command needs
+_LAZY = {
+    'delay_embed': 'embed',
+    'embed_multivariate': 'embed',
+    'nearest_neighbors': 'neighbors',
+    'EstimateWarning': 'results',
+    'LyapunovResult': 'results',
+    'NoScalingRegionWarning': 'results',
+    'autocorrelation': 'delay',
+    'mutual_information': 'delay',
+    'select_delay': 'delay',
+    'cao': 'fnn',
+    'false_nearest_neighbors': 'fnn',
+    'select_dimension': 'fnn',
+    'lyap_kantz': 'kantz',
+    'lyap_consensus': 'consensus',
+    'poincare_section': 'poincare',
+    'return_map': 'poincare',
+    'stroboscopic_section': 'poincare',
+    'harmonics': 'spectrum',
+    'power_spectrum': 'spectrum',
+    'kaplan_yorke': 'spectrum_lyap',
+    'lyap_spectrum': 'spectrum_lyap',
+    'lyap_wolf': 'wolf',
+    'lyap_rosenstein': 'rosenstein',
+    'refit_rosenstein': 'rosenstein',
+    'rosenstein_min_length': 'rosenstein',
+    'choose_embedding': 'selection',
+    'iaaft': 'surrogates',
+    'prediction_error': 'surrogates',
+    'surrogate_test': 'surrogates',
+    'default_theiler': 'theiler',
+    'space_time_separation': 'theiler',
+    'correlation_dimension': 'corrdim',
+    'chaos01': 'zero_one',
+    'approximate_entropy': 'entropy',
+    'permutation_entropy': 'entropy',
+    'sample_entropy': 'entropy',
+    'dfa': 'fluctuation',
+    'hurst_rs': 'fluctuation',
+    'radius_for_rate': 'recurrence',
+    'rqa': 'recurrence',
+    'denoise': 'noise_reduction',
+    'noise_level': 'noise_reduction',
+    'read_series': 'io',
+    'TimeSeries': 'io',
+}
+_SUBMODULES = ('datasets',)
 
 __version__ = "0.1.0"
 
 
-def __getattr__(name):  # lazy: io imports pandas, which is slow to import
-    if name in ("read_series", "TimeSeries"):
-        from . import io
+def __getattr__(name):
+    if name in _LAZY:
+        from importlib import import_module
 
-        return getattr(io, name)
+        value = getattr(import_module(f".{_LAZY[name]}", __name__), name)
+        globals()[name] = value
+        return value
+    if name in _SUBMODULES:
+        from importlib import import_module
+
+        return import_module(f".{name}", __name__)
     raise AttributeError(f"module 'nolds_sc' has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_LAZY) | set(_SUBMODULES))
 
 
 __all__ = [

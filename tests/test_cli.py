@@ -413,3 +413,19 @@ def test_ctrl_c_swallowed_by_a_callback_is_still_an_interrupt(monkeypatch, capsy
     monkeypatch.setattr(cli, "_cmd_lyap", failing)
     with pytest.raises(RuntimeError, match="a real error"):  # not an interrupt: not hidden
         main(["lyap", "data/lorenz.csv", "--column", "x"])
+
+
+def test_start_up_imports_only_what_a_command_needs():
+    # issue #18 item 5: the CLI's start-up cost is the imports; the package's names load on
+    # first use, so parsing the arguments imports neither numba nor pandas nor matplotlib
+    code = ("import sys, nolds_sc, nolds_sc.cli; "
+            "from nolds_sc.cli import build_parser; build_parser(); "
+            "print(sorted(m for m in ('numba', 'pandas', 'matplotlib', 'scipy') if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"
+    # ... and every public name is still there, loaded when asked for
+    import nolds_sc
+
+    for name in nolds_sc.__all__:
+        assert getattr(nolds_sc, name) is not None, name
+    assert set(nolds_sc.__all__) <= set(dir(nolds_sc))
