@@ -97,6 +97,37 @@ def check_int(value, name: str, *, minimum: int | None = None, maximum: int | No
     return value
 
 
+def n_channels(x) -> int:
+    """Number of channels of a record: the columns of an (n, c) array with c > 1, else 1."""
+    shape = np.shape(x.to_numpy() if hasattr(x, "to_numpy") else x)
+    return int(shape[1]) if len(shape) == 2 and shape[1] > 1 else 1
+
+
+def check_tau(tau, channels: int):
+    """The delay of a record of `channels` channels: an int (the same for every channel), or a
+    tuple of one int per channel (several channels, each embedded with its own delay).
+
+    A sequence of equal delays, or of one delay for one channel, comes back as that int."""
+    if np.ndim(tau) == 0:
+        return check_int(tau, "tau", minimum=1)
+    taus = tuple(check_int(t, "tau", minimum=1) for t in np.asarray(tau, dtype=object).ravel())
+    if len(taus) != channels:
+        raise ValueError(f"tau has {len(taus)} delays for {channels} channel(s); give one delay, or "
+                         "one per channel")
+    return taus[0] if len(set(taus)) == 1 else taus
+
+
+def tau_param(tau):
+    """`tau` as a result's params entry: the int, or the list of per-channel delays (JSON)."""
+    return list(tau) if isinstance(tau, tuple) else tau
+
+
+def tau_span(tau) -> int:
+    """The longest delay of an int or a per-channel sequence `tau` (what the length formulas
+    need)."""
+    return int(max(tau)) if isinstance(tau, (tuple, list)) else int(tau)
+
+
 def check_positive(value, name: str) -> float:
     """Return `value` as a positive finite float, or raise naming the parameter."""
     if isinstance(value, bool) or not isinstance(value, numbers.Real):

@@ -39,7 +39,7 @@ import warnings as _warnings
 
 import numpy as np
 
-from ._validation import check_int, check_positive
+from ._validation import check_int, check_positive, check_tau, n_channels, tau_param
 from .results import LN2, ConsensusResult, EstimateWarning
 
 __all__ = ["lyap_consensus", "CONSENSUS_RTOL", "MEMBERS", "contradiction", "CONTRADICTING"]
@@ -200,8 +200,10 @@ def lyap_consensus(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int |
     ----------
     x : array_like, shape (n,) or (n, c)
         The series, sampled every `dt`.
-    dim, tau : int
-        Embedding dimension (count) and delay (samples).
+    dim : int
+        Embedding dimension (per channel).
+    tau : int or sequence of int
+        Delay (samples); with several channels, one delay each may be given.
     dt : float
         Sampling interval (time units); exponents per time unit.
     theiler : int or None
@@ -231,7 +233,7 @@ def lyap_consensus(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int |
         embedding, NaN); a later member that rejects the series is reported as "failed: ...".
     """
     dim = check_int(dim, "dim", minimum=1)
-    tau = check_int(tau, "tau", minimum=1)
+    tau = check_tau(tau, n_channels(x))
     dt = check_positive(dt, "dt")
     if not 0 < float(rtol) < 10:
         raise ValueError(f"rtol must be a positive fraction such as 0.25, got {rtol!r}")
@@ -255,6 +257,6 @@ def lyap_consensus(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int |
         exponent=est, exponent_per_sample=est * dt, exponent_bits=est / LN2, ci95=ci,
         determined=bool(math.isfinite(est)), reason=reason, trusted=trusted, members=table,
         rosenstein=ros,
-        params=dict(dim=dim, tau=tau, dt=dt, theiler=theiler_used, rtol=float(rtol),
+        params=dict(dim=dim, tau=tau_param(tau), dt=dt, theiler=theiler_used, rtol=float(rtol),
                     members=list(members), others_max_samples=others_max_samples),
         warnings=tuple(warn))

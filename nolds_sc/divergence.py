@@ -23,6 +23,7 @@ import warnings as _warnings
 import numpy as np
 
 from . import _kernels
+from ._validation import tau_span
 from .calibration import widen
 from .fit import (
     DETECTOR_DEFAULTS,
@@ -334,7 +335,7 @@ def assemble_result(y, cnt, sat, *, dt, fit_range, n_boot, rng, detector, params
         a, b = int(fit_range[0]), int(fit_range[1])
         chosen, divergence = "user", "user-range"
     else:
-        window = (params["dim"] - 1) * params["tau"]
+        window = (params["dim"] - 1) * tau_span(params["tau"])
         found = find_scaling_region(y, start=window, **cfg)
         if found is not None:
             (a, b), chosen, divergence = found, "auto", "exponential"

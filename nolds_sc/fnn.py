@@ -5,8 +5,8 @@ cao                       Cao (1997): E1 (saturates at the embedding dimension) 
 select_dimension          a dimension from either result by a documented rule
 
 Both use the exact kd-tree neighbour search of `nolds_sc.neighbors` with the Theiler window.
-Multivariate input (n, c): every channel is delay-embedded with the same tau and m delays per
-channel; "dimension" then counts delays per channel, and the coordinate added when going from m
+Multivariate input (n, c): every channel is delay-embedded with m delays, all with the same tau
+or each with its own (tau a sequence of one delay per channel); "dimension" then counts delays per channel, and the coordinate added when going from m
 to m+1 is each channel's next delay (the largest added difference is used).
 
 Rules (select_dimension). FNN: the smallest m whose combined false fraction is at most
@@ -21,7 +21,8 @@ import warnings as _warnings
 import numpy as np
 
 from . import _kernels
-from ._validation import as_points, as_series, check_int, check_min_length
+from ._validation import (as_points, as_series, check_int, check_min_length, check_tau, tau_param,
+                          tau_span)
 from .results import CaoResult, DimensionChoice, EstimateWarning, FNNResult
 from .theiler import default_theiler
 
@@ -35,14 +36,15 @@ def _channels(x):
     return as_series(x).reshape(-1, 1)
 
 
-def _embed(ch, m, tau, n_rows):
-    """(n_rows, m*c) delay vectors of every channel, m delays each, first n_rows times."""
+def _embed(ch, m, taus, n_rows):
+    """(n_rows, m*c) delay vectors of every channel, m delays each (channel j's delay taus[j]),
+    first n_rows times."""
     c = ch.shape[1]
     out = np.empty((n_rows, m * c))
     col = 0
     for j in range(c):
         for k in range(m):
-            out[:, col] = ch[k * tau : k * tau + n_rows, j]
+            out[:, col] = ch[k * taus[j] : k * taus[j] + n_rows, j]
             col += 1
     return out
 
@@ -52,19 +54,23 @@ def _neighbors(points, theiler, metric):
     return _kernels.kdtree_nearest_theiler(points, *tree, theiler, metric, int(min(points.shape[0], 256)))
 
 
-def _pairs(ch, m, tau, n_rows, theiler, metric):
+def _pairs(ch, m, taus, n_rows, theiler, metric):
     """Nearest neighbours in m delays per channel: their distances (pairs at distance 0 left
     out) and the largest difference of the coordinate the next delay would add."""
-    nn, dist = _neighbors(_embed(ch, m, tau, n_rows), theiler, metric)
+    nn, dist = _neighbors(_embed(ch, m, taus, n_rows), theiler, metric)
     ok = (nn >= 0) & (dist > 0)
     i = np.flatnonzero(ok)
-    added = np.abs(ch[i + m * tau] - ch[nn[ok] + m * tau]).max(axis=1)
+    j = nn[ok]
+    added = np.abs(ch[i + m * taus[0], 0] - ch[j + m * taus[0], 0])
+    for c in range(1, ch.shape[1]):
+        added = np.maximum(added, np.abs(ch[i + m * taus[c], c] - ch[j + m * taus[c], c]))
     return dist[ok], added
 
 
 def _prepare(x, tau, dims, theiler, extra):
     ch = _channels(x)
-    tau = check_int(tau, "tau", minimum=1)
+    tau = check_tau(tau, ch.shape[1])
+    taus = list(tau) if isinstance(tau, tuple) else [tau] * ch.shape[1]
     dims = np.array(sorted({check_int(d, "dims", minimum=1) for d in dims}), dtype=int)
     if dims.size == 0:
         raise ValueError("dims is empty; give the dimensions to test, e.g. range(1, 11)")
@@ -74,22 +80,30 @@ def _prepare(x, tau, dims, theiler, extra):
     auto = theiler is None
     theiler = default_theiler(ch[:, 0]) if auto else check_int(theiler, "theiler", minimum=0)
     top = int(dims.max()) + extra
-    n_rows = ch.shape[0] - top * tau
-    need = top * tau + 2 * (theiler + 1) + 20
+    n_rows = ch.shape[0] - top * tau_span(tau)
+    need = top * tau_span(tau) + 2 * (theiler + 1) + 20
     check_min_length(ch.shape[0], need, f"dims up to {dims.max()} with tau={tau}, theiler={theiler}",
                      "lower the largest dimension, tau or theiler")
-    return ch, tau, dims, theiler, auto, n_rows
+    return ch, tau, taus, dims, theiler, auto, n_rows
+
+
+#: The default threshold of `select_dimension` on the false-neighbour fraction.
+FNN_THRESHOLD = 0.01
+#: `false_nearest_neighbors(stop_below=)` goes this many dimensions past the first one below the
+#: threshold (they show the fraction staying down) before it stops.
+STOP_EXTRA_DIMS = 2
 
 
 def false_nearest_neighbors(x, *, tau: int = 1, dims=range(1, 11), rtol: float = 10.0,
-                            atol: float = 2.0, theiler: int | None = None) -> FNNResult:
+                            atol: float = 2.0, theiler: int | None = None,
+                            stop_below: float | None = None) -> FNNResult:
     """Fraction of false nearest neighbours against the embedding dimension.
 
     Parameters
     ----------
     x : array_like, shape (n,) or (n, c)
-    tau : int
-        Delay in samples.
+    tau : int or sequence of int
+        Delay in samples (one per channel, or one for all).
     dims : iterable of int
         Dimensions m to test.
     rtol : float
@@ -100,6 +114,11 @@ def false_nearest_neighbors(x, *, tau: int = 1, dims=range(1, 11), rtol: float =
         deviation of the data (Kennel et al. use 2).
     theiler : int or None
         Theiler window in samples (None: `default_theiler`).
+    stop_below : float or None
+        Stop STOP_EXTRA_DIMS dimensions after the first whose combined fraction is at most this
+        value (the larger dimensions are left out of the result; each fraction computed is the
+        same as without stopping, so `select_dimension` with this threshold chooses the same
+        dimension). None computes every dimension.
 
     Returns
     -------
@@ -111,11 +130,14 @@ def false_nearest_neighbors(x, *, tau: int = 1, dims=range(1, 11), rtol: float =
     M. B. Kennel, R. Brown, H. D. I. Abarbanel, "Determining embedding dimension for phase-space
     reconstruction using a geometrical construction", Phys. Rev. A 45 (1992) 3403.
     """
-    ch, tau, dims, theiler, auto, n_rows = _prepare(x, tau, dims, theiler, extra=0)
+    ch, tau, taus, dims, theiler, auto, n_rows = _prepare(x, tau, dims, theiler, extra=0)
     r_a = float(np.sqrt(np.mean(ch.var(axis=0))))
     f1, f2, fc, npairs = [], [], [], []
+    hit = None
     for m in dims:
-        r, added = _pairs(ch, m, tau, n_rows, theiler, _kernels.EUCLIDEAN)
+        if hit is not None and m > hit + STOP_EXTRA_DIMS:
+            break
+        r, added = _pairs(ch, m, taus, n_rows, theiler, _kernels.EUCLIDEAN)
         crit1 = added / r > rtol
         crit2 = np.sqrt(r * r + added * added) / r_a > atol
         n = max(r.size, 1)
@@ -123,8 +145,11 @@ def false_nearest_neighbors(x, *, tau: int = 1, dims=range(1, 11), rtol: float =
         f2.append(crit2.sum() / n)
         fc.append((crit1 | crit2).sum() / n)
         npairs.append(r.size)
+        if hit is None and stop_below is not None and fc[-1] <= stop_below:
+            hit = m
+    dims = dims[:len(fc)]
     return FNNResult(dims=dims, fraction_rtol=f1, fraction_atol=f2, fraction=fc, n_pairs=npairs,
-                     params=dict(tau=tau, rtol=float(rtol), atol=float(atol), theiler=theiler,
+                     params=dict(tau=tau_param(tau), rtol=float(rtol), atol=float(atol), theiler=theiler,
                                  auto=["theiler"] if auto else [], n_samples=int(ch.shape[0]),
                                  channels=int(ch.shape[1])))
 
@@ -141,17 +166,17 @@ def cao(x, *, tau: int = 1, dims=range(1, 11), theiler: int | None = None) -> Ca
     L. Cao, "Practical method for determining the minimum embedding dimension of a scalar time
     series", Physica D 110 (1997) 43-50.
     """
-    ch, tau, dims, theiler, auto, n_rows = _prepare(x, tau, dims, theiler, extra=1)
+    ch, tau, taus, dims, theiler, auto, n_rows = _prepare(x, tau, dims, theiler, extra=1)
     needed = sorted(set(dims.tolist()) | {d + 1 for d in dims.tolist()})
     E, Es = {}, {}
     for d in needed:
-        r, added = _pairs(ch, d, tau, n_rows, theiler, _kernels.CHEBYSHEV)
+        r, added = _pairs(ch, d, taus, n_rows, theiler, _kernels.CHEBYSHEV)
         E[d] = float(np.mean(np.maximum(r, added) / r))
         Es[d] = float(np.mean(added))
     e1 = [E[d + 1] / E[d] for d in dims]
     e2 = [Es[d + 1] / Es[d] if Es[d] > 0 else np.nan for d in dims]
     return CaoResult(dims=dims, E1=e1, E2=e2,
-                     params=dict(tau=tau, theiler=theiler, auto=["theiler"] if auto else [],
+                     params=dict(tau=tau_param(tau), theiler=theiler, auto=["theiler"] if auto else [],
                                  n_samples=int(ch.shape[0]), channels=int(ch.shape[1])))
 
 
@@ -159,7 +184,7 @@ def select_dimension(result, *, threshold: float | None = None) -> DimensionChoi
     """Choose the embedding dimension from an FNNResult or a CaoResult (see the module notes)."""
     warn = []
     if isinstance(result, FNNResult):
-        thr = 0.01 if threshold is None else float(threshold)
+        thr = FNN_THRESHOLD if threshold is None else float(threshold)
         values = np.asarray(result.fraction)
         hit = np.flatnonzero(values <= thr)
         method = "fnn"

@@ -29,7 +29,8 @@ import warnings as _warnings
 import numpy as np
 
 from . import _kernels
-from ._validation import as_rng, check_int, check_min_length, check_positive
+from ._validation import (as_rng, check_int, check_min_length, check_positive, check_tau,
+                          n_channels, tau_param, tau_span)
 from .divergence import (assemble_result, bounded_min_steps, default_windows, saturation_level,
                          short_record, stalled, still_rising)
 from .calibration import record_noise, widen
@@ -43,7 +44,7 @@ __all__ = ["lyap_kantz", "kantz_min_length"]
 
 def kantz_min_length(*, dim: int, tau: int, theiler: int, max_steps: int) -> int:
     """Shortest series `lyap_kantz` accepts (the same as Rosenstein's)."""
-    return (dim - 1) * tau + max_steps + 2 * (theiler + 1) + MIN_REFERENCES
+    return (dim - 1) * tau_span(tau) + max_steps + 2 * (theiler + 1) + MIN_REFERENCES
 
 
 def _curves(points, refs, idx, dist, steps, code, radii, n_blocks):
@@ -62,8 +63,10 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
     Parameters
     ----------
     x : array_like, shape (n,) or (n, c)
-    dim, tau : int
-        Embedding dimension and delay (samples).
+    dim : int
+        Embedding dimension (per channel).
+    tau : int or sequence of int
+        Delay (samples); with several channels, one delay each may be given.
     dt : float
         Sampling interval (time units); the exponent is per time unit.
     radii : sequence of float or None
@@ -93,7 +96,7 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
         median, and `by_radius` lists every radius.
     """
     dim = check_int(dim, "dim", minimum=1)
-    tau = check_int(tau, "tau", minimum=1)
+    tau = check_tau(tau, n_channels(x))
     dt = check_positive(dt, "dt")
     code = metric_code(metric)
     max_neighbors = check_int(max_neighbors, "max_neighbors", minimum=1)
@@ -138,7 +141,7 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
             break
         steps = new
     noise, noise_msg = record_noise(raw, theiler)
-    params = dict(dim=dim, tau=tau, theiler=theiler, dt=dt, max_steps=steps, metric=metric,
+    params = dict(dim=dim, tau=tau_param(tau), theiler=theiler, dt=dt, max_steps=steps, metric=metric,
                   statistic="mean", n_blocks=n_blocks, max_neighbors=max_neighbors,
                   n_refs=int(refs.size), radii=r_arr.tolist(), noise_fraction=noise,
                   auto=auto + ([] if radii_given else ["radii"]))

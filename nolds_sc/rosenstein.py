@@ -24,7 +24,8 @@ import numpy as np
 
 from . import _kernels
 from .calibration import record_noise
-from ._validation import as_points, as_rng, as_series, check_int, check_min_length, check_positive
+from ._validation import (as_points, as_rng, as_series, check_int, check_min_length, check_positive,
+                          check_tau, n_channels, tau_param, tau_span)
 from .embed import delay_embed, embed_multivariate
 from .divergence import (assemble_result, bounded_min_steps, default_windows, saturation_level,
                          short_record, stalled, still_rising)
@@ -50,7 +51,7 @@ _LEAF = 16
 
 def rosenstein_min_length(*, dim: int, tau: int, theiler: int, max_steps: int) -> int:
     """Shortest series `lyap_rosenstein` accepts: (dim-1)*tau + max_steps + 2*(theiler+1) + MIN_REFERENCES."""
-    return (dim - 1) * tau + max_steps + 2 * (theiler + 1) + MIN_REFERENCES
+    return (dim - 1) * tau_span(tau) + max_steps + 2 * (theiler + 1) + MIN_REFERENCES
 
 
 def _embed(x, dim, tau):
@@ -159,8 +160,8 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
         `dim` and `tau` and the delay vectors are put side by side.
     dim : int
         Embedding dimension (per channel).
-    tau : int
-        Delay in samples.
+    tau : int or sequence of int
+        Delay in samples; with several channels, one delay each may be given.
     dt : float
         Sampling interval in time units; the exponent is reported per time unit (slope / dt).
     theiler : int or None
@@ -249,7 +250,7 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
     0.42
     """
     dim = check_int(dim, "dim", minimum=1)
-    tau = check_int(tau, "tau", minimum=1)
+    tau = check_tau(tau, n_channels(x))
     if statistic not in ("auto", "median", "mean"):
         raise ValueError(f"unknown statistic {statistic!r}; use 'auto', 'median' or 'mean'")
     if not (isinstance(subsample, (bool, np.bool_)) or subsample == "auto"):
@@ -287,7 +288,7 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
     cap = min(m // 2, m - 2 * (theiler + 1) - MIN_REFERENCES)
     while True:
         n_ref, blocks, nn = _divergence(points, theiler, steps, code, statistic, subsample,
-                                        xs, tau)
+                                        xs, tau_span(tau))
         y, cnt = blocks.curve()
         if "max_steps" not in auto or not still_rising(y, sat, min_steps):
             break
@@ -309,14 +310,14 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
         )
     halves = None
     if check_halves:
-        if _half_curves(points, theiler, steps, code, statistic, subsample, xs, tau,
+        if _half_curves(points, theiler, steps, code, statistic, subsample, xs, tau_span(tau),
                         dry_run=True) is None:
             notes.append("the record is too short to repeat the estimate on each half; the "
                          "interval does not include the dependence on the record length")
         else:
             def halves(first_step, last_step):
                 return _half_curves(points, theiler, last_step, code, statistic, subsample,
-                                    xs, tau, k_first=first_step)
+                                    xs, tau_span(tau), k_first=first_step)
     if still_rising(y, sat):
         notes.append(
             f"the divergence curve has not saturated by max_steps={steps}: the scaling region may "
@@ -327,7 +328,7 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
         notes.append(noise_msg)
     result = assemble_result(
         y, cnt, sat, dt=dt, fit_range=fit_range, n_boot=n_boot, rng=rng, detector=detector,
-        params=dict(dim=dim, tau=tau, theiler=theiler, dt=dt, max_steps=steps, metric=metric,
+        params=dict(dim=dim, tau=tau_param(tau), theiler=theiler, dt=dt, max_steps=steps, metric=metric,
                     statistic=statistic, subsample=subsample, n_blocks=int(blocks.n_blocks),
                     noise_fraction=noise, auto=auto), noise=noise,
         n_points=n_ref, n_samples=n, notes=notes, blocks=blocks, halves=halves,

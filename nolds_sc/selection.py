@@ -17,10 +17,11 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, replace
 
+import numpy as np
 
-from ._validation import as_series
+from ._validation import as_points, as_series, check_tau
 from .delay import mutual_information, select_delay
-from .fnn import cao, false_nearest_neighbors, select_dimension
+from .fnn import FNN_THRESHOLD, cao, false_nearest_neighbors, select_dimension
 from .results import DelayChoice, DimensionChoice
 from .theiler import decorrelation_time, default_theiler, mean_period
 
@@ -36,37 +37,45 @@ class EmbeddingChoice:
 
     Attributes
     ----------
-    tau, dim, theiler : int
-        The choices (samples, count, samples).
+    tau : int or tuple of int
+        The delay in samples; for several channels with different delays, one per channel.
+    dim, theiler : int
+        The dimension (delays per channel) and the Theiler window (samples).
     delay : DelayChoice or None
-        The mutual-information curve and the rule (None when tau was given).
+        The mutual-information curve and the rule (None when tau was given, or for several
+        channels: see `delays`).
     dimension : DimensionChoice or None
         The FNN or Cao curve and the rule (None when dim was given).
     auto : tuple of str
         Which of "tau", "dim", "theiler" were chosen here.
     warnings : tuple of str
+    delays : tuple of DelayChoice
+        Several channels: each channel's delay choice (empty for one channel or a given tau).
     """
 
-    tau: int
+    tau: int | tuple[int, ...]
     dim: int
     theiler: int
     delay: DelayChoice | None
     dimension: DimensionChoice | None
     auto: tuple[str, ...]
     warnings: tuple[str, ...] = ()
+    delays: tuple[DelayChoice, ...] = ()
 
     def to_dict(self) -> dict:
         return {
-            "tau": self.tau, "dim": self.dim, "theiler": self.theiler, "auto": list(self.auto),
+            "tau": list(self.tau) if isinstance(self.tau, tuple) else self.tau, "dim": self.dim, "theiler": self.theiler, "auto": list(self.auto),
             "delay": None if self.delay is None else self.delay.to_dict(),
             "dimension": None if self.dimension is None else self.dimension.to_dict(),
             "warnings": list(self.warnings),
+            "delays": [d.to_dict() for d in self.delays],
         }
 
 
 #: The dimension is chosen on at most this many samples (the first ones). False nearest
 #: neighbours over dims 1-10 cost ten neighbour searches over the whole record: 32.5 s for 10^6
-#: Hénon samples against 5.5 s for 2x10^5 (docs/performance.md); 2x10^5 samples resolve the
+#: Hénon samples against 5.5 s for 2x10^5 (docs/performance.md, before the search stopped two
+#: dimensions past the choice and the kd-tree build was parallel); 2x10^5 samples resolve the
 #: dimension of the attractors this package is validated on (the corpus's records have at most
 #: 10^5, so none of its choices changes).
 DIM_MAX_SAMPLES = 200_000
@@ -83,12 +92,16 @@ def default_max_lag(x) -> int:
 def choose_embedding(x, *, tau: int | None = None, dim: int | None = None,
                      theiler: int | None = None, max_lag: int | None = None,
                      dims=range(1, 11), method: str = "fnn", bins: int = 16) -> EmbeddingChoice:
-    """Choose the delay, the embedding dimension and the Theiler window of a scalar series.
+    """Choose the delay, the embedding dimension and the Theiler window of a series.
 
     Parameters
     ----------
-    x : array_like, shape (n,)
-    tau, dim, theiler : int or None
+    x : array_like, shape (n,) or (n, c)
+        One channel, or several sampled at the same times. Several channels get one delay each
+        (each by the one-channel rule), the longest Theiler window of theirs, and one dimension
+        (delays per channel) from the false neighbours of the joint embedding.
+    tau : int, sequence of int (one per channel) or None
+    dim, theiler : int or None
         Give a value to keep it; None chooses it from the data.
     max_lag : int or None
         Largest lag for the mutual information (default `default_max_lag`).
@@ -102,43 +115,65 @@ def choose_embedding(x, *, tau: int | None = None, dim: int | None = None,
     -------
     EmbeddingChoice
     """
-    x = as_series(x)
+    arr = np.asarray(x.to_numpy() if hasattr(x, "to_numpy") else x)
+    several = arr.ndim == 2 and arr.shape[1] > 1
+    x = as_points(arr, name="x") if several else as_series(x)
+    channels = [x[:, j] for j in range(x.shape[1])] if several else [x]
     auto, warn = [], []
     delay = dimension = None
+    delays = ()
     if theiler is None:
-        theiler = default_theiler(x)
+        theiler = max(default_theiler(c) for c in channels)
         auto.append("theiler")
     if tau is None:
-        lag = default_max_lag(x) if max_lag is None else max_lag
-        curve = mutual_information(x, lag, bins=bins)
-        if decorrelation_time(x) <= MAP_LIKE_SAMPLES:
-            # decorrelates within a sample or two (a map, or an undersampled flow): any delay
-            # beyond one sample only discards information
-            delay = DelayChoice(tau=1, rule=f"decorrelation time <= {MAP_LIKE_SAMPLES} samples (map-like)",
-                                fallback=False, curve=curve)
+        chosen = [_choose_delay(c, max_lag, bins) for c in channels]
+        if several:
+            delays = tuple(chosen)
+            tau = check_tau(tuple(d.tau for d in chosen), len(channels))
+            for j, d in enumerate(chosen):
+                warn.extend(f"channel {j}: {w}" for w in d.warnings)
         else:
-            delay = select_delay(curve)
-        tau = delay.tau
+            delay = chosen[0]
+            tau = delay.tau
+            warn.extend(delay.warnings)
         auto.append("tau")
-        warn.extend(delay.warnings)
+    else:
+        tau = check_tau(tau, len(channels))
     if dim is None:
         if method not in ("fnn", "cao"):
             raise ValueError(f"unknown method {method!r}; use 'fnn' or 'cao'")
         xd = x[:DIM_MAX_SAMPLES]  # see DIM_MAX_SAMPLES
         try:
             if method == "fnn":
-                res = false_nearest_neighbors(xd, tau=tau, dims=dims, theiler=theiler)
+                # the dimensions two past the first below the threshold are all the rule and
+                # the plot need (each fraction is the same as in the full run)
+                res = false_nearest_neighbors(xd, tau=tau, dims=dims, theiler=theiler,
+                                              stop_below=FNN_THRESHOLD)
             else:
                 res = cao(xd, tau=tau, dims=dims, theiler=theiler)
         except ValueError as exc:
             raise ValueError(f"choosing the embedding dimension automatically failed: {exc}; "
                              "or give the dimension (dim=, --dim) yourself") from None
-        dimension = select_dimension(res)
-        if xd.size < x.size:
-            dimension = replace(dimension, rule=f"{dimension.rule}, on the first {xd.size:,} of "
-                                                f"{x.size:,} samples")
+        dimension = select_dimension(res, threshold=FNN_THRESHOLD if method == "fnn" else None)
+        if len(xd) < len(x):
+            dimension = replace(dimension, rule=f"{dimension.rule}, on the first {len(xd):,} of "
+                                                f"{len(x):,} samples")
         dim = dimension.dim
         auto.append("dim")
         warn.extend(dimension.warnings)
-    return EmbeddingChoice(tau=int(tau), dim=int(dim), theiler=int(theiler), delay=delay,
-                           dimension=dimension, auto=tuple(auto), warnings=tuple(warn))
+    return EmbeddingChoice(tau=tau, dim=int(dim), theiler=int(theiler), delay=delay,
+                           dimension=dimension, auto=tuple(auto), warnings=tuple(warn),
+                           delays=delays)
+
+
+def _choose_delay(x, max_lag, bins) -> DelayChoice:
+    """The delay of one channel: tau = 1 for a map-like series, else `select_delay` on its
+    mutual information."""
+    lag = default_max_lag(x) if max_lag is None else max_lag
+    curve = mutual_information(x, lag, bins=bins)
+    if decorrelation_time(x) <= MAP_LIKE_SAMPLES:
+        # decorrelates within a sample or two (a map, or an undersampled flow): any delay
+        # beyond one sample only discards information
+        return DelayChoice(tau=1, rule=f"decorrelation time <= {MAP_LIKE_SAMPLES} samples (map-like)",
+                           fallback=False, curve=curve)
+    return select_delay(curve)

@@ -42,7 +42,8 @@ import warnings as _warnings
 import numpy as np
 
 from . import _kernels
-from ._validation import check_int, check_min_length, check_positive
+from ._validation import (check_int, check_min_length, check_positive, check_tau, n_channels,
+                          tau_param, tau_span)
 from .calibration import record_noise, widen
 from .results import LN2, EstimateWarning, SpectrumResult
 from .rosenstein import _embed
@@ -133,16 +134,19 @@ def lyap_spectrum(x, *, dim: int, tau: int = 1, dt: float = 1.0, n_neighbors: in
     Parameters
     ----------
     x : array_like, shape (n,) or (n, c)
-    dim, tau : int
-        Embedding dimension (the number of exponents) and delay (samples).
+    dim : int
+        Embedding dimension: the number of exponents (with c channels, dim delays of each: dim
+        x c exponents).
+    tau : int or sequence of int
+        Delay in samples; several channels may have one delay each.
     dt : float
         Sampling interval (time units).
     n_neighbors : int or None
-        Neighbours per local fit; None: max(2 dim + 2, 10); at least dim + 1.
+        Neighbours per local fit; None: max(2 k + 2, 10) for k exponents; at least k + 1.
     theiler : int or None
         Theiler window (samples); None: `default_theiler`.
     evolve : int or None
-        Samples per local map; None: `tau`.
+        Samples per local map; None: `tau` (the longest, with several).
     ridge : float
         Relative ridge regularisation of the local least-squares fits.
     reverse : bool
@@ -157,24 +161,25 @@ def lyap_spectrum(x, *, dim: int, tau: int = 1, dt: float = 1.0, n_neighbors: in
     SpectrumResult
     """
     dim = check_int(dim, "dim", minimum=1)
-    tau = check_int(tau, "tau", minimum=1)
+    tau = check_tau(tau, n_channels(x))
     dt = check_positive(dt, "dt")
     raw, points, first, _ = _embed(x, dim, tau)
     n = raw.shape[0]
+    k = points.shape[1]  # exponents: dim, or dim per channel times the channels
     auto = []
     if n_neighbors is None:
-        n_neighbors = max(2 * dim + 2, 10)
+        n_neighbors = max(2 * k + 2, 10)
         auto.append("n_neighbors")
-    n_neighbors = check_int(n_neighbors, "n_neighbors", minimum=dim + 1)
+    n_neighbors = check_int(n_neighbors, "n_neighbors", minimum=k + 1)
     if theiler is None:
         theiler = default_theiler(first)
         auto.append("theiler")
     theiler = check_int(theiler, "theiler", minimum=0)
     if evolve is None:
-        evolve = tau
+        evolve = tau_span(tau)
         auto.append("evolve")
     evolve = check_int(evolve, "evolve", minimum=1)
-    need = (dim - 1) * tau + evolve + 2 * (theiler + 1) + n_neighbors + 20 * evolve * n_blocks
+    need = (dim - 1) * tau_span(tau) + evolve + 2 * (theiler + 1) + n_neighbors + 20 * evolve * n_blocks
     check_min_length(n, need, f"dim={dim}, tau={tau}, evolve={evolve}, theiler={theiler}, "
                      f"{n_blocks} blocks of 20 steps", "use a longer record or lower dim or evolve")
     scale = 1.0 / (evolve * dt)
@@ -186,14 +191,14 @@ def lyap_spectrum(x, *, dim: int, tau: int = 1, dt: float = 1.0, n_neighbors: in
     # regularisation test: directions the neighbourhoods do not span are set by the ridge
     stiff = _spectrum(points, theiler, n_neighbors, evolve, ridge * RIDGE_FACTOR, n_blocks)[0]
     sensitivity = np.abs(stiff - fwd) / np.maximum(np.abs(fwd), 0.05)
-    rev = np.full(dim, np.nan)
-    unmatched = np.zeros(dim, bool)
+    rev = np.full(k, np.nan)
+    unmatched = np.zeros(k, bool)
     if reverse:
         _, rpoints, _, _ = _embed(np.ascontiguousarray(np.asarray(raw)[::-1]), dim, tau)
         bwd, bwd_half, _, _ = _spectrum(rpoints, theiler, n_neighbors, evolve, ridge, n_blocks)
         rev = bwd * scale
         rhalf = bwd_half * scale
-        for a in range(dim):
+        for a in range(k):
             gap = np.abs(rev + lam[a])
             b = int(np.argmin(gap))
             tol = max(fwd_half[a] * scale, rhalf[b], sign_tol * abs(lam[a]), 0.05 * scale)
@@ -201,7 +206,7 @@ def lyap_spectrum(x, *, dim: int, tau: int = 1, dt: float = 1.0, n_neighbors: in
     spurious = unmatched & (sensitivity > sign_tol) if reverse else sensitivity > sign_tol
     if spurious.any():
         warn.append(
-            f"{int(spurious.sum())} of {dim} exponents are not determined by the data: they change "
+            f"{int(spurious.sum())} of {k} exponents are not determined by the data: they change "
             f"by more than {sign_tol:.0%} when the fit's regularisation grows {RIDGE_FACTOR:g}-fold"
             + (" and have no sign-reversed counterpart in the time-reversed spectrum" if reverse else "")
             + ". They are flagged spurious: artefacts of the embedding dimension or, for the most "
@@ -213,7 +218,7 @@ def lyap_spectrum(x, *, dim: int, tau: int = 1, dt: float = 1.0, n_neighbors: in
                     "scale of the neighbourhoods (noise?), so no exponent is meaningful; all are "
                     "flagged spurious")
     zero = None
-    cands = [a for a in range(dim) if not spurious[a] and ci[a, 0] <= 0 <= ci[a, 1]]
+    cands = [a for a in range(k) if not spurious[a] and ci[a, 0] <= 0 <= ci[a, 1]]
     if cands:
         zero = min(cands, key=lambda a: abs(lam[a]))
     ky, ky_kind = kaplan_yorke_estimate(lam, spurious)
@@ -226,7 +231,7 @@ def lyap_spectrum(x, *, dim: int, tau: int = 1, dt: float = 1.0, n_neighbors: in
     ci[0] = widen(float(lam[0]), float(ci[0, 0]), float(ci[0, 1]), "spectrum", n, noise=noise)
     for w in warn:
         _warnings.warn(w, EstimateWarning, stacklevel=2)
-    params = dict(dim=dim, tau=tau, dt=dt, n_neighbors=n_neighbors, theiler=theiler,
+    params = dict(dim=dim, tau=tau_param(tau), dt=dt, n_neighbors=n_neighbors, theiler=theiler,
                   evolve=evolve, ridge=ridge, reverse=reverse, sign_tol=sign_tol,
                   n_blocks=n_blocks, fit_residual=residual, noise_fraction=noise, auto=auto)
     return SpectrumResult(exponents=lam, ci95=ci, exponents_reversed=rev, spurious=spurious,

@@ -30,7 +30,8 @@ import warnings as _warnings
 import numpy as np
 
 from . import _kernels
-from ._validation import check_int, check_min_length, check_positive
+from ._validation import (check_int, check_min_length, check_positive, check_tau, n_channels,
+                          tau_param, tau_span)
 from .calibration import record_noise, widen
 from .divergence import short_record
 from .neighbors import metric_code
@@ -53,8 +54,10 @@ def lyap_wolf(x, *, dim: int, tau: int = 1, dt: float = 1.0, evolve: int | None 
     Parameters
     ----------
     x : array_like, shape (n,) or (n, c)
-    dim, tau : int
-        Embedding dimension and delay (samples).
+    dim : int
+        Embedding dimension (per channel).
+    tau : int or sequence of int
+        Delay (samples); with several channels, one delay each may be given.
     dt : float
         Sampling interval (time units).
     evolve : int or None
@@ -79,7 +82,7 @@ def lyap_wolf(x, *, dim: int, tau: int = 1, dt: float = 1.0, evolve: int | None 
     WolfResult
     """
     dim = check_int(dim, "dim", minimum=1)
-    tau = check_int(tau, "tau", minimum=1)
+    tau = check_tau(tau, n_channels(x))
     dt = check_positive(dt, "dt")
     code = metric_code(metric)
     raw, points, first, _ = _embed(x, dim, tau)
@@ -87,7 +90,7 @@ def lyap_wolf(x, *, dim: int, tau: int = 1, dt: float = 1.0, evolve: int | None 
     auto = []
     if evolve is None:
         mp = mean_period(first)
-        evolve = int(math.ceil(mp)) if math.isfinite(mp) else tau
+        evolve = int(math.ceil(mp)) if math.isfinite(mp) else tau_span(tau)
         auto.append("evolve")
     evolve = check_int(evolve, "evolve", minimum=1)
     if theiler is None:
@@ -108,7 +111,7 @@ def lyap_wolf(x, *, dim: int, tau: int = 1, dt: float = 1.0, evolve: int | None 
         raise ValueError(f"need 0 <= scale_min < scale_max, got {scale_min} and {scale_max}")
     max_angle = check_positive(max_angle, "max_angle")
     n_candidates = check_int(n_candidates, "n_candidates", minimum=1)
-    need = (dim - 1) * tau + 20 * evolve + 2 * (theiler + 1) + 20
+    need = (dim - 1) * tau_span(tau) + 20 * evolve + 2 * (theiler + 1) + 20
     check_min_length(n, need, f"dim={dim}, tau={tau}, evolve={evolve}, theiler={theiler} "
                      "(20 evolution steps)", "use a longer record or lower evolve, dim or tau")
     m = points.shape[0]
@@ -159,7 +162,7 @@ def lyap_wolf(x, *, dim: int, tau: int = 1, dt: float = 1.0, evolve: int | None 
         lam = lo = hi = float("nan")
     for w in warn:
         _warnings.warn(w, EstimateWarning, stacklevel=2)
-    params = dict(dim=dim, tau=tau, dt=dt, evolve=evolve, theiler=theiler, scale_min=scale_min,
+    params = dict(dim=dim, tau=tau_param(tau), dt=dt, evolve=evolve, theiler=theiler, scale_min=scale_min,
                   scale_max=scale_max, max_angle=max_angle, n_candidates=n_candidates,
                   metric=metric, noise_fraction=noise, auto=auto)
     return short_record(WolfResult(

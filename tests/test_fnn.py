@@ -107,3 +107,19 @@ def test_the_dimension_of_a_long_record_is_chosen_on_its_first_samples(monkeypat
     assert long_.dim == short.dim == 2  # Hénon: two dimensions
     assert long_.dimension.rule.endswith("on the first 2,500 of 6,000 samples")
     np.testing.assert_array_equal(long_.dimension.values, short.dimension.values)
+
+
+def test_stopping_early_keeps_the_fractions_and_the_choice():
+    # false_nearest_neighbors(stop_below=): the dimensions it computes have the fractions of the
+    # full run, and select_dimension chooses the same dimension from the shorter curve
+    from nolds_sc import datasets
+    from nolds_sc.fnn import FNN_THRESHOLD, STOP_EXTRA_DIMS, false_nearest_neighbors, select_dimension
+
+    x = datasets.henon(5000, random_state=2)[:, 0]
+    full = false_nearest_neighbors(x, tau=1, dims=range(1, 9), theiler=4)
+    short = false_nearest_neighbors(x, tau=1, dims=range(1, 9), theiler=4, stop_below=FNN_THRESHOLD)
+    k = len(short.dims)
+    chosen = select_dimension(full, threshold=FNN_THRESHOLD).dim
+    assert k == chosen + STOP_EXTRA_DIMS < len(full.dims)
+    assert list(short.fraction) == list(full.fraction[:k])
+    assert select_dimension(short, threshold=FNN_THRESHOLD).dim == chosen

@@ -124,7 +124,7 @@ def _column(text: str):
     return int(text) if text.lstrip("-").isdigit() else text
 
 
-def _add_input(p, many=False):
+def _add_input(p, many=False, several=False):
     if many:
         p.add_argument("file", metavar="FILE", nargs="+",
                        help="CSV, whitespace text (.txt/.dat) or .npy record; several files or a "
@@ -133,7 +133,9 @@ def _add_input(p, many=False):
         p.add_argument("file", metavar="FILE",
                        help="CSV, whitespace text (.txt/.dat) or .npy record")
     p.add_argument("--column", type=_column, default=None,
-                   help="column name or 0-based index (default: first non-time column)")
+                   help="column name or 0-based index (default: first non-time column)"
+                        + ("; several, comma-separated (--column x,y), are embedded together, "
+                           "each with its own delay" if several else ""))
     g = p.add_mutually_exclusive_group()
     g.add_argument("--time-column", type=_column, default=None,
                    help="time column (default: one named t, time, time_s or t_s, if any)")
@@ -141,17 +143,34 @@ def _add_input(p, many=False):
                    help="sampling interval in time units (default: from the time column, else 1)")
 
 
-def _add_embedding(p, names=("dim", "tau", "theiler")):
-    """--dim / --tau / --theiler, each an integer or "auto" (the default: chosen from the data)."""
-    helps = {"dim": ("M|auto", "embedding dimension (default: auto, false nearest neighbours)"),
+def _auto_taus(text: str):
+    """--tau of a command that embeds several channels: T, T1,T2,... (one per channel) or auto."""
+    if "," not in text:
+        return _auto_int(text, 1)
+    parts = [_auto_int(t.strip(), 1) for t in text.split(",")]
+    if None in parts:
+        raise argparse.ArgumentTypeError(f"expected integers >= 1 (one per channel), got {text!r}")
+    return tuple(parts)
+
+
+def _add_embedding(p, names=("dim", "tau", "theiler"), several=False):
+    """--dim / --tau / --theiler, each an integer or "auto" (the default: chosen from the data).
+    `several`: the command embeds several channels (--column a,b), and --tau may give one delay
+    per channel."""
+    helps = {"dim": ("M|auto", "embedding dimension (default: auto, false nearest neighbours)"
+                               + ("; with several channels, delays per channel" if several else "")),
              "tau": ("T|auto", "delay in samples (default: auto, mutual information)"),
              "theiler": ("W|auto", "Theiler window in samples (default: auto, the larger of the "
                                    "mean period and the 1/e autocorrelation time)")}
+    if several:
+        helps["tau"] = ("T|T1,T2|auto", "delay in samples, or one per channel of --column a,b "
+                                        "(default: auto, mutual information, each channel's own)")
     minimum = {"dim": 1, "tau": 1, "theiler": 0}
     for name in names:
         metavar, text = helps[name]
-        p.add_argument(f"--{name}", type=lambda v, m=minimum[name]: _auto_int(v, m), default=None,
-                       metavar=metavar, help=text)
+        kind = (_auto_taus if several and name == "tau"
+                else (lambda v, m=minimum[name]: _auto_int(v, m)))
+        p.add_argument(f"--{name}", type=kind, default=None, metavar=metavar, help=text)
 
 
 def _add_batch(p, table=True):
@@ -181,11 +200,12 @@ def build_parser() -> argparse.ArgumentParser:
     sub.required = True
     p = sub.add_parser(
         "lyap", help="largest Lyapunov exponent (Rosenstein et al. 1993)",
-        description="Largest Lyapunov exponent of one column of FILE, with its divergence curve, "
+        description="Largest Lyapunov exponent of one column of FILE (or of several embedded "
+                    "together, --column x,y), with its divergence curve, "
                     "an automatically chosen fit range, a 95 % interval and warnings.",
         epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
-    _add_input(p, many=True)
-    _add_embedding(p)
+    _add_input(p, many=True, several=True)
+    _add_embedding(p, several=True)
     p.add_argument("--max-steps", type=_int_at_least(2), default=None,
                    help="steps to follow neighbours (default: until the curve saturates)")
     p.add_argument("--fit", type=_fit_range, default=None, metavar="K0:K1",
@@ -226,8 +246,8 @@ def build_parser() -> argparse.ArgumentParser:
                     "(Eckmann et al. 1986, Sano & Sawada 1985), each with a 95 % interval, a "
                     "spurious-exponent screen (time reversal and regularisation), the zero "
                     "exponent of a flow and the Kaplan-Yorke dimension.")
-    _add_input(p)
-    _add_embedding(p)
+    _add_input(p, several=True)
+    _add_embedding(p, several=True)
     p.add_argument("--neighbors", type=_int_at_least(1), default=None,
                    help="neighbours per local fit")
     p.add_argument("--evolve", type=_int_at_least(1), default=None,
@@ -368,7 +388,7 @@ def _fmt(v, digits=4):
 def _lyap_json(res, ts, emb) -> dict:
     d = res.to_dict()
     params = dict(d["params"])
-    params["column"] = ts.columns[0]
+    params["column"] = _column_param(ts)
     params["dt_source"] = ts.dt_source
     params["auto"] = list(emb.auto) + [a for a in params["auto"] if a not in emb.auto]
     out = {
@@ -400,6 +420,8 @@ def _embedding_lines(emb) -> list:
     lines = []
     if emb.delay is not None:
         lines.append(f"  delay      tau={emb.tau} by {emb.delay.rule}")
+    for j, d in enumerate(emb.delays):  # several channels, one delay each
+        lines.append(f"  delay      channel {j}: tau={d.tau} by {d.rule}")
     if emb.dimension is not None:
         lines.append(f"  dimension  dim={emb.dim} by {emb.dimension.method}: {emb.dimension.rule}")
     return lines
@@ -409,7 +431,7 @@ def _lyap_text(res, ts, emb, extra=(), surr_line=None) -> str:
     p = res.params
     auto = set(p.get("auto", [])) | set(emb.auto)
     title = "Rosenstein 1993" if res.method == "rosenstein" else "Kantz 1994"
-    lines = [f"Largest Lyapunov exponent ({title}) of column {ts.columns[0]!r} in {ts.path}"]
+    lines = [f"Largest Lyapunov exponent ({title}) of {_columns_label(ts)} in {ts.path}"]
     if math.isfinite(res.exponent):
         lo, hi = res.ci95
         lines.append(f"  exponent   {_fmt(res.exponent)} nats per time unit   "
@@ -437,7 +459,7 @@ def _lyap_text(res, ts, emb, extra=(), surr_line=None) -> str:
         lines.append("  fit        none")
     def tag(name):
         return " (auto)" if name in auto else ""
-    lines.append(f"  params     dim={p['dim']}{tag('dim')} tau={p['tau']}{tag('tau')} "
+    lines.append(f"  params     dim={p['dim']}{tag('dim')} tau={_tau_text(p['tau'])}{tag('tau')} "
                  f"theiler={p['theiler']}{tag('theiler')} "
                  f"dt={_fmt(p['dt'], 6)} ({ts.dt_source}) max_steps={p['max_steps']}{tag('max_steps')} "
                  f"metric={p['metric']}")
@@ -599,21 +621,46 @@ def _check_outputs(args, inputs):
                                "give each output its own path")
 
 
-def _read(args):
+def _read(args, several=False):
+    """The record of `args.file`. `several`: the command embeds several channels together, and
+    --column takes a comma-separated list of them (`--column x,y`)."""
     from ..io import read_series
 
     if isinstance(args.column, list):
         raise CLIError("give one --column")
+    column = args.column
+    if several and isinstance(column, str) and "," in column:
+        column = [_column(c.strip()) for c in column.split(",")]
+        if len(set(column)) < len(column):
+            raise CLIError(f"--column {args.column} names a column twice; give each channel once")
     try:
-        return read_series(args.file, column=args.column, time_column=args.time_column,
+        return read_series(args.file, column=column, time_column=args.time_column,
                            dt=args.dt, time_as_data=False)
     except ValueError as exc:
-        if isinstance(args.column, str) and "," in args.column and "unknown column" in str(exc):
+        if isinstance(column, str) and "," in column and "unknown column" in str(exc):
             raise CLIError(
-                f"{exc}. This command analyses one column; to embed several channels together "
-                "use the library (e.g. nolds_sc.lyap_rosenstein on the (n, c) array of "
-                "read_series(path, column=['a', 'b']))") from None
+                f"{exc}. This command analyses one column (`lyap` and `lyapspec` embed several "
+                "together: --column a,b)") from None
         raise
+
+
+def _columns_label(ts) -> str:
+    """"column 'x'" or "columns 'x', 'y'" for the text output's first line."""
+    if len(ts.columns) == 1:
+        return f"column {ts.columns[0]!r}"
+    return "columns " + ", ".join(repr(c) for c in ts.columns)
+
+
+def _column_param(ts):
+    """The params entry "column": the name, or the list of names of several channels."""
+    return ts.columns[0] if len(ts.columns) == 1 else list(ts.columns)
+
+
+def _tau_text(tau):
+    """A delay for text and tables: "18", or "18,16" for one per channel (None stays None)."""
+    if tau is None:
+        return None
+    return ",".join(str(t) for t in tau) if isinstance(tau, (tuple, list)) else str(tau)
 
 
 def _emit(args, payload: dict, text: str, outputs: dict):
@@ -639,7 +686,10 @@ def _cmd_lyap(args) -> int:
                 raise CLIError(f"--{opt} applies to --method rosenstein only, not "
                                f"{args.method}; leave it out")
             options[opt] = {"on": True, "off": False}.get(getattr(args, opt), getattr(args, opt))
-    ts = _read(args)
+    ts = _read(args, several=True)
+    if args.surrogates and ts.data.ndim == 2:
+        raise CLIError("--surrogates takes one --column: the surrogates (IAAFT) are made one "
+                       "channel at a time, which would break the channels' cross-correlation")
     _check_fit(args, len(ts))
     if args.method == "wolf":
         return _cmd_wolf(args, ts)
@@ -655,7 +705,7 @@ def _cmd_lyap(args) -> int:
         emb = choose_embedding(ts.data, tau=args.tau, dim=args.dim, theiler=args.theiler)
         _check_fit(args, len(ts), emb)
         estimator = lyap_kantz if args.method == "kantz" else lyap_rosenstein
-        stage(f"dim={emb.dim}, tau={emb.tau}; " + (
+        stage(f"dim={emb.dim}, tau={_tau_text(emb.tau)}; " + (
             "Rosenstein, then the cross-check (Kantz, the spectrum, one dimension higher)"
             if cross else f"{args.method.capitalize()}"))
         if cross:  # the same Rosenstein estimate, with Kantz and the spectrum beside it
@@ -762,7 +812,7 @@ def _check_fit(args, n, emb=None):
     need = min_length(dim=emb.dim, tau=emb.tau, theiler=emb.theiler, max_steps=b)
     if need > n:
         raise CLIError(f"--fit {a}:{b}: following neighbours for {b:,} steps with dim={emb.dim}, "
-                       f"tau={emb.tau}, theiler={emb.theiler} needs {need:,} samples, the record "
+                       f"tau={_tau_text(emb.tau)}, theiler={emb.theiler} needs {need:,} samples, the record "
                        f"has {n:,}; end the fit range at step {max(b - (need - n), 0):,} or below "
                        "(or lower dim, tau or theiler)")
 
@@ -852,7 +902,7 @@ def _cmd_wolf(args, ts) -> int:
 
         surr = surrogate_test(ts.data, exponent, n_surrogates=args.surrogates, random_state=0)
     d = res.to_dict()
-    params = dict(d["params"], column=ts.columns[0], dt_source=ts.dt_source,
+    params = dict(d["params"], column=_column_param(ts), dt_source=ts.dt_source,
                   auto=list(emb.auto) + list(d["params"]["auto"]))
     payload = {
         "file": ts.path, "method": "wolf", "exponent": d["exponent"],
@@ -869,7 +919,7 @@ def _cmd_wolf(args, ts) -> int:
         payload["surrogates"], surr_line, notes = _surrogate_report(surr)
         payload["warnings"].extend(notes)
     p = res.params
-    lines = [f"Largest Lyapunov exponent (Wolf et al. 1985) of column {ts.columns[0]!r} in {ts.path}"]
+    lines = [f"Largest Lyapunov exponent (Wolf et al. 1985) of {_columns_label(ts)} in {ts.path}"]
     if math.isfinite(res.exponent):
         lines.append(f"  exponent   {_fmt(res.exponent)} nats per time unit   95 % interval "
                      f"[{_fmt(res.ci95[0])}, {_fmt(res.ci95[1])}]")
@@ -880,7 +930,7 @@ def _cmd_wolf(args, ts) -> int:
     lines.append(f"  steps      {res.n_points:,} evolutions of {p['evolve']} samples: "
                  f"{res.n_replacements:,} replaced, {res.n_kept:,} kept, {res.n_failed:,} failed; "
                  f"memory {res.memory:.2f}")
-    lines.append(f"  params     dim={p['dim']} tau={p['tau']} theiler={p['theiler']} dt={_fmt(p['dt'], 6)} "
+    lines.append(f"  params     dim={p['dim']} tau={_tau_text(p['tau'])} theiler={p['theiler']} dt={_fmt(p['dt'], 6)} "
                  f"scales [{p['scale_min']:.3g}, {p['scale_max']:.3g}] max_angle={p['max_angle']:g}")
     if surr_line:
         lines.append(surr_line)
@@ -907,7 +957,7 @@ def _cmd_consensus(args, ts) -> int:
         warnings.simplefilter("ignore", EstimateWarning)
         stage(f"choosing the embedding of {len(ts):,} samples")
         emb = choose_embedding(ts.data, tau=args.tau, dim=args.dim, theiler=args.theiler)
-        stage(f"dim={emb.dim}, tau={emb.tau}; the consensus members (Rosenstein, Kantz, the "
+        stage(f"dim={emb.dim}, tau={_tau_text(emb.tau)}; the consensus members (Rosenstein, Kantz, the "
               "spectrum, each one dimension higher too)")
         res = lyap_consensus(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler)
     stage("done")
@@ -927,7 +977,7 @@ def _cmd_consensus(args, ts) -> int:
         consensus={k: d[k] for k in ("determined", "reason", "trusted", "members", "params")})
     payload["warnings"] = list(payload.get("warnings", [])) + list(res.warnings)
     lines = [f"Largest Lyapunov exponent (consensus of Rosenstein, Kantz and the spectrum) of "
-             f"column {ts.columns[0]!r} in {ts.path}"]
+             f"{_columns_label(ts)} in {ts.path}"]
     if res.determined:
         lines.append(f"  exponent   {_fmt(res.exponent)} nats per time unit   95 % interval "
                      f"[{_fmt(res.ci95[0])}, {_fmt(res.ci95[1])}]")
@@ -942,7 +992,7 @@ def _cmd_consensus(args, ts) -> int:
         val = (f"{_fmt(m['exponent'])} [{_fmt(m['ci95'][0])}, {_fmt(m['ci95'][1])}]"
                if math.isfinite(m["exponent"]) else "none")
         lines.append(f"  member     {m['name']:<17} dim={m['dim']}  {val}  ({m['status']})")
-    lines.append(f"  params     dim={emb.dim} tau={emb.tau} theiler={res.params['theiler']} "
+    lines.append(f"  params     dim={emb.dim} tau={_tau_text(emb.tau)} theiler={res.params['theiler']} "
                  f"dt={_fmt(ts.dt, 6)} ({ts.dt_source})")
     lines.extend(_embedding_lines(emb))
     notes = payload["warnings"]
@@ -957,14 +1007,14 @@ def _cmd_lyapspec(args) -> int:
     from ..spectrum_lyap import lyap_spectrum
 
     _check_outputs(args, [args.file])
-    ts = _read(args)
+    ts = _read(args, several=True)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", EstimateWarning)
         emb = choose_embedding(ts.data, tau=args.tau, dim=args.dim, theiler=args.theiler)
         res = lyap_spectrum(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler,
                             n_neighbors=args.neighbors, evolve=args.evolve)
     d = res.to_dict()
-    params = dict(d["params"], column=ts.columns[0], dt_source=ts.dt_source,
+    params = dict(d["params"], column=_column_param(ts), dt_source=ts.dt_source,
                   auto=list(emb.auto) + list(d["params"]["auto"]))
     payload = {
         "file": ts.path, "method": "local-linear-qr", "exponents": d["exponents"],
@@ -975,8 +1025,8 @@ def _cmd_lyapspec(args) -> int:
         "n_points": d["n_points"], "selection": emb.to_dict(),
         "warnings": list(ts.notes) + list(emb.warnings) + list(d["warnings"]),
     }
-    lines = [f"Lyapunov spectrum of column {ts.columns[0]!r} in {ts.path} "
-             f"(dim={emb.dim}, tau={emb.tau}, evolve={res.params['evolve']})"]
+    lines = [f"Lyapunov spectrum of {_columns_label(ts)} in {ts.path} "
+             f"(dim={emb.dim}, tau={_tau_text(emb.tau)}, evolve={res.params['evolve']})"]
     for a, (lam, (lo, hi)) in enumerate(zip(res.exponents, res.ci95)):
         tags = []
         if res.spurious[a]:
@@ -1285,7 +1335,7 @@ def _lyap_row(path, d) -> dict:
     row = {"file": path, "method": d.get("method"), "exponent": d.get("exponent"),
            "ci95_low": lo, "ci95_high": hi, "exponent_bits": d.get("exponent_bits"),
            "exponent_per_sample": d.get("exponent_per_sample"), "dim": p.get("dim"),
-           "tau": p.get("tau"), "theiler": p.get("theiler"), "dt": p.get("dt"),
+           "tau": _tau_text(p.get("tau")), "theiler": p.get("theiler"), "dt": p.get("dt"),
            "divergence": d.get("divergence"), "r2": (d.get("fit") or {}).get("r2"),
            "n_points": d.get("n_points"), "n_warnings": len(d.get("warnings", [])),
            "warnings": " | ".join(d.get("warnings", []))}
@@ -1406,7 +1456,7 @@ def _batch_text(rows, report) -> str:
             continue
         ci = f"[{_fmt(r['ci95_low'])}, {_fmt(r['ci95_high'])}]"
         lines.append(f"{r['file']:<34} {_fmt(r['exponent']):>9} {ci:>21} {r['dim']:>3} "
-                     f"{r['tau']:>3} {r['theiler']:>7}  {str(r['divergence'] or '-'):<15} "
+                     f"{str(r['tau']):>3} {r['theiler']:>7}  {str(r['divergence'] or '-'):<15} "
                      f"{r['n_warnings']}")
     lines.append("exponents in nats per time unit of each file; warnings: count (see --json or "
                  "--table for the text)")
