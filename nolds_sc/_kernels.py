@@ -157,9 +157,13 @@ def kdtree_build(points, leaf_size):
     n, d = points.shape
     perm = np.arange(n)
     work = points.copy()
-    # the top of the tree, serially; subtrees of <= n/16 rows deferred
+    # the top of the tree, serially; subtrees of <= n/16 rows deferred. Each deferred subtree
+    # has more than defer_size / 2 rows (its parent had more than defer_size), so there are
+    # fewer than 2 n / defer_size + 1 of them, and the slots below hold the top nodes plus every
+    # subtree's own bound (_max_nodes of its rows)
     defer_size = max(n // 16, 4 * leaf_size)
-    max_nodes = _max_nodes(n, leaf_size)
+    max_deferred = 2 * n // defer_size + 2
+    max_nodes = _max_nodes(n, leaf_size) + 5 * max_deferred
     start = np.empty(max_nodes, np.int64)
     end = np.empty(max_nodes, np.int64)
     left = np.full(max_nodes, -1, np.int64)
@@ -178,21 +182,8 @@ def kdtree_build(points, leaf_size):
     base[0] = n_top
     for t in range(n_def):
         base[t + 1] = base[t] + _max_nodes(end[roots[t]] - start[roots[t]], leaf_size)
-    total = base[n_def]
-    if total > max_nodes:  # (the bound of the whole tree is not the sum of the subtrees')
-        start2 = np.empty(total, np.int64)
-        end2 = np.empty(total, np.int64)
-        left2 = np.full(total, -1, np.int64)
-        right2 = np.full(total, -1, np.int64)
-        lo2 = np.empty((total, d))
-        hi2 = np.empty((total, d))
-        start2[:n_top] = start[:n_top]
-        end2[:n_top] = end[:n_top]
-        left2[:n_top] = left[:n_top]
-        right2[:n_top] = right[:n_top]
-        lo2[:n_top] = lo[:n_top]
-        hi2[:n_top] = hi[:n_top]
-        start, end, left, right, lo, hi = start2, end2, left2, right2, lo2, hi2
+    if base[n_def] > max_nodes:
+        raise RuntimeError("kdtree_build: node bound exceeded")  # cannot happen (see above)
     used = np.empty(n_def, np.int64)
     for t in prange(n_def):
         no_defer = np.zeros(1, np.int64)
