@@ -140,6 +140,13 @@ def _max_nodes(n, leaf_size):
     return 2 * (n // max(1, (leaf_size + 1) // 2)) + 3
 
 
+@njit(cache=True)
+def _node_arrays(count, d):
+    """start, end, left, right (-1: none), lo, hi for `count` nodes of a d-dimensional tree."""
+    return (np.empty(count, np.int64), np.empty(count, np.int64), np.full(count, -1, np.int64),
+            np.full(count, -1, np.int64), np.empty((count, d)), np.empty((count, d)))
+
+
 @njit(parallel=True, cache=True)
 def kdtree_build(points, leaf_size):
     """Build a kd-tree over the rows of `points` (n, d).
@@ -164,12 +171,7 @@ def kdtree_build(points, leaf_size):
     defer_size = max(n // 16, 4 * leaf_size)
     max_deferred = 2 * n // defer_size + 2
     max_nodes = _max_nodes(n, leaf_size) + 5 * max_deferred
-    start = np.empty(max_nodes, np.int64)
-    end = np.empty(max_nodes, np.int64)
-    left = np.full(max_nodes, -1, np.int64)
-    right = np.full(max_nodes, -1, np.int64)
-    lo = np.empty((max_nodes, d))
-    hi = np.empty((max_nodes, d))
+    start, end, left, right, lo, hi = _node_arrays(max_nodes, d)
     start[0] = 0
     end[0] = n
     deferred = np.zeros(max_nodes + 1, np.int64)
@@ -195,12 +197,7 @@ def kdtree_build(points, leaf_size):
     for t in range(n_def):
         n_nodes += used[t] - base[t]
     n_nodes += n_top - 1
-    new_start = np.empty(n_nodes, np.int64)
-    new_end = np.empty(n_nodes, np.int64)
-    new_left = np.full(n_nodes, -1, np.int64)
-    new_right = np.full(n_nodes, -1, np.int64)
-    new_lo = np.empty((n_nodes, d))
-    new_hi = np.empty((n_nodes, d))
+    new_start, new_end, new_left, new_right, new_lo, new_hi = _node_arrays(n_nodes, d)
     old_of = np.empty(256, np.int64)
     new_of = np.empty(256, np.int64)
     top = 0
