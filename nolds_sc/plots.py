@@ -117,16 +117,14 @@ def plot_spectrum_lyap(result, ax=None, *, time_unit: str = "time units"):
 
 def _label_without_overlap(ax, points, fontsize="x-small"):
     """Annotate (x, y, text) points, each label raised above the ones it would overprint."""
-    fig = ax.figure
-    fig.canvas.draw()  # the transforms and text extents need a laid-out figure
-    renderer = fig.canvas.get_renderer()
+    ax.figure.draw_without_rendering()  # the transforms and text extents need a laid-out figure
     placed = []
     for x, y, text in points:
         dy = 4
         while True:
             t = ax.annotate(text, (x, y), textcoords="offset points", xytext=(4, dy),
                             fontsize=fontsize)
-            box = t.get_window_extent(renderer).expanded(1.05, 1.1)
+            box = t.get_window_extent().expanded(1.05, 1.1)  # (any backend's renderer)
             if not any(box.overlaps(o) for o in placed) or dy > 200:
                 placed.append(box)
                 break

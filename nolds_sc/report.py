@@ -123,10 +123,7 @@ def build_report(ts, *, phase=None, period=None, surrogates: int = 19, progress=
     dict written as summary.json. `phase` (an angle series) or `period` choose a stroboscopic
     section; otherwise a plane section of the delay embedding is used.
     """
-    import matplotlib
-
-    matplotlib.use("Agg", force=True)
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # whatever the caller's backend: figures are closed here
 
     from . import plots
     from .kantz import lyap_kantz

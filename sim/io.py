@@ -71,7 +71,8 @@ def write_csv(record: SimRecord, path, *, columns=CSV_COLUMNS, digits: int = 7,
     _atomic_savetxt(path, cols, data, fmt)
 
 
-def _umask() -> int:
+def current_umask() -> int:
+    """The process umask (read without changing it for longer than the call)."""
     mask = os.umask(0)
     os.umask(mask)
     return mask
@@ -87,7 +88,7 @@ def atomic_write(path, write, suffix: str = "") -> None:
     except OSError as exc:
         raise OSError(exc.errno, exc.strerror, path) from None
     try:
-        os.chmod(tmp, 0o666 & ~_umask())
+        os.chmod(tmp, 0o666 & ~current_umask())
         with os.fdopen(fd, "w", newline="\n") as fh:
             write(fh)
         os.replace(tmp, path)

@@ -51,7 +51,7 @@ import traceback
 from dataclasses import dataclass
 from typing import Callable, Iterable, Mapping, Sequence
 
-from .io import atomic_write
+from .io import current_umask, atomic_write
 from .params import SimParams
 
 __all__ = ["expand_grid", "SweepSettings", "point_key", "run_point", "sweep", "write_table",
@@ -633,10 +633,7 @@ def plot_sweep(rows: Sequence[dict], path: str, *, x: str = "omega0_rad_s",
                y: str = "gt_exponent_nats_s") -> None:
     """Ground truth (+- 2 batch-means standard errors) against ``x``, one line per combination
     of the other varied parameters; points that did not converge are drawn hollow."""
-    import matplotlib
-
-    matplotlib.use("Agg", force=True)
-    import matplotlib.pyplot as plt
+    from matplotlib.figure import Figure  # no pyplot: the caller's backend is left alone
 
     ok = [r for r in rows if r.get("status") == "ok" and r.get(y) is not None]
     varied = [c for c in _columns(rows) if c not in (x, "key", "status", "error")
@@ -646,7 +643,8 @@ def plot_sweep(rows: Sequence[dict], path: str, *, x: str = "omega0_rad_s",
     groups: dict[tuple, list[dict]] = {}
     for r in ok:
         groups.setdefault(tuple(str(r.get(c)) for c in varied), []).append(r)
-    fig, ax = plt.subplots(figsize=(7.5, 4.8), layout="constrained")
+    fig = Figure(figsize=(7.5, 4.8), layout="constrained")
+    ax = fig.subplots()
     for g, rs in sorted(groups.items()):
         rs = sorted(rs, key=lambda r: float(r[x]))
         xs = [float(r[x]) for r in rs]
@@ -668,7 +666,6 @@ def plot_sweep(rows: Sequence[dict], path: str, *, x: str = "omega0_rad_s",
     ax.legend(fontsize=8)
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=120)
-    plt.close(fig)
     _atomic_bytes(path, buf.getvalue())
 
 
@@ -679,6 +676,7 @@ def _atomic_bytes(path: str, data: bytes) -> None:
     except OSError as exc:
         raise OSError(exc.errno, exc.strerror, path) from None
     try:
+        os.chmod(tmp, 0o666 & ~current_umask())  # mkstemp makes 0600: follow the umask
         with os.fdopen(fd, "wb") as fh:
             fh.write(data)
         os.replace(tmp, path)

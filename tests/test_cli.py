@@ -429,3 +429,29 @@ def test_start_up_imports_only_what_a_command_needs():
     for name in nolds_sc.__all__:
         assert getattr(nolds_sc, name) is not None, name
     assert set(nolds_sc.__all__) <= set(dir(nolds_sc))
+
+
+def test_outputs_follow_the_umask(tmp_path, capsys):
+    # issue #17: outputs were created 0600 (mkstemp's mode) whatever the umask
+    src = os.path.join(DATA, "henon.txt")
+    old = os.umask(0o022)
+    try:
+        curve = tmp_path / "curve.csv"
+        assert main(["lyap", src, "--dim", "2", "--tau", "1", "--no-cross-check",
+                     "--curve", str(curve)]) == 0
+        assert oct(os.stat(curve).st_mode & 0o777) == oct(0o644)
+        os.umask(0o027)
+        again = tmp_path / "again.csv"
+        assert main(["lyap", src, "--dim", "2", "--tau", "1", "--no-cross-check",
+                     "--curve", str(again)]) == 0
+        assert oct(os.stat(again).st_mode & 0o777) == oct(0o640)
+    finally:
+        os.umask(old)
+    from sim.sweep import _atomic_bytes
+
+    old = os.umask(0o022)
+    try:
+        _atomic_bytes(str(tmp_path / "fig.png"), b"x")
+        assert oct(os.stat(tmp_path / "fig.png").st_mode & 0o777) == oct(0o644)
+    finally:
+        os.umask(old)

@@ -4,6 +4,7 @@ import json
 import os
 import shutil
 import subprocess
+import sys
 
 import pytest
 
@@ -118,3 +119,28 @@ def test_report_opens_with_the_verdict_and_the_main_figure_and_captions_say_what
     assert html.index('src="rosenstein.png"') < first_h2
     for f in FIGURES:
         assert f"<figcaption>{FIGURE_CAPTIONS[f].split(';')[0]}" in html.replace("&#x27;", "'"), f
+
+
+def test_the_library_leaves_the_callers_matplotlib_backend_alone(tmp_path):
+    # issue #17: build_report and sim's plot_sweep switched a notebook's backend to Agg
+    code = f"""
+import matplotlib
+matplotlib.use("svg")
+from nolds_sc import datasets
+from nolds_sc.io import TimeSeries
+from nolds_sc.report import build_report
+from sim.sweep import plot_sweep
+x = datasets.lorenz(8000, random_state=0)[:, 0]
+ts = TimeSeries(data=x, columns=("x",), dt=0.01, dt_source="given", time_column=None, t0=0.0,
+                path="lorenz")
+files, _ = build_report(ts, surrogates=0)
+plot_sweep([dict(status="ok", omega0_rad_s=25.0, gt_exponent_nats_s=1.0, gt_converged=True)],
+           {str(tmp_path / "sweep.png")!r})
+print(matplotlib.get_backend(), len(files))
+"""
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         env={k: v for k, v in os.environ.items() if k != "MPLBACKEND"})
+    assert out.returncode == 0, out.stderr[-2000:]
+    backend, n_files = out.stdout.split()
+    assert backend == "svg" and int(n_files) > 5
+    assert (tmp_path / "sweep.png").read_bytes()[:4] == b"\x89PNG"

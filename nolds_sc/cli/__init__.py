@@ -518,6 +518,8 @@ def _write_all(outputs: dict[str, bytes]) -> None:
     _check_interrupt()
     staged = []
     path = None
+    mask = os.umask(0)
+    os.umask(mask)
     try:
         for path, content in outputs.items():
             directory = os.path.dirname(os.path.abspath(path))
@@ -527,6 +529,7 @@ def _write_all(outputs: dict[str, bytes]) -> None:
                 raise CLIError(f"cannot write {path}: it is a directory; give a file name")
             fd, tmp = tempfile.mkstemp(prefix=".nolds-sc-", dir=directory)
             staged.append((tmp, path))
+            os.chmod(tmp, 0o666 & ~mask)  # mkstemp makes 0600: follow the umask as any tool does
             with os.fdopen(fd, "wb") as fh:
                 fh.write(content)
         for tmp, path in staged:
@@ -1060,6 +1063,9 @@ def _cmd_report(args) -> int:
         phase = read_series(args.file, column=args.phase_column, time_column=args.time_column,
                             dt=args.dt, time_as_data=False).data
     t0 = time.perf_counter()
+    import matplotlib
+
+    matplotlib.use("Agg", force=True)  # the command draws off screen (the library keeps the backend)
 
     def progress(stage):
         if not args.quiet:
