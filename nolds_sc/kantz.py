@@ -8,7 +8,8 @@ neighbours j, |i - j| > theiler, within distance r (the `max_neighbors` nearest 
 stretching curve S_r(k) = < ln( mean_{j in U_i(r)} ||X[i+k] - X[j+k]|| ) >_i grows with slope
 lambda in its scaling region. Each radius gets its own curve, scaling-region fit and interval
 (the machinery of `nolds_sc.divergence`); the exponent is the median over the radii that have a
-scaling region, and the interval spans theirs (so it includes the dependence on the radius).
+scaling region (the lower middle one for an even count), and the interval spans theirs (so it
+includes the dependence on the radius).
 
 Averaging the distance inside the logarithm over a neighbourhood, rather than following one
 nearest neighbour, makes the curve less sensitive to the direction of the initial separation;
@@ -91,9 +92,10 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
     Returns
     -------
     LyapunovResult
-        ``method="kantz"``; `exponent` is the median over radii with a scaling region, `ci95`
-        spans their intervals, `curve` and `fit` are those of the radius whose exponent is the
-        median, and `by_radius` lists every radius.
+        ``method="kantz"``; `exponent` is the median over radii with a scaling region (the
+        lower of the two middle ones for an even count), `ci95` spans their intervals, `curve`
+        and `fit` are those of the radius whose exponent it is, and `by_radius` lists every
+        radius.
     """
     dim = check_int(dim, "dim", minimum=1)
     tau = check_tau(tau, n_channels(x))
@@ -107,7 +109,13 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
     auto = []
     theiler, steps, min_steps = default_windows(first, n, theiler, max_steps, auto)
     if fit_range is not None:
-        steps = max(steps, int(fit_range[1]))
+        k0, k1 = (check_int(v, "fit_range", minimum=0) for v in fit_range)
+        if not k0 < k1:
+            raise ValueError(f"fit_range must be (k0, k1) with k0 < k1, got {fit_range!r}")
+        if max_steps is not None and k1 > steps:
+            raise ValueError(f"fit_range ends at k={k1} beyond max_steps={steps}; raise max_steps")
+        fit_range = (k0, k1)
+        steps = max(steps, k1)
     what = (f"dim={dim}, tau={tau}, max_steps={steps}{' (automatic)' if 'max_steps' in auto else ''}, "
             f"theiler={theiler}")
     check_min_length(n, kantz_min_length(dim=dim, tau=tau, theiler=theiler, max_steps=steps),
@@ -145,37 +153,46 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
                   statistic="mean", n_blocks=n_blocks, max_neighbors=max_neighbors,
                   n_refs=int(refs.size), radii=r_arr.tolist(), noise_fraction=noise,
                   auto=auto + ([] if radii_given else ["radii"]))
-    per_radius = []
+    per_radius, emitted = [], []
     flat_steps = bounded_min_steps(first)
     for r, (block, (y, cnt)) in zip(r_arr, zip(blocks, curves)):
-        res = assemble_result(y, cnt, sat, dt=dt, fit_range=fit_range, n_boot=n_boot, rng=rng,
-                              detector=detector, params=params, n_points=int(refs.size),
-                              n_samples=n, notes=[], blocks=block, method="kantz",
-                              bounded_steps=flat_steps)
+        # each radius's warnings are held back: only those of the result returned are emitted,
+        # once (not once per radius)
+        with _warnings.catch_warnings(record=True) as caught:
+            _warnings.simplefilter("always")
+            res = assemble_result(y, cnt, sat, dt=dt, fit_range=fit_range, n_boot=n_boot, rng=rng,
+                                  detector=detector, params=params, n_points=int(refs.size),
+                                  n_samples=n, notes=[], blocks=block, method="kantz",
+                                  bounded_steps=flat_steps)
         per_radius.append((float(r), res))
+        emitted.append([(str(w.message), w.category) for w in caught])
     table = tuple(
         dict(radius=r, exponent=res.exponent, ci95=list(res.ci95),
              scaling_region=bool(res.fit.scaling_region), fit_range=res.fit.range,
              n_references=int(res.curve.counts[0]))
         for r, res in per_radius)
-    good = [(r, res) for r, res in per_radius
+    good = [i for i, (_, res) in enumerate(per_radius)  # indices of the radii that count
             if res.fit.scaling_region and np.isfinite(res.exponent)]
     warn = []
     tail = (noise_msg,) if noise_msg else ()  # after the estimate's own warnings
     if fit_range is not None:
-        good = [(r, res) for r, res in per_radius if np.isfinite(res.exponent)]
+        good = [i for i, (_, res) in enumerate(per_radius) if np.isfinite(res.exponent)]
     if not good:
-        rep = per_radius[len(per_radius) // 2][1]
+        mid = len(per_radius) // 2
+        rep = per_radius[mid][1]
         warn.append("no radius gives a scaling region: " + (rep.warnings[0] if rep.warnings else
                                                             "no exponent can be estimated"))
-        _warn_all(warn + list(tail))
+        _warn_all(warn, rep.warnings, emitted[mid], tail)
         return dataclasses.replace(rep, by_radius=table, warnings=tuple(warn) + rep.warnings + tail)
-    exps = np.array([res.exponent for _, res in good])
+    exps = np.array([per_radius[i][1].exponent for i in good])
     order = np.argsort(exps)
-    rep = good[order[(len(good) - 1) // 2]][1]
-    lam = float(np.median(exps))
-    lo = float(min(res.ci95[0] for _, res in good))
-    hi = float(max(res.ci95[1] for _, res in good))
+    # the median radius (the lower of the two middle ones for an even count): the exponent is
+    # that radius's, so the curve and the fit reported are the ones that gave it
+    pick = good[order[(len(good) - 1) // 2]]
+    rep = per_radius[pick][1]
+    lam = float(rep.exponent)
+    lo = float(min(per_radius[i][1].ci95[0] for i in good))
+    hi = float(max(per_radius[i][1].ci95[1] for i in good))
     if fit_range is None:  # the estimator's bias, measured on the validation corpus
         lo, hi = widen(lam, lo, hi, "kantz", n, noise=noise)
     if len(good) < len(per_radius):
@@ -184,14 +201,20 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
     if len(good) > 1 and (exps.max() - exps.min()) > 0.2 * abs(lam):
         warn.append(f"the exponent depends on the radius ({exps.min():.4g} to {exps.max():.4g} per "
                     "time unit): the scaling is not clean; see by_radius")
-    _warn_all(warn + list(tail))
+    _warn_all(warn, rep.warnings, emitted[pick], tail)
     return short_record(stalled(dataclasses.replace(
         rep, exponent=lam, exponent_per_sample=lam * dt, exponent_bits=lam / LN2, ci95=(lo, hi),
         by_radius=table, params=params, warnings=tuple(warn) + rep.warnings + tail)))
 
 
-def _warn_all(messages):
-    """Emit the median's own warnings (the per-radius curves emitted theirs) as Python warnings,
-    as every other estimator does with every warning it records."""
-    for msg in messages:
+def _warn_all(own, radius, caught, tail):
+    """Emit exactly the warnings the result records, once each and in its order: the
+    estimator's own, those of the radius reported (in the category its curve raised them) and
+    the record's noise note."""
+    category = dict(caught)
+    for msg in own:
+        _warnings.warn(msg, EstimateWarning, stacklevel=3)
+    for msg in radius:
+        _warnings.warn(msg, category.get(msg, EstimateWarning), stacklevel=3)
+    for msg in tail:
         _warnings.warn(msg, EstimateWarning, stacklevel=3)

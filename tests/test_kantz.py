@@ -72,3 +72,48 @@ def test_the_medians_own_warnings_are_python_warnings_too():
     with pytest.warns(EstimateWarning, match="the record carries noise of about"):
         res = lyap_kantz(x, dim=2, tau=1)
     assert any("the record carries noise" in w for w in res.warnings)
+
+
+@pytest.mark.parametrize("record", ["noise", "henon_noisy", "lorenz_short"])
+def test_every_recorded_warning_is_emitted_once_and_nothing_else(record):
+    # issue #17: one warning per radius was emitted, and recorded warnings were not all emitted
+    import warnings
+
+    r = np.random.default_rng(0)
+    x, kw = {"noise": (r.normal(size=5000), dict(dim=3)),
+             "henon_noisy": (datasets.henon(5000, random_state=1)[:, 0] + 0.05 * r.normal(size=5000),
+                             dict(dim=2)),
+             "lorenz_short": (datasets.lorenz(3000, random_state=1)[:, 0],
+                              dict(dim=3, tau=10, dt=0.01))}[record]
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        res = lyap_kantz(x, **kw)
+    assert sorted(str(w.message) for w in caught) == sorted(res.warnings)
+
+
+def test_a_reversed_fit_range_is_refused():
+    x = datasets.henon(3000, random_state=2)[:, 0]
+    with pytest.raises(ValueError, match="k0 < k1"):
+        lyap_kantz(x, dim=2, fit_range=(8, 3))
+
+
+def test_with_an_even_number_of_radii_the_exponent_is_that_of_the_curve_shown():
+    # issue #17: the mean of the two middle radii was reported beside the lower one's curve/fit
+    x = datasets.henon(10_000, random_state=1)[:, 0]
+    res = lyap_kantz(x, dim=2, radii=[0.02, 0.04, 0.08, 0.16])
+    good = [b for b in res.by_radius if b["scaling_region"]]
+    assert len(good) % 2 == 0
+    lower_middle = sorted(good, key=lambda b: b["exponent"])[(len(good) - 1) // 2]
+    assert res.exponent == lower_middle["exponent"]
+    assert res.fit.range == lower_middle["fit_range"]
+    assert res.fit.slope / res.params["dt"] == pytest.approx(res.exponent, rel=1e-12)
+
+
+def test_refitting_a_kantz_result_keeps_its_label_and_radii():
+    # issue #17: refit_rosenstein(kantz result) relabelled it "rosenstein"
+    from nolds_sc import refit_rosenstein
+
+    res = lyap_kantz(datasets.henon(5000, random_state=2)[:, 0], dim=2)
+    again = refit_rosenstein(res, (1, 6))
+    assert again.method == "kantz" and again.by_radius == res.by_radius
+    assert again.fit.range == (1, 6)
