@@ -286,7 +286,6 @@ class _Serializable:
 
     __slots__ = ()
     _float_arrays: tuple = ()
-    _int_arrays: tuple = ()
 
     def to_dict(self) -> dict:
         return {f.name: _plain(getattr(self, f.name)) for f in dataclasses.fields(self)}

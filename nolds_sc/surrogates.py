@@ -47,7 +47,7 @@ def fast_length(n: int) -> int:
     return m
 
 
-def iaaft(x, *, random_state=None, max_iter: int = 1000, rtol: float = 1e-10) -> np.ndarray:
+def iaaft(x, *, random_state=None, max_iter: int = 1000) -> np.ndarray:
     """One iterative amplitude-adjusted Fourier-transform surrogate of `x`.
 
     Alternates between imposing the data's Fourier amplitudes (keeping the phases) and the data's

@@ -21,9 +21,8 @@ from .results import ImpactLog, SimRecord
 
 __all__ = ["write_csv", "write_impacts_csv", "CSV_COLUMNS"]
 
+#: The columns a record can write: each is the SimRecord field of the same name.
 CSV_COLUMNS = ("t_s", "x_c5_m", "y_c5_m", "theta1_rad", "omega1_rad_s", "x_slider_m")
-_FIELDS = {"t_s": "t_s", "x_c5_m": "x_c5_m", "y_c5_m": "y_c5_m", "theta1_rad": "theta1_rad",
-           "omega1_rad_s": "omega1_rad_s", "x_slider_m": "x_slider_m"}
 
 
 def _time_decimals(dt: float) -> int:
@@ -57,13 +56,13 @@ def write_csv(record: SimRecord, path, *, columns=CSV_COLUMNS, digits: int = 7,
     """
     cols = ["t_s"] + [c for c in columns if c != "t_s"]
     for c in cols:
-        if c not in _FIELDS:
+        if c not in CSV_COLUMNS:
             raise ValueError(f"unknown column {c!r}; choose from {CSV_COLUMNS}")
     if not (isinstance(digits, int) and 3 <= digits <= 17):
         raise ValueError(f"digits = {digits!r}; need an integer in [3, 17]")
     if decimals is not None and not (isinstance(decimals, int) and 0 <= decimals <= 15):
         raise ValueError(f"decimals = {decimals!r}; need an integer in [0, 15] or None")
-    data = np.column_stack([getattr(record, _FIELDS[c]) for c in cols])
+    data = np.column_stack([getattr(record, c) for c in cols])
     t0 = float(record.t_s[0]) if len(record) else 0.0
     dec = max(_time_decimals(record.dt_s), _time_decimals(t0))
     body = f"%.{decimals}f" if decimals is not None else f"%.{digits}g"
