@@ -58,6 +58,7 @@ nav:
       - Recurrence plots and noise reduction: tutorials/recurrence-and-denoising.md
   - Reproducing the paper: reproduction.md
   - Validation on published systems: validation.md
+  - Published values the tests use: references.md
   - Performance: performance.md
   - API reference:
       - nolds_sc: api/nolds_sc.md

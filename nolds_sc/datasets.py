@@ -11,7 +11,7 @@ fgn        fractional Gaussian noise with Hurst exponent H, exact (Davies & Hart
 Every generator takes ``random_state`` (None, int or numpy Generator) for the initial condition
 (and the noise), discards a transient, and returns float64 arrays: maps (n, dim), flows
 (n, 3) sampled every `dt` time units, noise (n,). Values from Sprott, *Chaos and Time-Series
-Analysis* (2003); see ../shared/reference-values.md in the project.
+Analysis* (2003); see docs/references.md.
 """
 from __future__ import annotations
 

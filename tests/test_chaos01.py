@@ -75,7 +75,7 @@ def test_quasi_periodic_is_regular():
 def test_lorenz_oversampled_warns_and_subsampled_is_chaotic():
     """Lorenz x at dt = 0.01 is oversampled: the test returns K near 0 for this chaotic flow.
     The diagnosis suggests the first minimum of the mutual information, 17-19 samples
-    (../shared/reference-values.md), and subsampled by it the flow tests chaotic, K > 0.9."""
+    (docs/references.md), and subsampled by it the flow tests chaotic, K > 0.9."""
     x = lorenz(60000, random_state=2)[:, 0]
     with pytest.warns(OversamplingWarning, match="subsample by"):
         raw = chaos01(x, n_freq=20)

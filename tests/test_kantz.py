@@ -1,6 +1,6 @@
 """Kantz exponent: naive twins of the kernels, known systems, noise (tiers 2 and 4).
 
-Reference values: Sprott (2003), see ../shared/reference-values.md. TISEAN's lyap_k reaches
+Reference values: Sprott (2003), see docs/references.md. TISEAN's lyap_k reaches
 +0.3 % on Lorenz at N = 1e5 (median over 5 radii).
 """
 import math

@@ -14,7 +14,7 @@ from nolds_sc.results import EstimateWarning
 from tests import naive
 
 #: Largest Lyapunov exponent of the Lorenz system (sigma 10, rho 28, beta 8/3), Sprott (2003),
-#: "Chaos and Time-Series Analysis", table A.1 (../shared/reference-values.md).
+#: "Chaos and Time-Series Analysis", table A.1 (docs/references.md).
 LORENZ_LAMBDA1 = 0.9056
 
 

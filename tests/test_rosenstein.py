@@ -1,7 +1,7 @@
 """Rosenstein exponent: naive twin, properties, known systems and negative controls (tiers 2-4).
 
 Reference values: Sprott, *Chaos and Time-Series Analysis* (2003), as collected in
-../shared/reference-values.md (Hénon 0.41922 per iteration, logistic r=4 ln 2, Lorenz 0.9056 and
+docs/references.md (Hénon 0.41922 per iteration, logistic r=4 ln 2, Lorenz 0.9056 and
 Rössler 0.0714 per time unit).
 """
 import math

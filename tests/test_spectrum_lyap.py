@@ -1,6 +1,6 @@
 """Lyapunov spectrum from data: known spectra, the spurious screen, noise (tiers 1 and 4).
 
-Reference values: Sprott (2003) via ../shared/reference-values.md: Hénon (0.41922, -1.62319),
+Reference values: Sprott (2003) via docs/references.md: Hénon (0.41922, -1.62319),
 Lorenz (0.9056, 0, -14.5723), Rössler (0.0714, 0, -5.3943), logistic r = 4 ln 2.
 """
 import math

@@ -1,6 +1,6 @@
 """Wolf et al. (1985): known systems, negative controls, diagnostics (tier 4).
 
-Reference values: Sprott (2003), see ../shared/reference-values.md.
+Reference values: Sprott (2003), see docs/references.md.
 """
 import math
 
