@@ -378,10 +378,13 @@ def test_lyap_prints_progress_on_stderr_for_long_records_only(capsys, monkeypatc
     assert "nolds-sc lyap: " not in capsys.readouterr().err
 
 
-def test_two_columns_for_lyap_say_that_it_takes_one_and_where_several_go(capsys):
-    assert main(["lyap", "data/lorenz.csv", "--column", "x,y"]) == 2
+def test_two_columns_for_a_one_column_command_say_where_several_go(capsys):
+    # lyap and lyapspec embed several columns together (tests/test_multichannel.py); the
+    # one-column commands name them
+    assert main(["spectrum", "data/lorenz.csv", "--column", "x,y"]) == 2
     err = capsys.readouterr().err
-    assert "unknown column 'x,y'" in err and "analyses one column" in err and "(n, c)" in err
+    assert "unknown column 'x,y'" in err and "analyses one column" in err
+    assert "`lyap` and `lyapspec` embed several" in err
 
 
 def test_ctrl_c_swallowed_by_a_callback_is_still_an_interrupt(monkeypatch, capsys):
