@@ -71,7 +71,7 @@ STALL_FRACTION = 0.3
 STALL_MIN_GAP = 1.0
 
 __all__ = ["saturation_level", "still_rising", "classify_curve", "half_slopes", "assemble_result",
-           "default_windows", "bounded_min_steps", "short_record", "stalled", "stall_message",
+           "default_windows", "check_fit_range", "bounded_min_steps", "short_record", "stalled", "stall_message",
            "BOUNDED_MIN_PERIODS", "MIN_LYAPUNOV_TIMES", "STALL_FRACTION", "STALL_MIN_GAP"]
 
 
@@ -195,6 +195,24 @@ def default_windows(first, n, theiler, max_steps, auto):
     else:
         steps = check_int(max_steps, "max_steps", minimum=2)
     return theiler, steps, int(min(20 * mp, n / 10))
+
+
+def check_fit_range(fit_range, steps, max_steps):
+    """A user's fit range (k0, k1) checked, and the steps to follow so that it fits.
+
+    Returns ((k0, k1), max(steps, k1)), or (None, steps) without a fit range. `max_steps` is
+    the caller's argument: a range beyond a max_steps the user gave is refused, beyond an
+    automatic one the curve is followed further."""
+    from ._validation import check_int
+
+    if fit_range is None:
+        return None, steps
+    k0, k1 = (check_int(v, "fit_range", minimum=0) for v in fit_range)
+    if not k0 < k1:
+        raise ValueError(f"fit_range must be (k0, k1) with k0 < k1, got {fit_range!r}")
+    if max_steps is not None and k1 > steps:
+        raise ValueError(f"fit_range ends at k={k1} beyond max_steps={steps}; raise max_steps")
+    return (k0, k1), max(steps, k1)
 
 
 def saturation_level(points, theiler, metric, rng, n_pairs=4000):

@@ -32,8 +32,8 @@ import numpy as np
 from . import _kernels
 from ._validation import (as_rng, check_int, check_min_length, check_positive, check_tau,
                           n_channels, tau_param, tau_span)
-from .divergence import (assemble_result, bounded_min_steps, default_windows, saturation_level,
-                         short_record, stalled, still_rising)
+from .divergence import (assemble_result, bounded_min_steps, check_fit_range, default_windows,
+                         saturation_level, short_record, stalled, still_rising)
 from .calibration import record_noise, widen
 from .fit import MeanBlocks
 from .neighbors import metric_code
@@ -108,14 +108,7 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
     n = raw.shape[0]
     auto = []
     theiler, steps, min_steps = default_windows(first, n, theiler, max_steps, auto)
-    if fit_range is not None:
-        k0, k1 = (check_int(v, "fit_range", minimum=0) for v in fit_range)
-        if not k0 < k1:
-            raise ValueError(f"fit_range must be (k0, k1) with k0 < k1, got {fit_range!r}")
-        if max_steps is not None and k1 > steps:
-            raise ValueError(f"fit_range ends at k={k1} beyond max_steps={steps}; raise max_steps")
-        fit_range = (k0, k1)
-        steps = max(steps, k1)
+    fit_range, steps = check_fit_range(fit_range, steps, max_steps)
     what = (f"dim={dim}, tau={tau}, max_steps={steps}{' (automatic)' if 'max_steps' in auto else ''}, "
             f"theiler={theiler}")
     check_min_length(n, kantz_min_length(dim=dim, tau=tau, theiler=theiler, max_steps=steps),
@@ -153,19 +146,10 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
                   statistic="mean", n_blocks=n_blocks, max_neighbors=max_neighbors,
                   n_refs=int(refs.size), radii=r_arr.tolist(), noise_fraction=noise,
                   auto=auto + ([] if radii_given else ["radii"]))
-    per_radius, emitted = [], []
-    flat_steps = bounded_min_steps(first)
-    for r, (block, (y, cnt)) in zip(r_arr, zip(blocks, curves)):
-        # each radius's warnings are held back: only those of the result returned are emitted,
-        # once (not once per radius)
-        with _warnings.catch_warnings(record=True) as caught:
-            _warnings.simplefilter("always")
-            res = assemble_result(y, cnt, sat, dt=dt, fit_range=fit_range, n_boot=n_boot, rng=rng,
-                                  detector=detector, params=params, n_points=int(refs.size),
-                                  n_samples=n, notes=[], blocks=block, method="kantz",
-                                  bounded_steps=flat_steps)
-        per_radius.append((float(r), res))
-        emitted.append([(str(w.message), w.category) for w in caught])
+    per_radius, emitted = _fit_each_radius(
+        r_arr, blocks, curves, sat, dt=dt, fit_range=fit_range, n_boot=n_boot, rng=rng,
+        detector=detector, params=params, n_points=int(refs.size), n_samples=n, notes=[],
+        method="kantz", bounded_steps=bounded_min_steps(first))
     table = tuple(
         dict(radius=r, exponent=res.exponent, ci95=list(res.ci95),
              scaling_region=bool(res.fit.scaling_region), fit_range=res.fit.range,
@@ -205,6 +189,20 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
     return short_record(stalled(dataclasses.replace(
         rep, exponent=lam, exponent_per_sample=lam * dt, exponent_bits=lam / LN2, ci95=(lo, hi),
         by_radius=table, params=params, warnings=tuple(warn) + rep.warnings + tail)))
+
+
+def _fit_each_radius(radii, blocks, curves, sat, **kw):
+    """assemble_result for every radius: [(radius, result)] and, per radius, the warnings it
+    raised as (message, category). They are held back: only those of the result returned are
+    emitted, once (not once per radius)."""
+    per_radius, emitted = [], []
+    for r, block, (y, cnt) in zip(radii, blocks, curves):
+        with _warnings.catch_warnings(record=True) as caught:
+            _warnings.simplefilter("always")
+            res = assemble_result(y, cnt, sat, blocks=block, **kw)
+        per_radius.append((float(r), res))
+        emitted.append([(str(w.message), w.category) for w in caught])
+    return per_radius, emitted
 
 
 def _warn_all(own, radius, caught, tail):

@@ -28,8 +28,8 @@ from .calibration import record_noise
 from ._validation import (as_points, as_rng, as_series, check_int, check_min_length, check_positive,
                           check_tau, n_channels, tau_param, tau_span)
 from .embed import delay_embed, embed_multivariate
-from .divergence import (assemble_result, bounded_min_steps, default_windows, saturation_level,
-                         short_record, stalled, still_rising)
+from .divergence import (assemble_result, bounded_min_steps, check_fit_range, default_windows,
+                         saturation_level, short_record, stalled, still_rising)
 from .fit import MeanBlocks, MedianBlocks
 from .neighbors import metric_code
 from .results import LyapunovResult
@@ -268,13 +268,7 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
             f"theiler={theiler}{' (automatic)' if 'theiler' in auto else ''}")
     check_min_length(n, rosenstein_min_length(dim=dim, tau=tau, theiler=theiler, max_steps=steps),
                      what, "use a longer record or lower dim, tau, max_steps or theiler")
-    if fit_range is not None:
-        k0, k1 = (check_int(v, "fit_range", minimum=0) for v in fit_range)
-        if not k0 < k1:
-            raise ValueError(f"fit_range must be (k0, k1) with k0 < k1, got {fit_range!r}")
-        if max_steps is not None and k1 > steps:
-            raise ValueError(f"fit_range ends at k={k1} beyond max_steps={steps}; raise max_steps")
-        steps = max(steps, k1)
+    fit_range, steps = check_fit_range(fit_range, steps, max_steps)
     if statistic == "auto":
         auto.append("statistic")
         n_ref_guess = points.shape[0] - steps
