@@ -9,6 +9,8 @@ Run by hand (2 worker processes; the machine has 2 cores):
     python benchmarks/bench_corpus.py run --only rosenstein --lengths 40000 --noise 0
     python benchmarks/bench_corpus.py annotate    # add the records' noise estimates to a table
                                                   # written before the estimators made them (~6 min)
+    python benchmarks/bench_corpus.py rerun       # after a change to the automatic embedding: re-run
+                                                  # only the records whose embedding changed (~14 min)
 
 Records (benchmarks/corpus/systems.py, System.record): the first coordinate; 10^4, 4x10^4 and
 10^5 samples; flows at 25, 35, 50, 70 or 100 samples per mean period (assigned to the systems in
@@ -245,6 +247,66 @@ def cmd_run(args):
     print(f"{len(tasks)} records in {time.perf_counter() - t0:.0f} s -> {out}")
 
 
+def _embedding_of(key):
+    """(key, (tau, dim)) of the automatic embedding of one record ((0, 0) when it fails)."""
+    os.environ.setdefault("NUMBA_NUM_THREADS", "1")
+    import warnings
+
+    from nolds_sc import choose_embedding
+
+    name, n, spp, noise, seed = key
+    s = _system_from_reference(name, load_reference()[name])
+    x, _ = s.record(n, samples_per_period=spp, noise=noise, seed=seed)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        try:
+            e = choose_embedding(x)
+        except ValueError:
+            return key, (0, 0)
+    tau = e.tau if isinstance(e.tau, int) else max(e.tau)
+    return key, (tau, e.dim)
+
+
+def cmd_rerun(args):
+    """Re-run the records whose automatic embedding is no longer the one their rows in the table
+    were computed with, and replace those rows (every other row stands: the estimators get the
+    same input). Each record gets the methods its condition was run with."""
+    rows = read_results(args.results)
+    stored = {(r["system"], r["n"], r["spp"], r["noise"], r["seed"]): (r["tau"], r["dim"])
+              for r in rows if r["method"] == "rosenstein"}
+    methods = {}
+    for r in rows:
+        methods.setdefault((r["n"], r["noise"]), set()).add(r["method"])
+    with ProcessPoolExecutor(args.workers) as pool:
+        changed = [key for key, emb in pool.map(_embedding_of, sorted(stored), chunksize=1)
+                   if emb != stored[key]]
+    print(f"{len(changed)} of {len(stored)} records have a new embedding", flush=True)
+    ref = load_reference()
+    tasks = []
+    for name, n, spp, noise, _ in changed:
+        got = methods[(n, noise)]
+        run = ["consensus", "wolf"] if "consensus" in got else sorted(got - {"default"})
+        # seed 1, as `run` draws it (it redraws an escaping record itself)
+        tasks.append(((name, n, spp, noise, 1), run, ref[name], False))
+    new = []
+    with ProcessPoolExecutor(args.workers) as pool:
+        for out in pool.map(_run_one, tasks, chunksize=1):
+            new.extend(out)
+            print(f"{out[0]['system']} {out[0]['n']} {out[0]['noise']}", flush=True)
+    done = {(r["system"], r["n"], r["noise"]) for r in new}
+    with open(args.results) as fh:
+        old = [r for r in csv.DictReader(fh)
+               if (r["system"], int(r["n"]), float(r["noise"])) not in done]
+    tmp = Path(args.results).with_suffix(".tmp")
+    with open(tmp, "w", newline="") as fh:
+        w = csv.DictWriter(fh, FIELDS, extrasaction="ignore")
+        w.writeheader()
+        w.writerows(old)
+        w.writerows(new)
+    os.replace(tmp, args.results)
+    print(f"{len(changed)} records re-run: {len(old)} rows kept, {len(new)} new -> {args.results}")
+
+
 def read_results(path=RESULTS):
     rows = []
     with open(path) as fh:
@@ -288,11 +350,15 @@ def main(argv=None):
     e.add_argument("--workers", type=int, default=2)
     d = sub.add_parser("calibrate", help="print the systematic spreads for nolds_sc/calibration.py")
     d.add_argument("--results", default=str(RESULTS))
+    f = sub.add_parser("rerun", help="re-run the records whose automatic embedding changed")
+    f.add_argument("--results", default=str(RESULTS))
+    f.add_argument("--workers", type=int, default=2)
     args = ap.parse_args(argv)
     from benchmarks.corpus import page  # the tables and the page
 
     {"reference": cmd_reference, "run": cmd_run, "page": page.cmd_page,
-     "calibrate": page.cmd_calibrate, "escapes": cmd_escapes, "annotate": cmd_annotate}[args.cmd](args)
+     "calibrate": page.cmd_calibrate, "escapes": cmd_escapes, "annotate": cmd_annotate,
+     "rerun": cmd_rerun}[args.cmd](args)
 
 
 if __name__ == "__main__":

@@ -54,12 +54,13 @@ COVERAGE_TARGET = 0.90
 #: (floor, per_sample, noise_coef) of each estimator: sigma(n, eps)^2 = floor^2 + per_sample / n
 #: + (noise_coef eps^NOISE_POWER)^2, n in samples, eps the record's `noise_fraction`.
 #: Measured on the corpus runs of 2026-12-16/17 (benchmarks/corpus/results.csv) with
-#: ``python benchmarks/bench_corpus.py calibrate``.
+#: ``python benchmarks/bench_corpus.py calibrate``; measured again after the embedding's
+#: halved-delay rule (`nolds_sc.selection`, 2026-12-17) changed 37 of the records' embeddings.
 SYSTEMATIC = {
-    "rosenstein": (0.0716, 10.7, 2.565),
-    "kantz": (0.0627, 145.8, 2.259),
-    "wolf": (0.1991, 589.7, 1.471),
-    "spectrum": (0.3016, 163.0, 4.630),
+    "rosenstein": (0.0776, 0.0, 2.677),
+    "kantz": (0.0909, 66.6, 3.386),
+    "wolf": (0.2319, 0.0, 1.073),
+    "spectrum": (0.2595, 178.5, 4.754),
 }
 
 #: The power of the noise estimate in the noise part of the term. The needed term grows more

@@ -11,10 +11,22 @@ Swinney 1986) over lags up to max(50, 2 x the mean period); the dimension is the
 et al. 1992: the smallest m with at most 1 % false neighbours; or Cao 1997: the smallest d with
 E1 >= 0.9); the Theiler window is `nolds_sc.theiler.default_theiler` (the larger of the mean
 period and the 1/e autocorrelation time). Every fallback is a warning in the result.
+
+Half the delay, once. When the false-neighbour criterion never holds at the mutual-information
+delay (up to the largest dimension tested), the delay vectors at that delay do not unfold the
+attractor: the delay is long against the record's fastest time scale and successive coordinates
+are folded over each other (Casdagli et al. 1991, "irrelevance"). The dimension is then chosen
+once more at half the delay, and that pair is kept when the criterion holds there; otherwise the
+fallback stands, with its warning. Only one halving: at small delays the criterion passes
+trivially (neighbouring coordinates are nearly equal, so no neighbour looks false), and the
+divergence curves of such embeddings give confident wrong exponents. On the validation corpus
+(docs/validation.md, 4x10^4-sample records) halving further was measured to turn "not
+determined" into 3.6x and 3.8x the reference exponent (WangSun at tau 2, ZhouChen at tau 1).
 """
 from __future__ import annotations
 
 import math
+import warnings as _warnings
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -22,7 +34,7 @@ import numpy as np
 from ._validation import as_points, as_series, check_tau
 from .delay import mutual_information, select_delay
 from .fnn import FNN_THRESHOLD, cao, false_nearest_neighbors, select_dimension
-from .results import DelayChoice, DimensionChoice
+from .results import DelayChoice, DimensionChoice, EstimateWarning
 from .theiler import decorrelation_time, default_theiler, mean_period
 
 __all__ = ["choose_embedding", "EmbeddingChoice", "default_max_lag", "MAP_LIKE_SAMPLES"]
@@ -143,18 +155,29 @@ def choose_embedding(x, *, tau: int | None = None, dim: int | None = None,
         if method not in ("fnn", "cao"):
             raise ValueError(f"unknown method {method!r}; use 'fnn' or 'cao'")
         xd = x[:DIM_MAX_SAMPLES]  # see DIM_MAX_SAMPLES
-        try:
-            if method == "fnn":
-                # the dimensions two past the first below the threshold are all the rule and
-                # the plot need (each fraction is the same as in the full run)
-                res = false_nearest_neighbors(xd, tau=tau, dims=dims, theiler=theiler,
-                                              stop_below=FNN_THRESHOLD)
-            else:
-                res = cao(xd, tau=tau, dims=dims, theiler=theiler)
-        except ValueError as exc:
-            raise ValueError(f"choosing the embedding dimension automatically failed: {exc}; "
-                             "or give the dimension (dim=, --dim) yourself") from None
-        dimension = select_dimension(res, threshold=FNN_THRESHOLD if method == "fnn" else None)
+        dimension, quiet = _choose_dimension(xd, tau, dims, theiler, method)
+        if dimension.fallback and "tau" in auto and max(_as_tuple(tau)) > 1:
+            # half the delay, once (see the module docstring)
+            half = check_tau(tuple(max(1, t // 2) for t in _as_tuple(tau)), len(channels))
+            second, quiet2 = _choose_dimension(xd, half, dims, theiler, method)
+            if not second.fallback:
+                crit = (f"the false-neighbour fraction never fell to {FNN_THRESHOLD:g} (lowest "
+                        f"{min(dimension.values):.3g} at m={dimension.dim})" if method == "fnn"
+                        else "Cao's E1 never reached 0.9")
+                note = (f"at the mutual-information delay tau={_tau_str(tau)} {crit}; at half that "
+                        f"delay it does at m={second.dim}, so tau={_tau_str(half)} is used")
+                tau, dimension, quiet = half, replace(second, rule=f"{second.rule}, at half the "
+                                                      f"mutual-information delay"), quiet2
+                if delay is not None:
+                    delay = replace(delay, tau=int(half), rule=f"{delay.rule}, halved")
+                else:
+                    per = half if isinstance(half, tuple) else (half,) * len(delays)
+                    delays = tuple(replace(d, tau=int(t), rule=f"{d.rule}, halved")
+                                   for d, t in zip(delays, per))
+                warn.append(note)
+                _warnings.warn(note, EstimateWarning, stacklevel=2)
+        for w in quiet:
+            _warnings.warn(w, EstimateWarning, stacklevel=2)
         if len(xd) < len(x):
             dimension = replace(dimension, rule=f"{dimension.rule}, on the first {len(xd):,} of "
                                                 f"{len(x):,} samples")
@@ -164,6 +187,37 @@ def choose_embedding(x, *, tau: int | None = None, dim: int | None = None,
     return EmbeddingChoice(tau=tau, dim=int(dim), theiler=int(theiler), delay=delay,
                            dimension=dimension, auto=tuple(auto), warnings=tuple(warn),
                            delays=delays)
+
+
+def _as_tuple(tau):
+    return tau if isinstance(tau, tuple) else (tau,)
+
+
+def _tau_str(tau):
+    return ",".join(str(t) for t in _as_tuple(tau))
+
+
+def _choose_dimension(x, tau, dims, theiler, method):
+    """(DimensionChoice, its warnings not yet emitted) at one delay."""
+    with _warnings.catch_warnings(record=True) as caught:
+        _warnings.simplefilter("always")
+        try:
+            if method == "fnn":
+                # the dimensions two past the first below the threshold are all the rule and
+                # the plot need (each fraction is the same as in the full run)
+                res = false_nearest_neighbors(x, tau=tau, dims=dims, theiler=theiler,
+                                              stop_below=FNN_THRESHOLD)
+            else:
+                res = cao(x, tau=tau, dims=dims, theiler=theiler)
+        except ValueError as exc:
+            raise ValueError(f"choosing the embedding dimension automatically failed: {exc}; "
+                             "or give the dimension (dim=, --dim) yourself") from None
+        choice = select_dimension(res, threshold=FNN_THRESHOLD if method == "fnn" else None)
+    quiet = [str(w.message) for w in caught if issubclass(w.category, EstimateWarning)]
+    for w in caught:  # anything else passes through unchanged
+        if not issubclass(w.category, EstimateWarning):
+            _warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+    return choice, quiet
 
 
 def _choose_delay(x, max_lag, bins) -> DelayChoice:

@@ -123,3 +123,45 @@ def test_stopping_early_keeps_the_fractions_and_the_choice():
     assert k == chosen + STOP_EXTRA_DIMS < len(full.dims)
     assert list(short.fraction) == list(full.fraction[:k])
     assert select_dimension(short, threshold=FNN_THRESHOLD).dim == chosen
+
+
+def _holmes_duffing_map(n, a=2.75, b=0.2):
+    """x of Holmes' Duffing map (Holmes 1979; parameters of Sprott 2003, Appendix A):
+    x' = y, y' = -b x + a y - y^3. x_{n+2} is a function of x_n and x_{n+1}, so (tau 1 or 2,
+    dim 2-3) delay vectors unfold it exactly."""
+    x, y = 0.1, 0.1
+    out = np.empty(n)
+    for i in range(n + 1000):
+        x, y = y, -b * x + a * y - y ** 3
+        if i >= 1000:
+            out[i - 1000] = x
+    return out
+
+
+def test_a_delay_that_does_not_unfold_is_halved_once():
+    # the map's x oscillates slowly (mean period ~30 iterates): the mutual information has no
+    # minimum and its 1/e fallback gives tau=4, at which the false-neighbour fraction never
+    # reaches 1 % up to m=10; at tau=2 it does (at m=3, where an exact embedding exists)
+    with pytest.warns(EstimateWarning, match="at half that delay it does at m=3, so tau=2"):
+        e = choose_embedding(_holmes_duffing_map(10_000))
+    assert (e.tau, e.dim) == (2, 3)
+    assert e.delay.tau == 2 and e.delay.rule.endswith("halved")
+    assert not e.dimension.fallback and "half" in e.dimension.rule
+    assert any("tau=4" in w for w in e.warnings)
+
+
+def test_halving_is_not_kept_when_it_does_not_unfold_either(rng):
+    # two incommensurate sines under noise of the same size: no delay unfolds it, so the
+    # fallback and its warning stand at the mutual-information delay
+    t = np.arange(10_000)
+    x = np.sin(2 * np.pi * t / 40) + np.sin(2 * np.pi * t / (40 * 1.618)) + rng.standard_normal(t.size)
+    with pytest.warns(EstimateWarning, match="never falls to 0.01"):
+        e = choose_embedding(x)
+    assert e.dimension.fallback and not e.delay.rule.endswith("halved")
+    assert not any("half that delay" in w for w in e.warnings)
+
+
+def test_a_given_delay_is_never_halved():
+    with pytest.warns(EstimateWarning, match="never falls to 0.01"):
+        e = choose_embedding(_holmes_duffing_map(10_000), tau=4)
+    assert e.tau == 4 and e.dimension.fallback
