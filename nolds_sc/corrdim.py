@@ -74,7 +74,7 @@ import warnings as _warnings
 import numpy as np
 
 from . import _kernels
-from ._kernels_corrdim import node_time_ranges, pair_count_blocks
+from ._kernels.corrdim import node_time_ranges, pair_count_blocks
 from ._validation import as_rng, as_series, check_int, check_min_length, check_positive
 from .embed import delay_embed
 from .fit import find_scaling_region, linear_fit, window_sensitivity

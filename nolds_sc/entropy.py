@@ -18,7 +18,7 @@ binary search in the sorted values, 2-D ones by a sweep with a Fenwick tree (O(N
 longer ones by a dual-tree traversal of a kd-tree whose nodes know their size: a pair of nodes
 wholly within r is counted without visiting its points (time about O(N^(2 - 1/d)) for white
 noise, far less for low-dimensional data). Memory is O(N dim). The counts are exact (see
-``nolds_sc._kernels_entropy``), so SampEn equals the brute-force definition bit for bit.
+``nolds_sc._kernels.entropy``), so SampEn equals the brute-force definition bit for bit.
 Measured (benchmarks/bench_toolbox.py, 2 cores shared with other jobs, load 6-8): dim = 2 at
 N = 10^4 in 0.06 s against 25 s for nolds 0.6.3 (415x, same value); at N = 10^6, 9.3 s for the
 logistic map and 31 s wall / 15 s CPU for white noise (the worst case: A needs a 3-D count).
@@ -44,7 +44,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import _kernels, _kernels_entropy
+from . import _kernels
+from ._kernels import entropy as _kernels_entropy
 from ._validation import as_series, check_int, check_min_length, check_positive
 from .results import EstimateWarning, _arrays_to_readonly, _Serializable
 

@@ -69,7 +69,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import _kernels_fluctuation as _kf
+from ._kernels import fluctuation as _kf
 from ._validation import as_series, check_int, check_min_length
 from .results import EstimateWarning, _arrays_to_readonly, _Serializable
 

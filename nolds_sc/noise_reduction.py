@@ -51,7 +51,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _kernels
-from . import _kernels_noise_reduction as _k
+from ._kernels import noise_reduction as _k
 from ._validation import as_series, check_int, check_positive
 from .embed import delay_embed, min_length_for_embedding
 from .neighbors import nearest_neighbors

@@ -53,7 +53,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import _kernels
-from . import _kernels_recurrence as _k
+from ._kernels import recurrence as _k
 from ._validation import as_points, as_rng, as_series, check_int, check_positive
 from .embed import delay_embed
 from .neighbors import metric_code

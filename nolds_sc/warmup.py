@@ -28,14 +28,14 @@ __all__ = ["cold_kernels", "first_run_notice", "warmup", "COMMAND_KERNELS"]
 
 #: Kernel modules a command needs beyond `nolds_sc._kernels` (which every analysis uses).
 COMMAND_KERNELS = {
-    "corrdim": ("_kernels_corrdim",),
-    "chaos01": ("_kernels_zero_one",),
-    "entropy": ("_kernels_entropy",),
-    "hurst": ("_kernels_fluctuation",),
-    "dfa": ("_kernels_fluctuation",),
-    "rqa": ("_kernels_recurrence",),
-    "denoise": ("_kernels_noise_reduction",),
-    "report": ("_kernels_corrdim", "_kernels_zero_one", "_kernels_recurrence"),
+    "corrdim": ("_kernels.corrdim",),
+    "chaos01": ("_kernels.zero_one",),
+    "entropy": ("_kernels.entropy",),
+    "hurst": ("_kernels.fluctuation",),
+    "dfa": ("_kernels.fluctuation",),
+    "rqa": ("_kernels.recurrence",),
+    "denoise": ("_kernels.noise_reduction",),
+    "report": ("_kernels.corrdim", "_kernels.zero_one", "_kernels.recurrence"),
 }
 #: Commands that compute nothing with numba (no notice).
 NO_KERNELS = ("plot", "warmup")

@@ -47,7 +47,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import _kernels_zero_one
+from ._kernels import zero_one as _kernels_zero_one
 from ._validation import as_rng, as_series, check_int, check_min_length
 from .results import EstimateWarning, _arrays_to_readonly, _Serializable
 

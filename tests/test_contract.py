@@ -117,3 +117,17 @@ def test_records_parameters_and_warnings(estimator):
     res = fn(X)
     assert PARAMS.get(name, {"dim", "tau", "theiler", "dt"}) <= set(res.params)
     assert isinstance(res.warnings, tuple)
+
+
+def test_every_package_directory_is_installed():
+    """pyproject lists its packages by name: a new subpackage left out of the list imports
+    from a clone (or an editable install) and is missing from `pip install .`."""
+    from pathlib import Path
+
+    tomllib = pytest.importorskip("tomllib")  # Python 3.11+
+
+    root = Path(__file__).resolve().parents[1]
+    listed = set(tomllib.loads((root / "pyproject.toml").read_text())["tool"]["setuptools"]["packages"])
+    found = {".".join(p.parent.relative_to(root).parts)
+             for top in ("nolds_sc", "sim") for p in (root / top).rglob("__init__.py")}
+    assert found == listed

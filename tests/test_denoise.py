@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from nolds_sc import _kernels, datasets, lyap_rosenstein
-from nolds_sc import _kernels_noise_reduction as _knr
+from nolds_sc._kernels import noise_reduction as _knr
 from nolds_sc.cli import main
 from nolds_sc.embed import delay_embed
 from nolds_sc.noise_reduction import (END_WEIGHT, DenoiseResult, denoise, noise_fraction,

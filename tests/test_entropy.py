@@ -7,7 +7,8 @@ import os
 import numpy as np
 import pytest
 
-from nolds_sc import _kernels, _kernels_entropy
+from nolds_sc import _kernels
+from nolds_sc._kernels import entropy as _kernels_entropy
 from nolds_sc.cli import main
 from nolds_sc.entropy import (EntropyResult, EntropyWarning, _counts, _pair_total,
                               approximate_entropy, permutation_entropy, plot_entropy,

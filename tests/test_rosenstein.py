@@ -95,7 +95,7 @@ def test_distance_polynomial_is_the_interpolated_distance(rng):
     """The closest-approach search evaluates the squared Euclidean distance to the cubic
     interpolant as a degree-6 polynomial on each unit piece; it must be that distance (here
     against the Lagrange weights solved from a Vandermonde system, naive.py)."""
-    from nolds_sc import _kernels
+    from nolds_sc._kernels import divergence as _kernels
 
     pts = rng.normal(size=(12, 4))
     for i, r in ((0, 5), (3, 8), (10, 2)):

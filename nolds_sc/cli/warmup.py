@@ -18,8 +18,8 @@ def register(sub) -> None:
 def _cmd_warmup(args) -> int:
     from ..warmup import cold_kernels, warmup
 
-    modules = ("_kernels", "_kernels_corrdim", "_kernels_zero_one", "_kernels_entropy",
-               "_kernels_fluctuation", "_kernels_recurrence", "_kernels_noise_reduction")
+    modules = ("_kernels", "_kernels.corrdim", "_kernels.zero_one", "_kernels.entropy",
+               "_kernels.fluctuation", "_kernels.recurrence", "_kernels.noise_reduction")
     before = len(cold_kernels(modules))
     t0 = time.perf_counter()
 

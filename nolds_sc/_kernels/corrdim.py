@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit, prange
 
-from ._kernels import EUCLIDEAN, _box_distance, _point_distance  # noqa: F401
+from .kdtree import EUCLIDEAN, _box_distance, _point_distance  # noqa: F401
 
 
 @njit(cache=True, inline="always")

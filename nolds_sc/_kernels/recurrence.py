@@ -16,7 +16,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit, prange
 
-from ._kernels import EUCLIDEAN, _push_children
+from .kdtree import EUCLIDEAN, _push_children
 
 
 @njit(cache=True, inline="always")

@@ -15,8 +15,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit, prange
 
-from ._kernels import knn_query
-from ._kernels_recurrence import radius_query
+from .kdtree import knn_query
+from .recurrence import radius_query
 
 
 @njit(parallel=True, cache=True)
