@@ -58,6 +58,16 @@ def _try(fn):
         return str(exc)
 
 
+def _exponent_entry(r) -> dict:
+    """summary.json's entry of one largest-exponent estimate, or of one the record cannot give
+    (`r` the message): exponent null, the message as its warning and as `error`."""
+    if isinstance(r, str):
+        return {"exponent": None, "exponent_bits": None, "ci95": [None, None],
+                "warnings": [f"not computed: {r}"], "error": r}
+    return {"exponent": _num(r.exponent), "exponent_bits": _num(r.exponent_bits),
+            "ci95": [_num(v) for v in r.ci95], "warnings": list(r.warnings)}
+
+
 def _num(v):
     return None if v is None or (isinstance(v, float) and not math.isfinite(v)) else v
 
@@ -104,7 +114,7 @@ def verdict(exponents, spectrum) -> str:
     kan = exponents.get("kantz")
     if kan and kan["exponent"] is not None and None not in kan["ci95"]:
         members.append(dict(name="kantz", dim=0, exponent=kan["exponent"], ci95=tuple(kan["ci95"])))
-    if spectrum and not spectrum["spurious"][0]:
+    if spectrum and spectrum["spurious"] and not spectrum["spurious"][0]:
         members.append(dict(name="spectrum", dim=0, exponent=spectrum["exponents"][0],
                             ci95=tuple(spectrum["ci95"][0])))
     why = contradiction(members)
@@ -148,31 +158,34 @@ def build_report(ts, *, phase=None, period=None, surrogates: int = 19, progress=
         progress("rosenstein")
         ros = lyap_rosenstein(x, **kw)
         progress("kantz")
-        kan = lyap_kantz(x, **kw)
+        kan = _try(lambda: lyap_kantz(x, **kw))
         progress("wolf")
-        wol = lyap_wolf(x, **kw)
+        wol = _try(lambda: lyap_wolf(x, **kw))
         summary["exponents"] = {
-            r.method: {"exponent": _num(r.exponent), "exponent_bits": _num(r.exponent_bits),
-                       "ci95": [_num(v) for v in r.ci95], "warnings": list(r.warnings)}
-            for r in (ros, kan, wol)}
+            name: _exponent_entry(r) for name, r in (("rosenstein", ros), ("kantz", kan),
+                                                    ("wolf", wol))}
         summary["exponents"]["rosenstein"]["divergence"] = ros.divergence
         summary["exponents"]["rosenstein"]["fit_range"] = ros.fit.range
         progress("lyapunov spectrum")
-        spec = lyap_spectrum(x, **kw)
-        summary["spectrum"] = {"exponents": spec.exponents.tolist(), "ci95": spec.ci95.tolist(),
-                               "spurious": spec.spurious.tolist(), "zero": spec.zero,
-                               "kaplan_yorke": _num(spec.kaplan_yorke),
-                               "kaplan_yorke_kind": spec.kaplan_yorke_kind,
-                               "warnings": list(spec.warnings)}
+        spec = _try(lambda: lyap_spectrum(x, **kw))
+        summary["spectrum"] = (
+            {"error": spec, "exponents": [], "ci95": [], "spurious": [], "zero": None,
+             "kaplan_yorke": None, "kaplan_yorke_kind": "value", "warnings": [spec]}
+            if isinstance(spec, str) else
+            {"exponents": spec.exponents.tolist(), "ci95": spec.ci95.tolist(),
+             "spurious": spec.spurious.tolist(), "zero": spec.zero,
+             "kaplan_yorke": _num(spec.kaplan_yorke), "kaplan_yorke_kind": spec.kaplan_yorke_kind,
+             "warnings": list(spec.warnings)})
         if surrogates:
             progress("surrogates")
-            sur = surrogate_test(x[:SURROGATE_MAX_SAMPLES], dim=emb.dim, tau=emb.tau,
-                                 theiler=emb.theiler, n_surrogates=surrogates)
-            summary["surrogates"] = {"n": sur.n, "statistic": sur.statistic,
-                                     "p_value": sur.p_value, "reject": sur.reject,
-                                     "statistic_data": _num(sur.statistic_data),
-                                     "statistic_surrogates": sur.statistic_surrogates.tolist(),
-                                     "samples_used": int(min(x.size, SURROGATE_MAX_SAMPLES))}
+            sur = _try(lambda: surrogate_test(x[:SURROGATE_MAX_SAMPLES], dim=emb.dim, tau=emb.tau,
+                                              theiler=emb.theiler, n_surrogates=surrogates))
+            summary["surrogates"] = (
+                {"error": sur} if isinstance(sur, str) else
+                {"n": sur.n, "statistic": sur.statistic, "p_value": sur.p_value,
+                 "reject": sur.reject, "statistic_data": _num(sur.statistic_data),
+                 "statistic_surrogates": sur.statistic_surrogates.tolist(),
+                 "samples_used": int(min(x.size, SURROGATE_MAX_SAMPLES))})
         toolbox, toolbox_figures = _toolbox_stages(x, emb, dt, progress)
         summary.update(toolbox)
         progress("power spectrum")
@@ -199,11 +212,14 @@ def build_report(ts, *, phase=None, period=None, surrogates: int = 19, progress=
     files["delay.png"] = _fig(plots.plot_delay, emb.delay, dt=dt) if emb.delay else None
     files["dimension.png"] = _fig(plots.plot_dimension, emb.dimension) if emb.dimension else None
     files["rosenstein.png"] = _fig(plots.plot_divergence, ros)
-    files["kantz.png"] = _fig(plots.plot_divergence, kan)
-    files["wolf.png"] = _fig(plots.plot_running, wol)
-    files["lyapunov_spectrum.png"] = _fig(plots.plot_spectrum_lyap, spec)
+    # a measure the record is too short for has its message in summary.json and no figure
+    for name, plotter, res in (("kantz.png", plots.plot_divergence, kan),
+                               ("wolf.png", plots.plot_running, wol),
+                               ("lyapunov_spectrum.png", plots.plot_spectrum_lyap, spec),
+                               ("surrogates.png", plots.plot_surrogates,
+                                sur if surrogates else None)):
+        files[name] = None if res is None or isinstance(res, str) else _fig(plotter, res)
     files["power_spectrum.png"] = _fig(plots.plot_power_spectrum, psd)
-    files["surrogates.png"] = _fig(plots.plot_surrogates, sur) if surrogates else None
     for name, (plotter, res) in toolbox_figures.items():
         files[name] = _fig(plotter, res)
     files["section.png"] = _fig(plots.plot_section, sec,
@@ -279,10 +295,12 @@ def _html(s, figures):
         f"<td>{'spurious / not determined' if sp['spurious'][i] else ''}"
         f"{' zero exponent' if sp['zero'] == i else ''}</td></tr>"
         for i, (v, c) in enumerate(zip(sp["exponents"], sp["ci95"])))
+    if "error" in sp:
+        spec_rows = f"<tr><td colspan=4>not computed: {e(sp['error'])}</td></tr>"
     emb = s["embedding"]
     sur = s.get("surrogates")
-    sur_text = ("not run" if sur is None else
-                f"{sur['n']} IAAFT surrogates, statistic {e(sur['statistic'])}: p = {sur['p_value']:.3g} "
+    sur_text = ("not run" if sur is None else f"not computed: {e(sur['error'])}" if "error" in sur
+                else f"{sur['n']} IAAFT surrogates, statistic {e(sur['statistic'])}: p = {sur['p_value']:.3g} "
                 f"&rarr; linear-noise null {'<b>rejected</b>' if sur['reject'] else '<b>not rejected</b>'}")
     def measure(key, text):
         d = s.get(key)

@@ -144,3 +144,25 @@ print(matplotlib.get_backend(), len(files))
     backend, n_files = out.stdout.split()
     assert backend == "svg" and int(n_files) > 5
     assert (tmp_path / "sweep.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_a_record_too_short_for_some_estimators_still_gets_its_report(tmp_path):
+    # 3000 Lorenz samples: long enough for Rosenstein's and Kantz's curves at the automatic
+    # embedding (their verdict: too few e-folding times for a number), too short for Wolf's and
+    # the spectrum's minimum lengths; those two say why instead of failing the whole report
+    from nolds_sc import datasets
+
+    xyz = datasets.lorenz(3000, random_state=0)
+    src = tmp_path / "short.csv"
+    src.write_text("t,x\n" + "".join(f"{0.01 * i:.2f},{float(v)!r}\n" for i, v in enumerate(xyz[:, 0])))
+    out = tmp_path / "rep"
+    assert main(["report", str(src), "--column", "x", "-o", str(out), "--quiet",
+                 "--surrogates", "19"]) == 0
+    s = json.loads((out / "summary.json").read_text())
+    assert "error" not in s["exponents"]["rosenstein"] and "error" not in s["exponents"]["kantz"]
+    for entry in (s["exponents"]["wolf"], s["spectrum"]):
+        assert "needs at least" in entry["error"]
+    assert s["exponents"]["wolf"]["exponent"] is None
+    files = set(os.listdir(out))
+    assert "rosenstein.png" in files and not {"wolf.png", "lyapunov_spectrum.png"} & files
+    assert "not computed" in (out / "index.html").read_text()
