@@ -4,13 +4,15 @@ Every estimator: returns its result dataclass, rejects NaN, text, a 3-D array an
 short for its parameters with a message that says so, is deterministic for a given seed,
 records its parameters and its warnings, and (where the result keeps everything it reports)
 round-trips through to_dict / from_dict."""
+import warnings
+
 import numpy as np
 import pytest
 
 from nolds_sc import (approximate_entropy, chaos01, correlation_dimension, datasets, dfa, hurst_rs,
                       lyap_kantz, lyap_rosenstein, lyap_spectrum, lyap_wolf, permutation_entropy,
                       rqa, sample_entropy)
-from nolds_sc.results import LyapunovResult, WolfResult
+from nolds_sc.results import EstimateWarning, LyapunovResult, WolfResult
 
 X = datasets.henon(3000, random_state=0)[:, 0]
 
@@ -80,7 +82,7 @@ def test_rejects_nan(estimator):
         fn(x)
 
 
-def test_rejects_2d_with_a_clear_message(estimator):
+def test_rejects_arrays_of_more_than_two_dimensions_with_a_clear_message(estimator):
     fn, _, name = estimator
     with pytest.raises(ValueError, match="shape|dimensional"):
         fn(np.zeros((10, 10, 2)))
@@ -112,11 +114,20 @@ def test_to_dict_round_trips(estimator):
     assert cls.from_dict(res.to_dict()).to_dict() == res.to_dict()
 
 
-def test_records_parameters_and_warnings(estimator):
+#: white noise as long as X: the exponent estimators warn on it (no exponential divergence)
+NOISE = np.random.default_rng(7).standard_normal(X.size)
+
+
+@pytest.mark.parametrize("data", ["henon", "noise"])
+def test_records_parameters_and_warnings(estimator, data):
     fn, _, name = estimator
-    res = fn(X)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        res = fn(X if data == "henon" else NOISE)
     assert PARAMS.get(name, {"dim", "tau", "theiler", "dt"}) <= set(res.params)
-    assert isinstance(res.warnings, tuple)
+    # what the result records is what the call emitted, no more and no less
+    emitted = {str(w.message) for w in caught if issubclass(w.category, EstimateWarning)}
+    assert emitted == set(res.warnings)
 
 
 def test_every_package_directory_is_installed():

@@ -492,3 +492,28 @@ def test_curve_that_stalls_far_below_saturation_is_not_determined():
     # not followed far enough for the slope to reach saturation: cannot tell, untouched
     res4 = _curve_result(y[:400], sat=-1.0)
     assert stalled(res4) is res4
+
+
+@pytest.mark.parametrize("metric", ["euclidean", "chebyshev"])
+def test_uniform_motion_gives_a_flat_curve_at_the_theiler_distance(metric):
+    """Analytic oracle. x_n = a + b n embedded in one dimension: the nearest neighbour outside
+    the Theiler window w is w + 1 samples away, at distance (w + 1)|b|, and the pair keeps that
+    distance for ever, so ln d(k) = ln((w + 1)|b|) at every step."""
+    w, b = 5, 0.003
+    x = 0.1 + b * np.arange(2000)
+    res = lyap_rosenstein(x, dim=1, tau=1, theiler=w, max_steps=50, statistic="mean",
+                          fit_range=(5, 40), metric=metric)
+    np.testing.assert_allclose(res.curve.log_divergence, math.log((w + 1) * b), atol=1e-12)
+    assert res.exponent == pytest.approx(0.0, abs=1e-12)
+
+
+def test_a_uniformly_stretching_series_gives_its_stretching_rate():
+    """Analytic oracle. x_n = a^n: every pair's distance grows by the factor a per step,
+    |a^(i+k) - a^(j+k)| = a^k |a^i - a^j|, so ln d(k) rises by exactly ln a per step and the
+    exponent is ln a per sample (here per unit time with dt = 1)."""
+    a = 1.001
+    x = a ** np.arange(2000.0)
+    res = lyap_rosenstein(x, dim=1, tau=1, theiler=5, max_steps=50, statistic="mean",
+                          fit_range=(5, 40))
+    np.testing.assert_allclose(np.diff(res.curve.log_divergence), math.log(a), rtol=1e-9)
+    assert res.exponent == pytest.approx(math.log(a), rel=1e-9)

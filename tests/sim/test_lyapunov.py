@@ -16,8 +16,14 @@ def test_lyapunov_units_and_curve():
     assert r.n_renormalisations == 40 - r.settings["discard"] - r.skipped
     np.testing.assert_allclose(r.running[-1], r.exponent)
     assert np.all(np.diff(r.t_s) > 0)
-    # renormalisations sit after an impact of both trajectories, never on one (spec 5.5)
-    assert r.spread >= 0 and r.spread_std >= 0
+    # the running estimate is the summed stretches over the elapsed time, and the convergence
+    # measures are taken over its last half (their definitions in sim.results)
+    t0 = r.t_s[0] - r.log_stretch[0] / r.running[0]
+    np.testing.assert_allclose(r.running, np.cumsum(r.log_stretch) / (r.t_s - t0), rtol=1e-12)
+    half = r.running[r.running.size // 2:]
+    assert r.spread == pytest.approx(0.5 * (half.max() - half.min()), rel=1e-12)
+    assert r.spread_std == pytest.approx(np.std(half), rel=1e-12)
+    assert r.spread > 0  # the stretches of a chaotic point vary from one revolution to the next
 
 
 def test_crank_schedule_is_not_chaotic():
