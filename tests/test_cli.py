@@ -366,9 +366,9 @@ def test_version_of_both_command_lines(capsys):
 
 def test_lyap_prints_progress_on_stderr_for_long_records_only(capsys, monkeypatch):
     # issue #18 item 4: a long record showed nothing for tens of seconds
-    import nolds_sc.cli as cli
+    import nolds_sc.cli.lyap as cli_lyap
 
-    monkeypatch.setattr(cli, "PROGRESS_MIN_SAMPLES", 20_000)  # data/lorenz.csv has 20,000
+    monkeypatch.setattr(cli_lyap, "PROGRESS_MIN_SAMPLES", 20_000)  # data/lorenz.csv has 20,000
     assert main(["lyap", "data/lorenz.csv", "--column", "x"]) == 0
     err = capsys.readouterr().err
     stages = [ln for ln in err.splitlines() if ln.startswith("nolds-sc lyap: ")]
@@ -395,7 +395,7 @@ def test_ctrl_c_swallowed_by_a_callback_is_still_an_interrupt(monkeypatch, capsy
     import signal
     import time
 
-    import nolds_sc.cli as cli
+    import nolds_sc.cli.lyap as cli_lyap
 
     def command(args):
         try:
@@ -405,7 +405,7 @@ def test_ctrl_c_swallowed_by_a_callback_is_still_an_interrupt(monkeypatch, capsy
             pass  # what the ctypes callback does with it
         raise RuntimeError("no compiled object yet for <Library 'kdtree_build'>")
 
-    monkeypatch.setattr(cli, "_cmd_lyap", command)
+    monkeypatch.setattr(cli_lyap, "_cmd_lyap", command)
     assert main(["lyap", "data/lorenz.csv", "--column", "x"]) == 130
     assert "nolds-sc: interrupted" in capsys.readouterr().err
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # handler restored
@@ -413,7 +413,7 @@ def test_ctrl_c_swallowed_by_a_callback_is_still_an_interrupt(monkeypatch, capsy
     def failing(args):
         raise RuntimeError("a real error")
 
-    monkeypatch.setattr(cli, "_cmd_lyap", failing)
+    monkeypatch.setattr(cli_lyap, "_cmd_lyap", failing)
     with pytest.raises(RuntimeError, match="a real error"):  # not an interrupt: not hidden
         main(["lyap", "data/lorenz.csv", "--column", "x"])
 

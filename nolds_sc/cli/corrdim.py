@@ -8,7 +8,9 @@ import argparse
 import math
 import warnings
 
-from . import _add_embedding, _add_input, _add_output, _check_outputs, _emit, _read, _render_fn
+from .args import _add_embedding, _add_input, _add_output
+from .common import _read
+from .output import _check_outputs, _emit, _render_fn
 
 __all__ = ["register"]
 

@@ -5,7 +5,9 @@ import io as _io
 import os
 import warnings
 
-from . import CLIError, _check_outputs, _column, _emit, _fmt
+from .args import _column
+from .common import CLIError, _fmt
+from .output import _check_outputs, _emit
 
 
 def register(sub) -> None:

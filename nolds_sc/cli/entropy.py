@@ -3,7 +3,9 @@ from __future__ import annotations
 
 import warnings
 
-from . import _add_input, _add_output, _check_outputs, _emit, _fmt, _read, _render_fn
+from .args import _add_input, _add_output
+from .common import _fmt, _read
+from .output import _check_outputs, _emit, _render_fn
 
 
 def register(sub) -> None:

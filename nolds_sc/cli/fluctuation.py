@@ -4,7 +4,9 @@ from __future__ import annotations
 import argparse
 import warnings
 
-from . import _add_input, _add_output, _check_outputs, _emit, _fit_range, _fmt, _read, _render_fn
+from .args import _add_input, _add_output, _fit_range
+from .common import _fmt, _read
+from .output import _check_outputs, _emit, _render_fn
 
 
 def _scales(text: str):

@@ -4,8 +4,9 @@ from __future__ import annotations
 import argparse
 import warnings
 
-from . import (_add_embedding, _add_input, _add_output, _check_outputs, _emit, _fmt,
-               _png_of, _read)
+from .args import _add_embedding, _add_input, _add_output
+from .common import _fmt, _read
+from .output import _check_outputs, _emit, _png_of
 
 
 def register(sub) -> None:

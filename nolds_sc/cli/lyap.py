@@ -1,0 +1,480 @@
+"""``lyap`` (Rosenstein, Kantz, Wolf, consensus; the cross-check, surrogates, progress) and ``lyapspec``."""
+from __future__ import annotations
+
+import math
+import sys
+import time
+import warnings
+
+from .common import CLIError, _column_param, _columns_label, _fmt, _json_float, _read, _tau_text
+from .interrupts import check_interrupt as _check_interrupt
+from .output import _check_outputs, _curve_csv, _emit, _render
+
+
+def _lyap_json(res, ts, emb) -> dict:
+    d = res.to_dict()
+    params = dict(d["params"])
+    params["column"] = _column_param(ts)
+    params["dt_source"] = ts.dt_source
+    params["auto"] = list(emb.auto) + [a for a in params["auto"] if a not in emb.auto]
+    out = {
+        "file": ts.path,
+        "method": d["method"],
+        "exponent": d["exponent"],
+        "exponent_per_sample": d["exponent_per_sample"],
+        "exponent_bits": d["exponent_bits"],
+        "ci95": d["ci95"],
+        "ci95_per_sample": [None if v is None else v * res.params["dt"] for v in d["ci95"]],
+        "divergence": d["divergence"],
+        "params": params,
+        "fit": d["fit"],
+        "n_points": d["n_points"],
+        "n_samples": d["n_samples"],
+        "curve": {"k": d["curve"]["steps"], "t": d["curve"]["time"],
+                  "log_divergence": d["curve"]["log_divergence"],
+                  "counts": d["curve"]["counts"],
+                  "saturation_level": d["curve"]["saturation_level"]},
+        "selection": emb.to_dict(),
+        **({"by_radius": d["by_radius"]} if d["method"] == "kantz" else {}),
+        "warnings": list(ts.notes) + list(emb.warnings) + list(d["warnings"]),
+    }
+    return out
+
+
+def _embedding_lines(emb) -> list:
+    """How the delay and the dimension were chosen (none when both were given)."""
+    lines = []
+    if emb.delay is not None:
+        lines.append(f"  delay      tau={emb.tau} by {emb.delay.rule}")
+    for j, d in enumerate(emb.delays):  # several channels, one delay each
+        lines.append(f"  delay      channel {j}: tau={d.tau} by {d.rule}")
+    if emb.dimension is not None:
+        lines.append(f"  dimension  dim={emb.dim} by {emb.dimension.method}: {emb.dimension.rule}")
+    return lines
+
+
+def _lyap_text(res, ts, emb, extra=(), surr_line=None) -> str:
+    p = res.params
+    auto = set(p.get("auto", [])) | set(emb.auto)
+    title = "Rosenstein 1993" if res.method == "rosenstein" else "Kantz 1994"
+    lines = [f"Largest Lyapunov exponent ({title}) of {_columns_label(ts)} in {ts.path}"]
+    if math.isfinite(res.exponent):
+        lo, hi = res.ci95
+        lines.append(f"  exponent   {_fmt(res.exponent)} nats per time unit   "
+                     f"95 % interval [{_fmt(lo)}, {_fmt(hi)}]")
+        lines.append(f"             {_fmt(res.exponent_per_sample)} nats per sample, "
+                     f"{_fmt(res.exponent_bits)} bits per time unit")
+    elif res.divergence == "short-record":
+        lines.append("  exponent   not determined: the record is too short for the exponent its curve "
+                     "shows; see the warnings")
+    elif res.divergence == "stalled":
+        lines.append("  exponent   not determined: the curve stalls far below saturation after its straight "
+                     "part; see the warnings")
+    elif res.divergence == "contradicted":
+        lines.append("  exponent   not determined: the other methods' intervals exclude this estimate's; "
+                     "see the warnings")
+    else:
+        lines.append("  exponent   none: the divergence curve has no scaling region "
+                     f"({res.divergence} divergence); see the warnings")
+    if res.fit.range is not None:
+        a, b = res.fit.range
+        lines.append(f"  fit        k = {a}..{b} (t = {_fmt(a * p['dt'])}..{_fmt(b * p['dt'])}), "
+                     f"r2 = {res.fit.r2:.4f}, chosen {res.fit.chosen}, "
+                     f"scaling region {'yes' if res.fit.scaling_region else 'NO'}")
+    else:
+        lines.append("  fit        none")
+    def tag(name):
+        return " (auto)" if name in auto else ""
+    lines.append(f"  params     dim={p['dim']}{tag('dim')} tau={_tau_text(p['tau'])}{tag('tau')} "
+                 f"theiler={p['theiler']}{tag('theiler')} "
+                 f"dt={_fmt(p['dt'], 6)} ({ts.dt_source}) max_steps={p['max_steps']}{tag('max_steps')} "
+                 f"metric={p['metric']}")
+    if "subsample" in p:  # Rosenstein: how ln d is averaged, where neighbours are followed from
+        lines.append(f"  curve      {p['statistic']} of ln d{tag('statistic')}; neighbours followed "
+                     f"from {'their closest approach' if p['subsample'] else 'the nearest sample'}"
+                     f"{tag('subsample')}")
+    lines.append(f"  points     {res.n_points:,} reference points from {res.n_samples:,} samples")
+    for r in res.by_radius:
+        lines.append(f"  radius     {r['radius']:.4g}: {_fmt(r['exponent'])} per time unit"
+                     f"{'' if r['scaling_region'] else ' (no scaling region)'}")
+    lines.extend(_embedding_lines(emb))
+    if surr_line:
+        lines.append(surr_line)
+    notes = list(ts.notes) + list(emb.warnings) + list(res.warnings) + list(extra)
+    if notes:
+        lines.append("  warnings")
+        lines.extend(f"    - {w}" for w in notes)
+    else:
+        lines.append("  warnings   none")
+    return "\n".join(lines)
+
+
+def _cmd_lyap(args) -> int:
+    from ..kantz import lyap_kantz
+    from ..results import EstimateWarning
+    from ..rosenstein import lyap_rosenstein
+    from ..selection import choose_embedding
+
+    _check_outputs(args, [args.file])
+    options = {}  # Rosenstein's own switches
+    for opt in ("statistic", "subsample"):
+        if getattr(args, opt) != "auto":
+            if args.method != "rosenstein":
+                raise CLIError(f"--{opt} applies to --method rosenstein only, not "
+                               f"{args.method}; leave it out")
+            options[opt] = {"on": True, "off": False}.get(getattr(args, opt), getattr(args, opt))
+    ts = _read(args, several=True)
+    if args.surrogates and ts.data.ndim == 2:
+        raise CLIError("--surrogates takes one --column: the surrogates (IAAFT) are made one "
+                       "channel at a time, which would break the channels' cross-correlation")
+    _check_fit(args, len(ts))
+    if args.method == "wolf":
+        return _cmd_wolf(args, ts)
+    if args.method == "consensus":
+        return _cmd_consensus(args, ts)
+    cross = (args.method == "rosenstein" and not args.no_cross_check and not options
+             and args.fit is None and args.max_steps is None and args.metric == "euclidean")
+    check = res = None
+    stage = _progress("lyap", len(ts))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", EstimateWarning)
+        stage(f"choosing the embedding of {len(ts):,} samples")
+        emb = choose_embedding(ts.data, tau=args.tau, dim=args.dim, theiler=args.theiler)
+        _check_fit(args, len(ts), emb)
+        estimator = lyap_kantz if args.method == "kantz" else lyap_rosenstein
+        stage(f"dim={emb.dim}, tau={_tau_text(emb.tau)}; " + (
+            "Rosenstein, then the cross-check (Kantz, the spectrum, one dimension higher)"
+            if cross else f"{args.method.capitalize()}"))
+        if cross:  # the same Rosenstein estimate, with Kantz and the spectrum beside it
+            from ..consensus import contradiction, lyap_consensus
+            from ..divergence import not_determined
+
+            check = lyap_consensus(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt,
+                                   theiler=emb.theiler, members=CROSS_CHECK_MEMBERS,
+                                   others_max_samples=CROSS_CHECK_MAX_SAMPLES)
+            res = check.rosenstein
+            why = contradiction(check.members) if res is not None else None
+            if why:  # a number the other methods' intervals exclude is not reported
+                res = not_determined(res, why, "contradicted")
+        if res is None:  # no cross-check, or Rosenstein itself failed: its error speaks
+            check = None
+            res = estimator(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler,
+                            max_steps=args.max_steps, fit_range=args.fit, metric=args.metric,
+                            **options)
+    surr = None
+    if args.surrogates:
+        from ..surrogates import surrogate_test
+
+        def exponent(v):
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", EstimateWarning)
+                return estimator(v, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler,
+                                 max_steps=res.params["max_steps"], fit_range=args.fit,
+                                 metric=args.metric, n_boot=0, **options).exponent
+
+        stage(f"{args.surrogates} surrogates")
+        surr = surrogate_test(ts.data, exponent, n_surrogates=args.surrogates, random_state=0)
+    stage("done")
+    outputs = {}
+    if args.curve:
+        outputs[args.curve] = _curve_csv(res)
+    if args.plot:
+        outputs[args.plot] = _render(res)
+    payload = _lyap_json(res, ts, emb)
+    extra, surr_line = [], None
+    if check is not None:
+        verdict, note = _cross_check(res, check)
+        payload["cross_check"] = dict(
+            agree=note is None, consensus=_json_float(check.exponent),
+            ci95=[_json_float(v) for v in check.ci95], reason=check.reason,
+            trusted=list(check.trusted),
+            members=[{k: (_json_float(v) if isinstance(v, float) else
+                          [_json_float(u) for u in v] if isinstance(v, tuple) else v)
+                      for k, v in m.items()} for m in check.members])
+        if note:
+            extra.append(note)
+        payload["warnings"].extend(extra)
+        surr_line = verdict
+    if surr is not None:
+        payload["surrogates"], line, notes = _surrogate_report(surr)
+        surr_line = line if check is None else surr_line + "\n" + line
+        extra.extend(notes)
+        payload["warnings"].extend(notes)
+    text = _lyap_text(res, ts, emb, extra, surr_line)
+    return _emit(args, payload, text, outputs)
+
+
+def _surrogate_report(surr):
+    """(payload entry, text line, warnings) of a surrogate test with the exponent as statistic."""
+    entry = {
+        "n": surr.n, "kind": surr.kind, "statistic": "exponent", "p_value": surr.p_value,
+        "statistic_data": surr.statistic_data if math.isfinite(surr.statistic_data) else None,
+        "statistic_surrogates": [v if math.isfinite(v) else None
+                                 for v in surr.statistic_surrogates.tolist()],
+        "alpha": surr.alpha, "reject": surr.reject, "warnings": list(surr.warnings)}
+    beaten = surr.n - (int(round(surr.p_value * (surr.n + 1))) - 1)
+    verdict = (f"rejected at {surr.alpha:g}: the exponent exceeds those of {beaten} of the "
+               f"{surr.n} surrogates" if surr.reject else f"not rejected at {surr.alpha:g}")
+    line = (f"  surrogates {surr.n} IAAFT (linear-noise null), statistic = exponent: "
+            f"p = {surr.p_value:.3g}, {verdict}")
+    notes = []
+    if not surr.reject:
+        notes.append(f"surrogate test (n={surr.n}, p={surr.p_value:.3g}): the exponent cannot be "
+                     "told apart from that of linear noise with the same spectrum and "
+                     "amplitude distribution")
+    notes.extend(surr.warnings)
+    return entry, line, notes
+
+
+def _check_fit(args, n, emb=None):
+    """Refuse a --fit range the record cannot hold: up front against its length, then (given
+    the embedding) against the estimator's minimum length with max_steps = K1."""
+    if args.fit is None:
+        return
+    a, b = args.fit
+    if emb is None:
+        from ..rosenstein import MIN_REFERENCES
+
+        if b > n - 2 - MIN_REFERENCES:
+            raise CLIError(f"--fit {a}:{b} ends at step {b:,}, but the record has only {n:,} "
+                           f"samples (a fit range must end below {n - 2 - MIN_REFERENCES:,} steps, "
+                           "less the embedding and Theiler windows); lower K1")
+        return
+    if args.method == "kantz":
+        from ..kantz import kantz_min_length as min_length
+    elif args.method == "rosenstein":
+        from ..rosenstein import rosenstein_min_length as min_length
+    else:
+        return
+    need = min_length(dim=emb.dim, tau=emb.tau, theiler=emb.theiler, max_steps=b)
+    if need > n:
+        raise CLIError(f"--fit {a}:{b}: following neighbours for {b:,} steps with dim={emb.dim}, "
+                       f"tau={_tau_text(emb.tau)}, theiler={emb.theiler} needs {need:,} samples, the record "
+                       f"has {n:,}; end the fit range at step {max(b - (need - n), 0):,} or below "
+                       "(or lower dim, tau or theiler)")
+
+
+#: The default `lyap` (Rosenstein) runs beside it what the consensus needs, except Kantz one
+#: dimension higher (the slowest member), and reports their agreement.
+CROSS_CHECK_MEMBERS = ("rosenstein", "kantz", "spectrum", "rosenstein_dim+1")
+
+
+#: ... and on at most this many (the first) samples: the check of a 10^6-sample record takes
+#: seconds instead of half a minute; records up to 2x10^5 samples (the whole validation corpus)
+#: are checked on all of them.
+CROSS_CHECK_MAX_SAMPLES = 200_000
+
+
+#: Records of at least this many samples get a progress line on stderr at each stage of
+#: `lyap` (the fully automatic call on 10^5 samples takes a few seconds; numba kernels hold the
+#: interpreter, so a timer could not print while one runs).
+PROGRESS_MIN_SAMPLES = 100_000
+
+
+def _progress(command: str, n: int):
+    """A function stage(text) that prints "nolds-sc COMMAND: text (elapsed s)" on stderr for a
+    record of n >= PROGRESS_MIN_SAMPLES samples, and does nothing for a shorter one."""
+    t0 = time.perf_counter()
+    if n < PROGRESS_MIN_SAMPLES:
+        return lambda text: None
+
+    def stage(text):
+        _check_interrupt()
+        print(f"nolds-sc {command}: {text} ({time.perf_counter() - t0:.1f} s)", file=sys.stderr,
+              flush=True)
+    return stage
+
+
+def _cross_check(res, check):
+    """(the text line, a warning or None) of the default call's cross-check."""
+    def show(m):
+        return _fmt(m["exponent"]) if math.isfinite(m["exponent"]) else f"none ({m['status']})"
+
+    others = ", ".join(f"{m['name'].replace('_dim+1', ' at dim+1')} {show(m)}"
+                       for m in check.members if m["name"] != "rosenstein")
+    if not math.isfinite(res.exponent):
+        return f"  check      {others}", None
+    if check.determined and "rosenstein" in check.trusted:
+        return (f"  check      agrees with {others}: consensus {_fmt(check.exponent)} "
+                f"[{_fmt(check.ci95[0])}, {_fmt(check.ci95[1])}] (--method consensus also "
+                "checks Kantz one dimension higher)"), None
+    if check.determined:
+        return (f"  check      {others}: they agree on {_fmt(check.exponent)} without Rosenstein",
+                f"cross-check: Rosenstein ({_fmt(res.exponent)}) disagrees with the other methods, "
+                f"which agree on {_fmt(check.exponent)} [{_fmt(check.ci95[0])}, "
+                f"{_fmt(check.ci95[1])}] ({', '.join(check.trusted)}); trust neither number alone: "
+                "on the validation corpus an estimate the others contradict was often far off "
+                "(docs/validation.md)")
+    return (f"  check      {others}: {check.reason}",
+            f"cross-check: the exponent is not confirmed by a second method: {check.reason}; "
+            "the number above rests on Rosenstein alone (its 95 % interval held the reference "
+            "on most but not all of the validation corpus, docs/validation.md)")
+
+
+def _cmd_wolf(args, ts) -> int:
+    from ..results import EstimateWarning
+    from ..selection import choose_embedding
+    from ..wolf import lyap_wolf
+
+    for opt in ("fit", "curve", "max_steps"):
+        if getattr(args, opt):
+            raise CLIError(f"--{opt.replace('_', '-')} does not apply to --method wolf (it has a "
+                           "running estimate, not a divergence curve); --plot draws that")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", EstimateWarning)
+        emb = choose_embedding(ts.data, tau=args.tau, dim=args.dim, theiler=args.theiler)
+        res = lyap_wolf(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler,
+                        metric=args.metric)
+    surr = None
+    if args.surrogates:
+        from ..surrogates import surrogate_test
+
+        def exponent(v):
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", EstimateWarning)
+                return lyap_wolf(v, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler,
+                                 evolve=res.params["evolve"], metric=args.metric).exponent
+
+        surr = surrogate_test(ts.data, exponent, n_surrogates=args.surrogates, random_state=0)
+    d = res.to_dict()
+    params = dict(d["params"], column=_column_param(ts), dt_source=ts.dt_source,
+                  auto=list(emb.auto) + list(d["params"]["auto"]))
+    payload = {
+        "file": ts.path, "method": "wolf", "exponent": d["exponent"],
+        "exponent_per_sample": d["exponent_per_sample"], "exponent_bits": d["exponent_bits"],
+        "ci95": d["ci95"], "params": params, "fit": {"range": None, "r2": None},
+        "n_points": d["n_points"], "n_samples": d["n_samples"],
+        "n_replacements": d["n_replacements"], "n_kept": d["n_kept"], "n_failed": d["n_failed"],
+        "memory": d["memory"], "running": {"t": d["times"], "exponent": d["running"]},
+        "selection": emb.to_dict(),
+        "warnings": list(ts.notes) + list(emb.warnings) + list(d["warnings"]),
+    }
+    surr_line = None
+    if surr is not None:
+        payload["surrogates"], surr_line, notes = _surrogate_report(surr)
+        payload["warnings"].extend(notes)
+    p = res.params
+    lines = [f"Largest Lyapunov exponent (Wolf et al. 1985) of {_columns_label(ts)} in {ts.path}"]
+    if math.isfinite(res.exponent):
+        lines.append(f"  exponent   {_fmt(res.exponent)} nats per time unit   95 % interval "
+                     f"[{_fmt(res.ci95[0])}, {_fmt(res.ci95[1])}]")
+        lines.append(f"             {_fmt(res.exponent_bits)} bits per time unit")
+    else:
+        lines.append("  exponent   none: no exponential divergence or too short a record (see the "
+                     "warnings)")
+    lines.append(f"  steps      {res.n_points:,} evolutions of {p['evolve']} samples: "
+                 f"{res.n_replacements:,} replaced, {res.n_kept:,} kept, {res.n_failed:,} failed; "
+                 f"memory {res.memory:.2f}")
+    lines.append(f"  params     dim={p['dim']} tau={_tau_text(p['tau'])} theiler={p['theiler']} dt={_fmt(p['dt'], 6)} "
+                 f"scales [{p['scale_min']:.3g}, {p['scale_max']:.3g}] max_angle={p['max_angle']:g}")
+    if surr_line:
+        lines.append(surr_line)
+    notes = payload["warnings"]
+    lines.append("  warnings" + ("" if notes else "   none"))
+    lines.extend(f"    - {w}" for w in notes)
+    outputs = {args.plot: _render(res)} if args.plot else {}
+    return _emit(args, payload, "\n".join(lines), outputs)
+
+
+def _cmd_consensus(args, ts) -> int:
+    from ..consensus import lyap_consensus
+    from ..results import EstimateWarning
+    from ..selection import choose_embedding
+
+    for opt in ("fit", "max_steps", "surrogates"):
+        if getattr(args, opt):
+            raise CLIError(f"--{opt.replace('_', '-')} does not apply to --method consensus (its "
+                           "members choose their own); use --method rosenstein or kantz for it")
+    if args.metric != "euclidean":
+        raise CLIError("--metric applies to one estimator, not to --method consensus; leave it out")
+    stage = _progress("lyap", len(ts))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", EstimateWarning)
+        stage(f"choosing the embedding of {len(ts):,} samples")
+        emb = choose_embedding(ts.data, tau=args.tau, dim=args.dim, theiler=args.theiler)
+        stage(f"dim={emb.dim}, tau={_tau_text(emb.tau)}; the consensus members (Rosenstein, Kantz, the "
+              "spectrum, each one dimension higher too)")
+        res = lyap_consensus(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler)
+    stage("done")
+    ros = res.rosenstein
+    outputs = {}
+    if ros is not None and args.curve:
+        outputs[args.curve] = _curve_csv(ros)
+    if ros is not None and args.plot:
+        outputs[args.plot] = _render(ros)
+    payload = _lyap_json(ros, ts, emb) if ros is not None else {
+        "file": ts.path, "selection": emb.to_dict(), "warnings": list(ts.notes) + list(emb.warnings)}
+    d = res.to_dict()
+    payload.update(
+        method="consensus", exponent=d["exponent"], exponent_per_sample=d["exponent_per_sample"],
+        exponent_bits=d["exponent_bits"], ci95=d["ci95"],
+        ci95_per_sample=[None if v is None else v * ts.dt for v in d["ci95"]],
+        consensus={k: d[k] for k in ("determined", "reason", "trusted", "members", "params")})
+    payload["warnings"] = list(payload.get("warnings", [])) + list(res.warnings)
+    lines = [f"Largest Lyapunov exponent (consensus of Rosenstein, Kantz and the spectrum) of "
+             f"{_columns_label(ts)} in {ts.path}"]
+    if res.determined:
+        lines.append(f"  exponent   {_fmt(res.exponent)} nats per time unit   95 % interval "
+                     f"[{_fmt(res.ci95[0])}, {_fmt(res.ci95[1])}]")
+        lines.append(f"             {_fmt(res.exponent_per_sample)} nats per sample, "
+                     f"{_fmt(res.exponent_bits)} bits per time unit")
+        lines.append(f"  trusted    the median of {', '.join(n for n in res.trusted if 'dim+' not in n)}"
+                     " (they agree within "
+                     f"{res.params['rtol']:.0%}; the interval spans every member's)")
+    else:
+        lines.append(f"  exponent   not determined: {res.reason}")
+    for m in res.members:
+        val = (f"{_fmt(m['exponent'])} [{_fmt(m['ci95'][0])}, {_fmt(m['ci95'][1])}]"
+               if math.isfinite(m["exponent"]) else "none")
+        lines.append(f"  member     {m['name']:<17} dim={m['dim']}  {val}  ({m['status']})")
+    lines.append(f"  params     dim={emb.dim} tau={_tau_text(emb.tau)} theiler={res.params['theiler']} "
+                 f"dt={_fmt(ts.dt, 6)} ({ts.dt_source})")
+    lines.extend(_embedding_lines(emb))
+    notes = payload["warnings"]
+    lines.append("  warnings" + ("" if notes else "   none"))
+    lines.extend(f"    - {w}" for w in notes)
+    return _emit(args, payload, "\n".join(lines), outputs)
+
+
+def _cmd_lyapspec(args) -> int:
+    from ..results import EstimateWarning
+    from ..selection import choose_embedding
+    from ..spectrum_lyap import lyap_spectrum
+
+    _check_outputs(args, [args.file])
+    ts = _read(args, several=True)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", EstimateWarning)
+        emb = choose_embedding(ts.data, tau=args.tau, dim=args.dim, theiler=args.theiler)
+        res = lyap_spectrum(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler,
+                            n_neighbors=args.neighbors, evolve=args.evolve)
+    d = res.to_dict()
+    params = dict(d["params"], column=_column_param(ts), dt_source=ts.dt_source,
+                  auto=list(emb.auto) + list(d["params"]["auto"]))
+    payload = {
+        "file": ts.path, "method": "local-linear-qr", "exponents": d["exponents"],
+        "ci95": d["ci95"], "exponents_bits": d["exponents_bits"], "spurious": d["spurious"],
+        "ridge_sensitivity": d["ridge_sensitivity"], "exponents_reversed": d["exponents_reversed"],
+        "zero": d["zero"], "kaplan_yorke": d["kaplan_yorke"],
+        "kaplan_yorke_kind": d["kaplan_yorke_kind"], "params": params,
+        "n_points": d["n_points"], "selection": emb.to_dict(),
+        "warnings": list(ts.notes) + list(emb.warnings) + list(d["warnings"]),
+    }
+    lines = [f"Lyapunov spectrum of {_columns_label(ts)} in {ts.path} "
+             f"(dim={emb.dim}, tau={_tau_text(emb.tau)}, evolve={res.params['evolve']})"]
+    for a, (lam, (lo, hi)) in enumerate(zip(res.exponents, res.ci95)):
+        tags = []
+        if res.spurious[a]:
+            tags.append("SPURIOUS / not determined")
+        if res.zero == a:
+            tags.append("zero exponent (flow direction)")
+        lines.append(f"  lambda_{a + 1}  {lam:+.4g} per time unit  [{lo:+.4g}, {hi:+.4g}]"
+                     + (f"  {'; '.join(tags)}" if tags else ""))
+    from ..spectrum_lyap import kaplan_yorke_text
+
+    lines.append(f"  Kaplan-Yorke dimension {kaplan_yorke_text(res.kaplan_yorke, res.kaplan_yorke_kind)}")
+    notes = payload["warnings"]
+    lines.append("  warnings" + ("" if notes else "   none"))
+    lines.extend(f"    - {w}" for w in notes)
+    outputs = {args.plot: _render(res)} if args.plot else {}
+    return _emit(args, payload, "\n".join(lines), outputs)
