@@ -58,7 +58,7 @@ COVERAGE_TARGET = 0.90
 #: halved-delay rule (`nolds_sc.selection`, 2026-12-17) changed 37 of the records' embeddings.
 SYSTEMATIC = {
     "rosenstein": (0.0776, 0.0, 2.677),
-    "kantz": (0.0909, 66.6, 3.386),
+    "kantz": (0.0949, 63.8, 3.337),
     "wolf": (0.2319, 0.0, 1.073),
     "spectrum": (0.2595, 178.5, 4.754),
 }
