@@ -272,8 +272,13 @@ def cmd_rerun(args):
     were computed with, and replace those rows (every other row stands: the estimators get the
     same input). Each record gets the methods its condition was run with."""
     rows = read_results(args.results)
-    stored = {(r["system"], r["n"], r["spp"], r["noise"], r["seed"]): (r["tau"], r["dim"])
-              for r in rows if r["method"] == "rosenstein"}
+    # a record's embedding as its rows hold it (the dim+1 rows hold one dimension more); a record
+    # whose members failed may have only its consensus and Wolf rows
+    stored = {}
+    for r in rows:
+        if not r["method"].endswith("_d1"):
+            stored.setdefault((r["system"], r["n"], r["spp"], r["noise"], r["seed"]),
+                              (r["tau"], r["dim"]))
     methods = {}
     for r in rows:
         methods.setdefault((r["n"], r["noise"]), set()).add(r["method"])

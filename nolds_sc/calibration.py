@@ -16,21 +16,23 @@ validation corpus (60 published chaotic flows and maps, docs/validation.md) the 
 95 % intervals held the reference exponent on 63 % (Rosenstein), 69 % (Kantz), 46 % (Wolf) and
 35 % (spectrum lambda_1) of the noise-free records of 4x10^4 samples that have a number.
 
-How. The systematic term is a relative 1-sigma error that shrinks with the record length n (in
-samples): sigma(n)^2 = floor^2 + per_sample / n. `widen` adds 1.96 x sigma(n) x |estimate| in
-quadrature to each side of the interval, so that the 95 % interval is meant for the exponent of
-the system, not only for the estimator's expectation. The two numbers of each estimator are
-measured on the noise-free records of 10^4, 4x10^4 and 10^5 samples (Kantz: 10^4 and 4x10^4)
-of the even half of the corpus that the project holds (the odd half is kept for an independent
-check). At each length the needed term is the smallest with which the widened intervals hold
-the reference exponent on COVERAGE_TARGET (90 %, the coverage the project promises) of the
-records with a number; per_sample comes from the shortest and the longest length, and the floor
-is the smallest that keeps sigma(n) at or above the needed term at every length (`python
-benchmarks/bench_corpus.py calibrate`). The bulk of the errors shrinks with n (Rosenstein's
-robust spread 0.089, 0.057, 0.043 at the three lengths) but their tail does not (the needed term
-0.092, 0.061, 0.079): a few systems keep a bias of 20-50 % however long the record, so the
-floor is set by them. A first version took the floor from the spread at 4x10^4 samples and gave
-84 % coverage on the 10^5-sample records it had not seen.
+How. The systematic term is a relative 1-sigma error that may shrink with the record length n
+(in samples): sigma(n)^2 = floor^2 + per_sample / n. `widen` adds 1.96 x sigma(n) x |estimate|
+in quadrature to each side of the interval, so that the 95 % interval is meant for the exponent
+of the system, not only for the estimator's expectation. The two numbers of each estimator are
+measured on the noise-free records of 10^4, 4x10^4 and 10^5 samples (Kantz: 10^4 and 4x10^4) of
+all the corpus systems the project holds (the corpus itself is the even half of the dysts
+collection; the odd half is kept for an independent check), so the coverage on the page is
+in-sample for these conditions. At each length the needed term is the smallest with which the
+widened intervals hold the reference exponent on COVERAGE_TARGET (90 %, the coverage the
+project promises) of the records with a number; per_sample comes from the shortest and the
+longest length, and the floor is the smallest that keeps sigma(n) at or above the needed term
+at every length (`python benchmarks/bench_corpus.py calibrate`). The bulk of the errors shrinks
+with n, their tail does not: a few systems keep a bias of 20-50 % however long the record, so
+the floor is set by them, and for Rosenstein and Wolf (per_sample 0 since the 2026-12-17
+re-measure) the needed term at 10^5 samples is as large as at 10^4. A first version took the
+floor from the spread at 4x10^4 samples and gave 84 % coverage on the 10^5-sample records it
+had not seen.
 Measurement noise biases the estimates (Rosenstein, Kantz and Wolf low, by 3-9 % at 1 % noise
 and 11-22 % at 5 %; the spectrum's lambda_1 high, by 12 % and 35 %), and the noise-free terms
 held the truth on only 38 % (Rosenstein) and 17 % (Kantz) of the records with 5 % noise. So
@@ -55,7 +57,8 @@ COVERAGE_TARGET = 0.90
 #: + (noise_coef eps^NOISE_POWER)^2, n in samples, eps the record's `noise_fraction`.
 #: Measured on the corpus runs of 2026-12-16/17 (benchmarks/corpus/results.csv) with
 #: ``python benchmarks/bench_corpus.py calibrate``; measured again after the embedding's
-#: halved-delay rule (`nolds_sc.selection`, 2026-12-17) changed 37 of the records' embeddings.
+#: halved-delay rule (`nolds_sc.selection`, 2026-12-17) changed 37 of the records' embeddings,
+#: and Kantz's once more after the full re-run of the 4x10^4 noise-free records.
 SYSTEMATIC = {
     "rosenstein": (0.0776, 0.0, 2.677),
     "kantz": (0.0949, 63.8, 3.337),

@@ -22,6 +22,7 @@ trivially (neighbouring coordinates are nearly equal, so no neighbour looks fals
 divergence curves of such embeddings give confident wrong exponents. On the validation corpus
 (docs/validation.md, 4x10^4-sample records) halving further was measured to turn "not
 determined" into 3.6x and 3.8x the reference exponent (WangSun at tau 2, ZhouChen at tau 1).
+The second try costs one more dimension search, only on records where the first falls back.
 """
 from __future__ import annotations
 
@@ -155,11 +156,13 @@ def choose_embedding(x, *, tau: int | None = None, dim: int | None = None,
         if method not in ("fnn", "cao"):
             raise ValueError(f"unknown method {method!r}; use 'fnn' or 'cao'")
         xd = x[:DIM_MAX_SAMPLES]  # see DIM_MAX_SAMPLES
-        dimension, quiet = _choose_dimension(xd, tau, dims, theiler, method)
+        dimension, quiet, other = _choose_dimension(xd, tau, dims, theiler, method)
         if dimension.fallback and "tau" in auto and max(_as_tuple(tau)) > 1:
             # half the delay, once (see the module docstring)
-            half = check_tau(tuple(max(1, t // 2) for t in _as_tuple(tau)), len(channels))
-            second, quiet2 = _choose_dimension(xd, half, dims, theiler, method)
+            # one delay per channel (check_tau gives an int when the channels' delays are equal)
+            per = tau if isinstance(tau, tuple) else (tau,) * len(channels)
+            half = check_tau(tuple(max(1, t // 2) for t in per), len(channels))
+            second, quiet2, other2 = _choose_dimension(xd, half, dims, theiler, method)
             if not second.fallback:
                 crit = (f"the false-neighbour fraction never fell to {FNN_THRESHOLD:g} (lowest "
                         f"{min(dimension.values):.3g} at m={dimension.dim})" if method == "fnn"
@@ -168,16 +171,19 @@ def choose_embedding(x, *, tau: int | None = None, dim: int | None = None,
                         f"delay it does at m={second.dim}, so tau={_tau_str(half)} is used")
                 tau, dimension, quiet = half, replace(second, rule=f"{second.rule}, at half the "
                                                       f"mutual-information delay"), quiet2
+                other = other2
                 if delay is not None:
                     delay = replace(delay, tau=int(half), rule=f"{delay.rule}, halved")
                 else:
-                    per = half if isinstance(half, tuple) else (half,) * len(delays)
+                    new = half if isinstance(half, tuple) else (half,) * len(delays)
                     delays = tuple(replace(d, tau=int(t), rule=f"{d.rule}, halved")
-                                   for d, t in zip(delays, per))
+                                   if t != d.tau else d for d, t in zip(delays, new))
                 warn.append(note)
                 _warnings.warn(note, EstimateWarning, stacklevel=2)
         for w in quiet:
             _warnings.warn(w, EstimateWarning, stacklevel=2)
+        for w in other:  # anything else the kept search warned about, unchanged
+            _warnings.warn(w.message, w.category, stacklevel=2)
         if len(xd) < len(x):
             dimension = replace(dimension, rule=f"{dimension.rule}, on the first {len(xd):,} of "
                                                 f"{len(x):,} samples")
@@ -198,7 +204,8 @@ def _tau_str(tau):
 
 
 def _choose_dimension(x, tau, dims, theiler, method):
-    """(DimensionChoice, its warnings not yet emitted) at one delay."""
+    """(DimensionChoice, its EstimateWarning messages, its other warnings) at one delay, no
+    warning emitted yet: the caller emits those of the choice it keeps."""
     with _warnings.catch_warnings(record=True) as caught:
         _warnings.simplefilter("always")
         try:
@@ -214,10 +221,8 @@ def _choose_dimension(x, tau, dims, theiler, method):
                              "or give the dimension (dim=, --dim) yourself") from None
         choice = select_dimension(res, threshold=FNN_THRESHOLD if method == "fnn" else None)
     quiet = [str(w.message) for w in caught if issubclass(w.category, EstimateWarning)]
-    for w in caught:  # anything else passes through unchanged
-        if not issubclass(w.category, EstimateWarning):
-            _warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
-    return choice, quiet
+    other = [w for w in caught if not issubclass(w.category, EstimateWarning)]
+    return choice, quiet, other
 
 
 def _choose_delay(x, max_lag, bins) -> DelayChoice:

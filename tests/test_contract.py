@@ -125,9 +125,9 @@ def test_records_parameters_and_warnings(estimator, data):
         warnings.simplefilter("always")
         res = fn(X if data == "henon" else NOISE)
     assert PARAMS.get(name, {"dim", "tau", "theiler", "dt"}) <= set(res.params)
-    # what the result records is what the call emitted, no more and no less
-    emitted = {str(w.message) for w in caught if issubclass(w.category, EstimateWarning)}
-    assert emitted == set(res.warnings)
+    # what the result records is what the call emitted, each once, no more and no less
+    emitted = [str(w.message) for w in caught if issubclass(w.category, EstimateWarning)]
+    assert sorted(emitted) == sorted(res.warnings)
 
 
 def test_every_package_directory_is_installed():

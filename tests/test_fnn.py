@@ -165,3 +165,26 @@ def test_a_given_delay_is_never_halved():
     with pytest.warns(EstimateWarning, match="never falls to 0.01"):
         e = choose_embedding(_holmes_duffing_map(10_000), tau=4)
     assert e.tau == 4 and e.dimension.fallback
+
+
+def test_two_channels_with_the_same_delay_are_halved_together():
+    # (x_n, y_n = x_{n+1}) of the same map: both channels get the mutual-information delay 4,
+    # which check_tau stores as one int; the halving must still give one delay per channel
+    x = _holmes_duffing_map(10_001)
+    with pytest.warns(EstimateWarning, match="at half that delay"):
+        e = choose_embedding(np.column_stack([x[:-1], x[1:]]))
+    assert e.tau == 2 and [d.tau for d in e.delays] == [2, 2]
+    assert all(d.rule.endswith("halved") for d in e.delays) and not e.dimension.fallback
+
+
+def test_the_dim_command_draws_the_curve_at_the_delay_lyap_uses(tmp_path, capsys):
+    import json
+
+    from nolds_sc.cli import main
+
+    src = tmp_path / "duffing.csv"
+    src.write_text("x\n" + "".join(f"{float(v)!r}\n" for v in _holmes_duffing_map(10_000)))
+    assert main(["dim", str(src), "--column", "x", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert (out["params"]["tau"], out["dim"]) == (2, 3) and not out["fallback"]
+    assert any("at half that delay" in w for w in out["warnings"])

@@ -181,10 +181,11 @@ noise-free record, noise estimate 0): {systematic}; on a 4x10^4-sample record wi
 (noise estimate 0.012 / 0.057, the corpus's medians): {noisy}.
 """
 
-MOVED_TEXT = """Before: the estimators as they were before this work (the same records, run with the
-previous commit); after: the scaling region searched only after the embedding window, flat
-curves shorter than 20 mean periods not determined, before the systematic term (which only
-widens intervals).
+MOVED_TEXT = """Before: `benchmarks/corpus/results_before.csv`, the stored run before the latest change
+to the estimators (now: the halved delay of item 8 below, the 37 records it re-embeds; at
+4x10^4 noise-free samples also what the full re-run added: the stall rule and Kantz's even-count
+fix on every row); after: `results.csv`. Both with the systematic terms now shipped, so an
+interval that moved here moved through its estimate or through the term's new values.
 """
 
 PER_SYSTEM_TEXT = """Each cell: estimate [95 % interval] and its error against the reference;

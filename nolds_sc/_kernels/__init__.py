@@ -17,6 +17,11 @@ Metric codes: 0 = Euclidean (squared distances internally), 1 = Chebyshev (maxim
 Ties are broken towards the smaller index, so results equal a brute-force argmin exactly.
 Parallel loops run over independent chunks of reference points and write disjoint outputs,
 so results are identical for any number of threads.
+
+Editing a helper that kernels of other modules call (the metric helpers of kdtree.py, divergence's
+_pair_acc): numba's on-disk cache checks only the stamp of a kernel's own file, so those kernels
+can keep the old helper's compiled code. Clear the cache (`find nolds_sc -name '*.nbi' -delete`,
+or a fresh NUMBA_CACHE_DIR) before measuring such a change; fresh installs are not affected.
 """
 from .divergence import (LOG_GROUP, closest_approach, divergence_blocks, divergence_histograms,
                          histogram_medians)

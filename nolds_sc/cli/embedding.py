@@ -54,8 +54,11 @@ def _cmd_dim(args) -> int:
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", EstimateWarning)
-        emb = choose_embedding(ts.data, tau=args.tau, dim=1, theiler=args.theiler)
         dims = range(1, args.max_dim + 1)
+        # an automatic delay is the one `lyap` uses: halved once when the criterion never holds
+        # at the mutual-information delay (nolds_sc.selection); the curve is then drawn there
+        emb = choose_embedding(ts.data, tau=args.tau, dim=1 if args.tau is not None else None,
+                               theiler=args.theiler, dims=dims, method=args.method)
         if args.method == "fnn":
             res = false_nearest_neighbors(ts.data, tau=emb.tau, dims=dims, rtol=args.rtol,
                                           atol=args.atol, theiler=emb.theiler)
@@ -72,7 +75,9 @@ def _cmd_dim(args) -> int:
         "rule": choice.rule, "fallback": choice.fallback, "curve": curve,
         "params": {**res.params, "tau": emb.tau, "theiler": emb.theiler,
                    "auto": [a for a in emb.auto if a != "dim"]},
-        "warnings": list(ts.notes) + list(emb.warnings) + list(choice.warnings),
+        # the dimension's own warnings come from the curve drawn here, not from the choice above
+        "warnings": list(ts.notes) + [w for w in emb.warnings if emb.dimension is None
+                                      or w not in emb.dimension.warnings] + list(choice.warnings),
     }
     vals = ", ".join(f"{d}:{v:.3g}" for d, v in zip(res.dims, choice.values))
     text = "\n".join(

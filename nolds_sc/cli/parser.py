@@ -14,8 +14,9 @@ from . import batch, embedding, lyap, views
 EPILOG = """\
 defaults: --dim, --tau and --theiler are chosen from the data ("auto"): tau = 1 when the
 autocorrelation falls below 1/e within 2 samples (maps), else the first minimum of the mutual
-information; dim = the smallest with at most 1 % false nearest neighbours at that tau; theiler =
-the larger of the mean period and the 1/e autocorrelation time (safe for flows). --max-steps
+information; dim = the smallest with at most 1 % false nearest neighbours at that tau (if no
+dimension up to 10 has, tau is halved once and kept if one then has); theiler = the larger of
+the mean period and the 1/e autocorrelation time (safe for flows). --max-steps
 doubles until the divergence curve saturates; the fit range is chosen by a scaling-region
 detector unless --fit is given. Give numbers to override any of them.
 exit codes: 0 success, 2 bad input or parameters.
