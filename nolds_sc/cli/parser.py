@@ -44,6 +44,20 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"nolds-sc {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
+    _add_lyap(sub)
+    _add_lyapspec(sub)
+    _add_report(sub)
+    _add_plot(sub)
+    _add_spectrum(sub)
+    _add_poincare(sub)
+    _add_delay(sub)
+    _add_dim(sub)
+    for name in COMMAND_MODULES:  # command families that live in modules of their own
+        importlib.import_module(f"{__package__}.{name}").register(sub)
+    return parser
+
+
+def _add_lyap(sub) -> None:
     p = sub.add_parser(
         "lyap", help="largest Lyapunov exponent (Rosenstein et al. 1993)",
         description="Largest Lyapunov exponent of one column of FILE (or of several embedded "
@@ -86,6 +100,8 @@ def build_parser() -> argparse.ArgumentParser:
     _add_batch(p)
     p.set_defaults(func=lyap._cmd_lyap, batch=batch._lyap_row)
 
+
+def _add_lyapspec(sub) -> None:
     p = sub.add_parser(
         "lyapspec", help="the Lyapunov spectrum (local linear maps, QR), spurious ones flagged",
         description="All exponents of an m-dimensional delay embedding from local linear maps "
@@ -101,6 +117,8 @@ def build_parser() -> argparse.ArgumentParser:
     _add_output(p, "write a figure of the spectrum with its intervals")
     p.set_defaults(func=lyap._cmd_lyapspec)
 
+
+def _add_report(sub) -> None:
     p = sub.add_parser(
         "report", help="the whole analysis: figures, summary.json and index.html in a directory",
         description="Embedding choice, Rosenstein, Kantz and Wolf exponents with intervals, the "
@@ -121,6 +139,8 @@ def build_parser() -> argparse.ArgumentParser:
     _add_batch(p, table=False)
     p.set_defaults(func=views._cmd_report, batch=batch._report_row)
 
+
+def _add_plot(sub) -> None:
     p = sub.add_parser(
         "plot", help="a figure of a record: phase portrait, time series, spectrum, section",
         description="Draw one figure of FILE: a 3-D or 2-D phase portrait (delay coordinates of "
@@ -144,6 +164,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="figure file (.png, .pdf or .svg)")
     p.set_defaults(func=views._cmd_plot)
 
+
+def _add_spectrum(sub) -> None:
     p = sub.add_parser(
         "spectrum", help="power spectrum with peaks and a broad-band measure",
         description="One-sided power spectral density of one column (Welch or periodogram), its "
@@ -159,6 +181,8 @@ def build_parser() -> argparse.ArgumentParser:
     _add_output(p, "write a figure of the spectrum with its peaks")
     p.set_defaults(func=views._cmd_spectrum)
 
+
+def _add_poincare(sub) -> None:
     p = sub.add_parser(
         "poincare", help="Poincaré or stroboscopic section",
         description="Points where the trajectory of the chosen columns crosses a section: a "
@@ -188,6 +212,8 @@ def build_parser() -> argparse.ArgumentParser:
     _add_output(p, "write a figure of the section")
     p.set_defaults(func=views._cmd_poincare)
 
+
+def _add_delay(sub) -> None:
     p = sub.add_parser(
         "delay", help="choose the delay (mutual information or autocorrelation)",
         description="Average mutual information (Fraser & Swinney 1986) or autocorrelation of one "
@@ -204,6 +230,8 @@ def build_parser() -> argparse.ArgumentParser:
     _add_output(p, "write a figure of the curve with the chosen delay")
     p.set_defaults(func=embedding._cmd_delay)
 
+
+def _add_dim(sub) -> None:
     p = sub.add_parser(
         "dim", help="choose the embedding dimension (false nearest neighbours or Cao)",
         description="False nearest neighbours (Kennel et al. 1992) or Cao's E1/E2 (1997) of one "
@@ -220,6 +248,3 @@ def build_parser() -> argparse.ArgumentParser:
                    help="FNN criterion 2, in attractor sizes > 0 (default 2)")
     _add_output(p, "write a figure of the curve with the chosen dimension")
     p.set_defaults(func=embedding._cmd_dim)
-    for name in COMMAND_MODULES:  # command families that live in modules of their own
-        importlib.import_module(f"{__package__}.{name}").register(sub)
-    return parser
