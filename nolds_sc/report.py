@@ -68,6 +68,18 @@ def _exponent_entry(r) -> dict:
             "ci95": [_num(v) for v in r.ci95], "warnings": list(r.warnings)}
 
 
+def _spectrum_entry(spec) -> dict:
+    """summary.json's entry of the Lyapunov spectrum, or of one the record cannot give (`spec`
+    the message: no exponents, the message as `error` and as its warning)."""
+    if isinstance(spec, str):
+        return {"error": spec, "exponents": [], "ci95": [], "spurious": [], "zero": None,
+                "kaplan_yorke": None, "kaplan_yorke_kind": "value", "warnings": [spec]}
+    return {"exponents": spec.exponents.tolist(), "ci95": spec.ci95.tolist(),
+            "spurious": spec.spurious.tolist(), "zero": spec.zero,
+            "kaplan_yorke": _num(spec.kaplan_yorke), "kaplan_yorke_kind": spec.kaplan_yorke_kind,
+            "warnings": list(spec.warnings)}
+
+
 def _num(v):
     return None if v is None or (isinstance(v, float) and not math.isfinite(v)) else v
 
@@ -168,14 +180,7 @@ def build_report(ts, *, phase=None, period=None, surrogates: int = 19, progress=
         summary["exponents"]["rosenstein"]["fit_range"] = ros.fit.range
         progress("lyapunov spectrum")
         spec = _try(lambda: lyap_spectrum(x, **kw))
-        summary["spectrum"] = (
-            {"error": spec, "exponents": [], "ci95": [], "spurious": [], "zero": None,
-             "kaplan_yorke": None, "kaplan_yorke_kind": "value", "warnings": [spec]}
-            if isinstance(spec, str) else
-            {"exponents": spec.exponents.tolist(), "ci95": spec.ci95.tolist(),
-             "spurious": spec.spurious.tolist(), "zero": spec.zero,
-             "kaplan_yorke": _num(spec.kaplan_yorke), "kaplan_yorke_kind": spec.kaplan_yorke_kind,
-             "warnings": list(spec.warnings)})
+        summary["spectrum"] = _spectrum_entry(spec)
         if surrogates:
             progress("surrogates")
             sur = _try(lambda: surrogate_test(x[:SURROGATE_MAX_SAMPLES], dim=emb.dim, tau=emb.tau,
