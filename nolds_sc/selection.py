@@ -32,7 +32,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ._validation import as_points, as_series, check_tau
+from ._validation import as_points, as_series, check_tau, tau_span
 from .delay import mutual_information, select_delay
 from .fnn import FNN_THRESHOLD, cao, false_nearest_neighbors, select_dimension
 from .results import DelayChoice, DimensionChoice, EstimateWarning
@@ -157,11 +157,12 @@ def choose_embedding(x, *, tau: int | None = None, dim: int | None = None,
             raise ValueError(f"unknown method {method!r}; use 'fnn' or 'cao'")
         xd = x[:DIM_MAX_SAMPLES]  # see DIM_MAX_SAMPLES
         dimension, quiet, other = _choose_dimension(xd, tau, dims, theiler, method)
-        if dimension.fallback and "tau" in auto and max(_as_tuple(tau)) > 1:
-            # half the delay, once (see the module docstring)
-            # one delay per channel (check_tau gives an int when the channels' delays are equal)
+        if dimension.fallback and "tau" in auto and tau_span(tau) > 1:
+            # half the delay, once (see the module docstring); one delay per channel (check_tau
+            # gives an int when the channels' delays are equal)
             per = tau if isinstance(tau, tuple) else (tau,) * len(channels)
-            half = check_tau(tuple(max(1, t // 2) for t in per), len(channels))
+            halves = tuple(max(1, t // 2) for t in per)
+            half = check_tau(halves, len(channels))
             second, quiet2, other2 = _choose_dimension(xd, half, dims, theiler, method)
             if not second.fallback:
                 crit = (f"the false-neighbour fraction never fell to {FNN_THRESHOLD:g} (lowest "
@@ -175,9 +176,8 @@ def choose_embedding(x, *, tau: int | None = None, dim: int | None = None,
                 if delay is not None:
                     delay = replace(delay, tau=int(half), rule=f"{delay.rule}, halved")
                 else:
-                    new = half if isinstance(half, tuple) else (half,) * len(delays)
-                    delays = tuple(replace(d, tau=int(t), rule=f"{d.rule}, halved")
-                                   if t != d.tau else d for d, t in zip(delays, new))
+                    delays = tuple(replace(d, tau=t, rule=f"{d.rule}, halved")
+                                   if t != d.tau else d for d, t in zip(delays, halves))
                 warn.append(note)
                 _warnings.warn(note, EstimateWarning, stacklevel=2)
         for w in quiet:
@@ -195,12 +195,8 @@ def choose_embedding(x, *, tau: int | None = None, dim: int | None = None,
                            delays=delays)
 
 
-def _as_tuple(tau):
-    return tau if isinstance(tau, tuple) else (tau,)
-
-
 def _tau_str(tau):
-    return ",".join(str(t) for t in _as_tuple(tau))
+    return ",".join(str(t) for t in tau) if isinstance(tau, tuple) else str(tau)
 
 
 def _choose_dimension(x, tau, dims, theiler, method):
