@@ -225,15 +225,16 @@ def _analyse(csv_path: str, column: str, method: str, surrogates: int) -> dict:
     if proc.returncode != 0:
         msg = (proc.stderr.strip().splitlines() or [f"exit code {proc.returncode}"])[-1]
         return {pre + "error": msg}
-    d = json.loads(proc.stdout)
+    env = json.loads(proc.stdout)  # the --json envelope, schema 1 (docs/cli.md)
+    d, emb = env["result"], env["selection"]["embedding"] or {}
     lo, hi = d.get("ci95") or (None, None)
     row = {pre + "exponent_nats_s": d.get("exponent"), pre + "ci_low": lo, pre + "ci_high": hi,
-           pre + "dim": d["params"].get("dim"), pre + "tau": d["params"].get("tau"),
-           pre + "divergence": d.get("divergence", "n/a"),
-           pre + "n_warnings": len(d.get("warnings", [])), pre + "error": ""}
-    if "surrogates" in d:
-        row[pre + "surrogate_p"] = d["surrogates"]["p_value"]
-        row[pre + "surrogate_reject"] = d["surrogates"]["reject"]
+           pre + "dim": emb.get("dim"), pre + "tau": emb.get("tau"),
+           pre + "divergence": d.get("divergence") or "n/a",
+           pre + "n_warnings": len(env["warnings"]), pre + "error": ""}
+    if "surrogates" in env["checks"]:
+        row[pre + "surrogate_p"] = env["checks"]["surrogates"]["p_value"]
+        row[pre + "surrogate_reject"] = env["checks"]["surrogates"]["reject"]
     return row
 
 

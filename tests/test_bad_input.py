@@ -281,7 +281,7 @@ def test_tab_separated_csv_through_the_cli(tmp_path, capsys):
     p.write_text(_table(t, x, "\t"))
     assert main(["spectrum", str(p), "--column", "x", "--json"]) == 0
     d = json.loads(capsys.readouterr().out)
-    assert d["column"] == "x" and d["params"]["dt"] == pytest.approx(0.01)
+    assert d["column"] == "x" and d["result"]["params"]["dt"] == pytest.approx(0.01)
 
 
 def test_library_may_still_read_the_time_column(tmp_path):
@@ -344,8 +344,8 @@ def test_surrogates_with_wolf(tmp_path, capsys):
                  "--surrogates", "5", "--json"])
     out, err = capsys.readouterr()
     assert code == 0, err
-    d = json.loads(out)
-    s = d["surrogates"]
+    env = json.loads(out)
+    d, s = env["result"], env["checks"]["surrogates"]
     assert d["method"] == "wolf" and s["n"] == 5 and len(s["statistic_surrogates"]) == 5
     # the p-value of a rank test with 5 surrogates: (1 + number at least as large) / 6; a
     # surrogate without an exponent (None) counts as not chaotic

@@ -38,14 +38,14 @@ def test_rows_equal_the_single_file_results_and_keep_the_order(records, tmp_path
     out = capsys.readouterr()
     assert code == 0, out.err
     d = json.loads(out.out)
+    assert d["schema"] == 1 and d["command"] == "lyap"
     assert d["n_files"] == 2 and d["n_failed"] == 0
     for s, b in zip(singles, d["files"]):
-        assert b["file"] == s["file"]
-        assert b["exponent"] == s["exponent"] and b["ci95"] == s["ci95"]
+        assert b == s  # each file's entry is the envelope a single-file call prints
     with open(table) as fh:
         rows = list(csv.DictReader(fh))
     assert [r["file"] for r in rows] == records
-    assert [float(r["exponent"]) for r in rows] == [s["exponent"] for s in singles]
+    assert [float(r["exponent"]) for r in rows] == [s["result"]["exponent"] for s in singles]
 
 
 def test_a_glob_expands_sorted_and_a_bad_file_is_an_error_row(records, tmp_path, capsys):
@@ -77,7 +77,8 @@ def test_dask_scheduler_gives_the_same_rows_as_local_processes(records, capsys):
                                   dashboard_address=None) as cluster:
         assert main(["lyap", *records, "--json", "--scheduler", cluster.scheduler_address]) == 0
     remote = json.loads(capsys.readouterr().out)
-    assert [f["exponent"] for f in remote["files"]] == [f["exponent"] for f in local["files"]]
+    assert [f["result"]["exponent"] for f in remote["files"]] == \
+        [f["result"]["exponent"] for f in local["files"]]
 
 
 def test_map_ordered_returns_exceptions_in_place():

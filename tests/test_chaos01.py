@@ -130,12 +130,13 @@ LORENZ = os.path.join(DATA, "lorenz.csv")
 def test_cli_json_keys(capsys, tmp_path):
     png = tmp_path / "c.png"
     code = main(["chaos01", LORENZ, "--column", "x", "--json", "--n-freq", "30"])
-    d = json.loads(capsys.readouterr()[0])
+    env = json.loads(capsys.readouterr()[0])
     assert code == 0
+    d = env["result"]
     for key in ("K", "K_per_c", "warnings", "params", "subsample", "suggested_subsample"):
         assert key in d
-    assert len(d["K_per_c"]) == 30 and any("oversampled" in w for w in d["warnings"])
-    assert set(Chaos01Result.__dataclass_fields__) <= set(d)  # result.to_dict() + file, column
+    assert len(d["K_per_c"]) == 30 and any("oversampled" in w for w in env["warnings"])
+    assert set(Chaos01Result.__dataclass_fields__) == set(d)  # result.to_dict()
     code = main(["chaos01", LORENZ, "--column", "x", "--subsample", "auto", "--plot", str(png)])
     out = capsys.readouterr()[0]
     assert code == 0 and "(chaotic)" in out and png.stat().st_size > 1000

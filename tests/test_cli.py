@@ -25,13 +25,15 @@ def run(argv, capsys):
 def test_lyap_json_has_the_documented_keys(capsys):
     code, out, err = run(["lyap", LORENZ, "--column", "x", "--dim", "5", "--tau", "10", "--json"], capsys)
     assert code == 0, err
-    d = json.loads(out)
+    env = json.loads(out)
+    assert env["column"] == "x" and env["selection"]["dt"] == pytest.approx(0.01)
+    d = env["result"]
     for key in ("exponent", "exponent_per_sample", "exponent_bits", "ci95", "method", "params",
                 "fit", "n_points", "warnings"):
         assert key in d
-    for key in ("dim", "tau", "theiler", "dt", "max_steps", "column"):
+    for key in ("dim", "tau", "theiler", "dt", "max_steps"):
         assert key in d["params"]
-    assert d["params"]["column"] == "x" and d["params"]["dt"] == pytest.approx(0.01)
+    assert d["params"]["dt"] == pytest.approx(0.01)
     assert set(d["fit"]) >= {"range", "r2"}
     assert d["method"] == "rosenstein"
     assert d["exponent"] == pytest.approx(d["exponent_per_sample"] / 0.01)
@@ -40,7 +42,7 @@ def test_lyap_json_has_the_documented_keys(capsys):
     assert lo <= d["exponent"] <= hi
     # Lorenz 0.9056 (Sprott 2003); N = 2e4 Rosenstein: within 10 % (interval ~ +-5 %)
     assert abs(d["exponent"] / 0.9056 - 1) < 0.10
-    assert isinstance(d["warnings"], list)
+    assert isinstance(env["warnings"], list)
 
 
 def test_lyap_text_output(capsys):
@@ -56,9 +58,9 @@ def test_no_exponent_for_noise_in_text_and_json(tmp_path, capsys):
     p.write_text("x\n" + "\n".join(f"{v:.8f}" for v in x) + "\n")
     code, out, _ = run(["lyap", str(p), "--dim", "4", "--json"], capsys)
     assert code == 0
-    d = json.loads(out)
-    assert d["exponent"] is None and d["divergence"] == "immediate"
-    assert any("no scaling region" in w for w in d["warnings"])
+    env = json.loads(out)
+    assert env["result"]["exponent"] is None and env["result"]["divergence"] == "immediate"
+    assert any("no scaling region" in w for w in env["warnings"])
     code, out, _ = run(["lyap", str(p), "--dim", "4"], capsys)
     assert "exponent   none" in out
 
@@ -139,22 +141,23 @@ def test_console_script_runs_without_traceback(tmp_path):
 def test_lyap_is_fully_automatic_and_says_what_it_chose(capsys):
     code, out, err = run(["lyap", LORENZ, "--column", "x", "--json"], capsys)
     assert code == 0, err
-    d = json.loads(out)
-    assert {"dim", "tau", "theiler", "max_steps"} <= set(d["params"]["auto"])
-    assert d["params"]["dim"] == d["selection"]["dim"] == 3
-    assert 15 <= d["params"]["tau"] <= 19
+    env = json.loads(out)
+    d, emb = env["result"], env["selection"]["embedding"]
+    assert {"dim", "tau", "theiler"} <= set(emb["auto"]) and "max_steps" in d["params"]["auto"]
+    assert d["params"]["dim"] == emb["dim"] == 3
+    assert 15 <= d["params"]["tau"] == emb["tau"] <= 19
     assert abs(d["exponent"] / 0.9056 - 1) < 0.10
 
 
 def test_delay_json(capsys):
     code, out, err = run(["delay", LORENZ, "--column", "x", "--json"], capsys)
     assert code == 0, err
-    d = json.loads(out)
-    assert set(d) >= {"tau", "tau_time", "rule", "curve", "warnings"}
-    assert d["tau_time"] == pytest.approx(d["tau"] * 0.01)
-    assert set(d["curve"]) == {"lags", "values"} and len(d["curve"]["lags"]) == len(d["curve"]["values"])
+    d = json.loads(out)["result"]
+    assert set(d) >= {"tau", "rule", "fallback", "curve", "warnings"}
+    assert d["curve"]["kind"] == "mutual_information"
+    assert len(d["curve"]["lags"]) == len(d["curve"]["values"])
     code, out, _ = run(["delay", LORENZ, "--column", "x", "--method", "acf", "--rule", "1/e", "--json"], capsys)
-    assert json.loads(out)["rule"] == "1/e"
+    assert json.loads(out)["result"]["rule"] == "1/e"
 
 
 @pytest.mark.parametrize("method", ["fnn", "cao"])
@@ -163,9 +166,9 @@ def test_dim_json_and_plot(tmp_path, capsys, method):
     code, out, err = run(["dim", HENON, "--column", "0", "--method", method, "--json",
                           "--plot", str(png)], capsys)
     assert code == 0, err
-    d = json.loads(out)
-    assert set(d) >= {"dim", "method", "curve", "warnings"} and d["dim"] == 2
-    assert set(d["curve"]) >= {"dims", "values"}
+    d = json.loads(out)["result"]
+    assert set(d) >= {"dim", "method", "dims", "values", "curve", "warnings"} and d["dim"] == 2
+    assert d["method"] == method and d["curve"]["dims"] == d["dims"]
     assert png.read_bytes()[:4] == b"\x89PNG"
 
 
@@ -182,7 +185,7 @@ def test_delay_and_dim_bad_input(tmp_path, capsys):
 def test_lyap_method_kantz(capsys):
     code, out, err = run(["lyap", HENON, "--column", "0", "--method", "kantz", "--json"], capsys)
     assert code == 0, err
-    d = json.loads(out)
+    d = json.loads(out)["result"]
     assert d["method"] == "kantz" and len(d["by_radius"]) == 5
     assert abs(d["exponent"] / 0.41922 - 1) < 0.05  # N = 5000
 
@@ -191,11 +194,11 @@ def test_lyap_statistic_and_subsample_switches(capsys):
     base = ["lyap", LORENZ, "--column", "x", "--dim", "5", "--tau", "10", "--json"]
     code, out, err = run(base, capsys)
     assert code == 0, err
-    auto = json.loads(out)["params"]
+    auto = json.loads(out)["result"]["params"]
     assert auto["subsample"] is True and {"statistic", "subsample"} <= set(auto["auto"])
     code, out, err = run(base + ["--statistic", "median", "--subsample", "off"], capsys)
     assert code == 0, err
-    p = json.loads(out)["params"]
+    p = json.loads(out)["result"]["params"]
     assert p["statistic"] == "median" and p["subsample"] is False
     assert not {"statistic", "subsample"} & set(p["auto"])
     code, out, _ = run(base[:-1] + ["--statistic", "mean", "--subsample", "on"], capsys)
@@ -208,8 +211,9 @@ def test_lyap_statistic_and_subsample_switches(capsys):
 def test_lyap_surrogates_json(capsys):
     code, out, err = run(["lyap", HENON, "--column", "0", "--surrogates", "19", "--json"], capsys)
     assert code == 0, err
-    s = json.loads(out)["surrogates"]
+    s = json.loads(out)["checks"]["surrogates"]
     assert set(s) >= {"n", "p_value", "statistic_data", "statistic_surrogates"}
+    assert s["statistic"] == "exponent" and s["kind"] == "iaaft"
     assert s["n"] == 19 and len(s["statistic_surrogates"]) == 19
     assert s["p_value"] == pytest.approx(0.05) and s["reject"]
 
@@ -219,7 +223,7 @@ def test_lyap_method_wolf(tmp_path, capsys):
     code, out, err = run(["lyap", HENON, "--column", "0", "--method", "wolf", "--json",
                           "--plot", str(png)], capsys)
     assert code == 0, err
-    d = json.loads(out)
+    d = json.loads(out)["result"]
     assert d["method"] == "wolf" and {"n_replacements", "running", "exponent_bits"} <= set(d)
     assert abs(d["exponent"] / 0.41922 - 1) < 0.05
     assert png.exists()
@@ -231,7 +235,7 @@ def test_lyapspec_json(tmp_path, capsys):
     png = tmp_path / "s.png"
     code, out, err = run(["lyapspec", HENON, "--column", "0", "--json", "--plot", str(png)], capsys)
     assert code == 0, err
-    d = json.loads(out)
+    d = json.loads(out)["result"]
     assert set(d) >= {"exponents", "ci95", "spurious", "kaplan_yorke", "params", "warnings"}
     assert len(d["exponents"]) == len(d["ci95"]) == len(d["spurious"]) == d["params"]["dim"] == 2
     assert abs(d["exponents"][0] / 0.41922 - 1) < 0.05 and png.exists()
@@ -241,7 +245,7 @@ def test_spectrum_json(tmp_path, capsys):
     png = tmp_path / "psd.png"
     code, out, err = run(["spectrum", LORENZ, "--column", "x", "--json", "--plot", str(png)], capsys)
     assert code == 0, err
-    d = json.loads(out)
+    d = json.loads(out)["result"]
     assert set(d) >= {"frequency", "power", "peaks", "broadband"}
     assert len(d["frequency"]) == len(d["power"]) and d["peaks"]
     assert set(d["peaks"][0]) >= {"frequency", "power"}
@@ -261,14 +265,16 @@ def test_poincare_json_by_phase_period_and_plane(tmp_path, capsys):
     path = _duffing_csv(tmp_path, 0.2)  # period-1: one point per forcing period
     code, out, err = run(["poincare", path, "--columns", "x,v", "--phase-column", "phase", "--json"], capsys)
     assert code == 0, err
-    d = json.loads(out)
-    assert set(d) >= {"n_points", "times", "points"} and d["n_points"] > 50
+    env = json.loads(out)
+    assert env["column"] == ["x", "v"] and env["selection"]["phase_column"] == "phase"
+    d = env["result"]
+    assert set(d) >= {"times", "points"} and len(d["points"]) == len(d["times"]) > 50
     pts = np.array(d["points"])
     assert np.ptp(pts, axis=0).max() < 1e-4
     code, out, _ = run(["poincare", path, "--columns", "x,v", "--period", str(2 * math.pi / 1.2), "--json"], capsys)
-    assert json.loads(out)["n_points"] > 50
+    assert len(json.loads(out)["result"]["points"]) > 50
     code, out, _ = run(["poincare", path, "--columns", "x,v", "--plane", "1:0", "--json"], capsys)
-    assert code == 0 and json.loads(out)["kind"] == "plane"
+    assert code == 0 and json.loads(out)["result"]["kind"] == "plane"
 
 
 def test_poincare_bad_plane(tmp_path, capsys):
@@ -280,16 +286,18 @@ def test_poincare_bad_plane(tmp_path, capsys):
 def test_default_lyap_reports_its_cross_check(capsys):
     code, out, err = run(["lyap", HENON, "--column", "0", "--json"], capsys)
     assert code == 0, err
-    d = json.loads(out)
+    env = json.loads(out)
+    d = env["result"]
     assert d["method"] == "rosenstein"
-    chk = d["cross_check"]
+    chk = env["checks"]["cross_check"]
+    assert "rosenstein" not in chk  # its Rosenstein member is `result` itself
     assert [m["name"] for m in chk["members"]] == ["rosenstein", "kantz", "spectrum",
                                                    "rosenstein_dim+1"]
     assert chk["members"][0]["exponent"] == pytest.approx(d["exponent"])  # the same estimate
     assert chk["agree"] is True and chk["ci95"][0] <= 0.41922 <= chk["ci95"][1]  # Sprott (2003)
     code, out, _ = run(["lyap", HENON, "--column", "0", "--json", "--no-cross-check"], capsys)
-    assert "cross_check" not in json.loads(out)
-    assert json.loads(out)["exponent"] == pytest.approx(d["exponent"])
+    assert json.loads(out)["checks"] == {}
+    assert json.loads(out)["result"]["exponent"] == pytest.approx(d["exponent"])
 
 
 def test_default_lyap_declines_a_contradicted_number(capsys, monkeypatch):
@@ -300,10 +308,10 @@ def test_default_lyap_declines_a_contradicted_number(capsys, monkeypatch):
     monkeypatch.setattr(consensus, "contradiction", lambda members: "not determined: test reason")
     code, out, err = run(["lyap", HENON, "--column", "0", "--json"], capsys)
     assert code == 0, err
-    d = json.loads(out)
-    assert d["exponent"] is None and d["divergence"] == "contradicted"
-    assert "not determined: test reason" in d["warnings"]
-    assert d["cross_check"]["members"][0]["exponent"] > 0  # Rosenstein's number is still shown there
+    env = json.loads(out)
+    assert env["result"]["exponent"] is None and env["result"]["divergence"] == "contradicted"
+    assert "not determined: test reason" in env["warnings"]
+    assert env["checks"]["cross_check"]["members"][0]["exponent"] > 0  # Rosenstein's number is still shown there
     code, out, _ = run(["lyap", HENON, "--column", "0"], capsys)
     assert "not determined: the other methods' intervals exclude" in out
 
@@ -312,10 +320,10 @@ def test_lyap_method_consensus(capsys):
     code, out, err = run(["lyap", HENON, "--column", "0", "--method", "consensus", "--json"],
                          capsys)
     assert code == 0, err
-    d = json.loads(out)
-    assert d["method"] == "consensus" and d["consensus"]["determined"] is True
+    d = json.loads(out)["result"]
+    assert d["method"] == "consensus" and d["determined"] is True
     assert d["ci95"][0] <= 0.41922 <= d["ci95"][1]  # Hénon, Sprott (2003)
-    assert len(d["consensus"]["members"]) == 5 and "curve" in d
+    assert len(d["members"]) == 5 and "curve" in d["rosenstein"]
     code, out, _ = run(["lyap", HENON, "--column", "0", "--method", "consensus"], capsys)
     assert code == 0 and "member     kantz" in out
     code, _, err = run(["lyap", HENON, "--method", "consensus", "--fit", "1:5"], capsys)

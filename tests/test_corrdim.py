@@ -391,10 +391,11 @@ def test_cli_corrdim_json(tmp_path, capsys):
     code, out, err = _run(["corrdim", path, "--column", "x", "--dims", "1-5", "--json",
                            "--plot", str(png)], capsys)
     assert code == 0, err
-    d = json.loads(out)
-    assert {"dimension", "ci95", "dims", "slopes", "fit", "warnings", "file", "column"} <= set(d)
+    env = json.loads(out)
+    d = env["result"]
+    assert {"dimension", "ci95", "dims", "slopes", "fit", "warnings"} <= set(d)
     assert d["dims"] == [1, 2, 3, 4, 5] and len(d["slopes"]) == 5
-    assert d["params"]["dt_source"] and png.stat().st_size > 1000
+    assert env["selection"]["dt_source"] and png.stat().st_size > 1000
     code, out, _ = _run(["corrdim", path, "--column", "x", "--dims", "2,3,4", "--method", "takens",
                          "--tau", "1", "--theiler", "5"], capsys)
     assert code == 0 and "Takens-Theiler" in out and "theiler=5;" in out

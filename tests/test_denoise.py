@@ -245,7 +245,7 @@ def test_cli_writes_the_same_columns(lorenz_csv, tmp_path, capsys):
     o, err = capsys.readouterr()
     assert code == 0, err
     d = json.loads(o)
-    assert d["columns"] == ["x"] and d["time_column"] == "t" and "x" in d["results"]
+    assert d["column"] == ["x"] and d["selection"]["time_column"] == "t" and list(d["result"]) == ["x"]
     src = np.loadtxt(lorenz_csv, delimiter=",", skiprows=1)
     new = np.loadtxt(out, delimiter=",", skiprows=1)
     assert open(out).readline().strip() == "t,x,z"

@@ -234,15 +234,17 @@ def test_cli_entropy_json_keys(capsys, tmp_path):
     code = main(["entropy", LORENZ, "--column", "x", "--json", "--plot", str(png)])
     out, err = capsys.readouterr()
     assert code == 0, err
-    d = json.loads(out)
-    for key in ("value", "params", "warnings", "counts", "kind", "file", "column"):
+    env = json.loads(out)
+    assert env["column"] == "x" and env["command"] == "entropy"
+    d = env["result"]
+    for key in ("value", "params", "warnings", "counts", "kind"):
         assert key in d
     assert d["kind"] == "sample" and d["params"]["dim"] == 2 and png.stat().st_size > 1000
     code = main(["entropy", LORENZ, "--column", "x", "--kind", "permutation", "--dim", "4",
                  "--normalize", "--json"])
-    d = json.loads(capsys.readouterr()[0])
+    d = json.loads(capsys.readouterr()[0])["result"]
     assert code == 0 and 0 < d["value"] < 1 and d["params"]["normalize"]
-    assert set(EntropyResult.__dataclass_fields__) <= set(d)  # result.to_dict() + file, column
+    assert set(EntropyResult.__dataclass_fields__) == set(d)  # result.to_dict()
     code = main(["entropy", LORENZ, "--column", "x", "--kind", "approximate", "--tolerance-sd",
                  "0.25"])
     out = capsys.readouterr()[0]

@@ -1,7 +1,6 @@
 """Hurst exponent (R/S, Anis-Lloyd-Peters) and DFA: naive twins of nolds, nolds, exact fGn, CLI."""
 import json
 import math
-import os
 
 import numpy as np
 import pytest
@@ -10,7 +9,6 @@ from nolds_sc.cli import main
 from nolds_sc.datasets import fgn
 from nolds_sc.fluctuation import (DFAResult, HurstResult, dfa, dfa_min_length, expected_rs,
                                   hurst_min_length, hurst_rs, plot_fluctuation, scale_grid)
-from tests.conftest import DATA
 from tests.nolds_loader import nolds_or_skip
 
 
@@ -228,13 +226,13 @@ def fgn_file(tmp_path):
 def test_cli_json_keys(capsys, fgn_file, tmp_path):
     png = tmp_path / "f.png"
     assert main(["hurst", fgn_file, "--json", "--plot", str(png)]) == 0
-    d = json.loads(capsys.readouterr()[0])
-    for key in ("hurst", "ci95", "fit", "curve", "params", "warnings", "file", "column"):
+    d = json.loads(capsys.readouterr()[0])["result"]
+    for key in ("hurst", "ci95", "fit", "scales", "log_fluctuation", "params", "warnings"):
         assert key in d
     assert d["ci95"][0] < d["hurst"] < d["ci95"][1] and png.stat().st_size > 1000
-    assert set(HurstResult.__dataclass_fields__) <= set(d)  # result.to_dict() + file, column
+    assert set(HurstResult.__dataclass_fields__) == set(d)  # result.to_dict()
     assert main(["dfa", fgn_file, "--order", "2", "--no-overlap", "--json"]) == 0
-    d = json.loads(capsys.readouterr()[0])
+    d = json.loads(capsys.readouterr()[0])["result"]
     assert "alpha" in d and d["params"]["order"] == 2 and not d["params"]["overlap"]
     assert main(["dfa", fgn_file, "--scales", "8,16,32,64,128", "--fit", "16:128"]) == 0
     out = capsys.readouterr()[0]

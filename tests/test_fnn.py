@@ -185,6 +185,8 @@ def test_the_dim_command_draws_the_curve_at_the_delay_lyap_uses(tmp_path, capsys
     src = tmp_path / "duffing.csv"
     src.write_text("x\n" + "".join(f"{float(v)!r}\n" for v in _holmes_duffing_map(10_000)))
     assert main(["dim", str(src), "--column", "x", "--json"]) == 0
-    out = json.loads(capsys.readouterr().out)
-    assert (out["params"]["tau"], out["dim"]) == (2, 3) and not out["fallback"]
-    assert any("at half that delay" in w for w in out["warnings"])
+    env = json.loads(capsys.readouterr().out)
+    out = env["result"]
+    assert (env["selection"]["embedding"]["tau"], out["dim"]) == (2, 3) and not out["fallback"]
+    assert out["curve"]["params"]["tau"] == 2
+    assert any("at half that delay" in w for w in env["warnings"])

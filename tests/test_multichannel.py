@@ -101,10 +101,10 @@ def xy_csv(tmp_path_factory, lorenz_xy):
 def test_cli_embeds_two_columns_with_their_own_delays(xy_csv, capsys):
     assert main(["lyap", xy_csv, "--column", "x,y", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
-    assert out["params"]["column"] == ["x", "y"]
-    assert len(out["selection"]["delays"]) == 2
-    lo, hi = out["ci95"]
-    assert lo <= LORENZ_LAMBDA1 <= hi and "cross_check" in out
+    assert out["column"] == ["x", "y"]
+    assert len(out["selection"]["embedding"]["delays"]) == 2
+    lo, hi = out["result"]["ci95"]
+    assert lo <= LORENZ_LAMBDA1 <= hi and "cross_check" in out["checks"]
     assert main(["lyap", xy_csv, "--column", "x,y"]) == 0
     text = capsys.readouterr().out
     assert "of columns 'x', 'y'" in text and "channel 1: tau=" in text

@@ -200,11 +200,13 @@ def test_cli_json_keys_and_plot(henon_csv, tmp_path, capsys):
                  "--rate", "0.02", "--json", "--plot", str(png)])
     out, err = capsys.readouterr()
     assert code == 0, err
-    d = json.loads(out)
-    for k in KEYS + ("radius", "params", "warnings", "file", "column"):
+    env = json.loads(out)
+    assert env["column"] == "x" and env["selection"]["embedding"]["auto"] == []
+    d = env["result"]
+    for k in KEYS + ("radius", "params", "warnings"):
         assert k in d
     assert d["RR"] == pytest.approx(0.02, rel=1e-3)
-    assert set(RQAResult.__dataclass_fields__) - {"image"} <= set(d)  # to_dict() + file, column
+    assert set(RQAResult.__dataclass_fields__) - {"image"} == set(d)  # to_dict() without the image
     assert d["params"]["lmin"] == 2 and d["params"]["theiler"] == 1
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 

@@ -46,7 +46,7 @@ def test_default_lyap_reports_no_number_that_excludes_the_models_exponent(column
         name = Path(res["file"]).stem  # sim_<material>_w<omega0>
         _, material, w = name.split("_")
         _, truth, spread = truths[(material, int(w[1:]))]
-        lam, (lo, hi) = res["exponent"], res["ci95"]
+        lam, (lo, hi) = res["result"]["exponent"], res["result"]["ci95"]
         if lam is None or not math.isfinite(lam):
             assert res["warnings"], f"{name}: no number and no reason"
             continue

@@ -24,9 +24,13 @@ their targets and renamed only when everything succeeded, so they are written wh
 all. Ctrl-C prints ``nolds-sc: interrupted`` and returns 130 (SIGTERM during a parallel batch:
 ``terminated``, 143), with the worker processes ended.
 
+``--json`` prints one envelope for every command (output.envelope, schema 1: command, file,
+column, selection, the result's to_dict(), checks, warnings), documented in docs/cli.md.
+
 Modules: parser (build_parser: every subcommand), args (argument types, shared option groups),
-common (CLIError, formatting, reading the input), output (the payload and files of a command,
-output-path checks, the whole-or-nothing writer), lyap, views (report, plot, spectrum,
+common (CLIError, formatting, reading the input), output (the --json envelope, the files of a
+command, output-path checks, the whole-or-nothing writer), reference (docs/cli.md from the
+parser), lyap, views (report, plot, spectrum,
 poincare), embedding (delay, dim), batch (several files), interrupts (Ctrl-C and SIGTERM), and
 one module per measure beyond the exponents (entropy, fluctuation, chaos01, corrdim, rqa,
 denoise, warmup), each with register(subparsers).
@@ -83,7 +87,7 @@ def main(argv=None) -> int:
         if _from_interrupt(exc) or _seen_interrupt():
             return _interrupted(exc)
         raise
-    except Exception as exc:
+    except Exception:
         # Ctrl-C while numba compiles can land in a ctypes callback, which swallows the
         # KeyboardInterrupt ("Exception ignored on calling ctypes callback") and leaves numba to
         # fail with an unrelated error (RuntimeError: no compiled object yet): it is still the

@@ -19,19 +19,23 @@ def _batch_one(args):
         return {"file": args.file, "error": str(exc) or exc.__class__.__name__}
 
 
-def _lyap_row(path, d) -> dict:
-    p = d.get("params", {})
-    lo, hi = d.get("ci95") or (None, None)
-    row = {"file": path, "method": d.get("method"), "exponent": d.get("exponent"),
-           "ci95_low": lo, "ci95_high": hi, "exponent_bits": d.get("exponent_bits"),
-           "exponent_per_sample": d.get("exponent_per_sample"), "dim": p.get("dim"),
-           "tau": _tau_text(p.get("tau")), "theiler": p.get("theiler"), "dt": p.get("dt"),
-           "divergence": d.get("divergence"), "r2": (d.get("fit") or {}).get("r2"),
-           "n_points": d.get("n_points"), "n_warnings": len(d.get("warnings", [])),
-           "warnings": " | ".join(d.get("warnings", []))}
-    if "surrogates" in d:
-        row["surrogate_p"] = d["surrogates"]["p_value"]
-        row["surrogate_reject"] = d["surrogates"]["reject"]
+def _lyap_row(path, env) -> dict:
+    """One file's table row, from its --json envelope (docs/cli.md)."""
+    r, sel = env["result"], env["selection"]
+    emb = sel.get("embedding") or {}
+    lo, hi = r.get("ci95") or (None, None)
+    # the consensus has no curve of its own: its Rosenstein member's curve and fit
+    curve = (r.get("rosenstein") or {}) if r.get("method") == "consensus" else r
+    row = {"file": path, "method": r.get("method"), "exponent": r.get("exponent"),
+           "ci95_low": lo, "ci95_high": hi, "exponent_bits": r.get("exponent_bits"),
+           "exponent_per_sample": r.get("exponent_per_sample"), "dim": emb.get("dim"),
+           "tau": _tau_text(emb.get("tau")), "theiler": emb.get("theiler"), "dt": sel.get("dt"),
+           "divergence": curve.get("divergence"), "r2": (curve.get("fit") or {}).get("r2"),
+           "n_points": curve.get("n_points"), "n_warnings": len(env["warnings"]),
+           "warnings": " | ".join(env["warnings"])}
+    if "surrogates" in env["checks"]:
+        row["surrogate_p"] = env["checks"]["surrogates"]["p_value"]
+        row["surrogate_reject"] = env["checks"]["surrogates"]["reject"]
     return row
 
 
@@ -116,7 +120,11 @@ def _run_batch(args, files) -> int:
         outputs[os.path.join(args.output, "index.html")] = _batch_html(rows, args.output).encode()
     _write_all(outputs)
     if getattr(args, "json", False):
-        print(json.dumps({"files": payloads, "n_files": len(files), "n_failed": len(failed)},
+        # one envelope per file (an {"file", "error"} object for a file that failed)
+        from .output import JSON_SCHEMA
+
+        print(json.dumps({"schema": JSON_SCHEMA, "command": args.command, "files": payloads,
+                          "n_files": len(files), "n_failed": len(failed)},
                          allow_nan=False, default=str))
     else:
         print(_batch_text(rows, report))

@@ -6,7 +6,7 @@ import warnings
 
 from .args import _add_input, _add_output
 from .common import _fmt, _read
-from .output import _check_outputs, _emit, _render_fn
+from .output import _check_outputs, _emit, _render_fn, envelope
 
 
 def _subsample(text: str):
@@ -47,10 +47,7 @@ def _cmd_chaos01(args) -> int:
         warnings.simplefilter("ignore", EstimateWarning)
         res = chaos01(ts.data, n_freq=args.n_freq, n_cut=args.n_cut, subsample=args.subsample,
                       random_state=args.seed)
-    d = res.to_dict()
-    payload = {"file": ts.path, "column": ts.columns[0], **d,
-               "params": {**d["params"], "dt": ts.dt, "dt_source": ts.dt_source},
-               "warnings": list(ts.notes) + list(d["warnings"])}
+    payload = envelope(args, ts, res, warnings=list(ts.notes) + list(res.warnings))
     verdict = "chaotic" if res.K > 0.9 else "regular" if res.K < 0.1 else "undecided"
     lines = [f"0-1 test for chaos of column {ts.columns[0]!r} in {ts.path}",
              f"  K          {_fmt(res.K)} ({verdict}); K_c quartiles {_fmt(res.spread[0], 3)} .. "

@@ -56,7 +56,3 @@ def _tau_text(tau):
     if tau is None:
         return None
     return ",".join(str(t) for t in tau) if isinstance(tau, (tuple, list)) else str(tau)
-
-
-def _json_float(v):
-    return float(v) if math.isfinite(v) else None

@@ -10,7 +10,7 @@ import warnings
 
 from .args import _add_embedding, _add_input, _add_output
 from .common import _read
-from .output import _check_outputs, _emit, _render_fn
+from .output import _check_outputs, _emit, _render_fn, envelope
 
 __all__ = ["register"]
 
@@ -75,10 +75,7 @@ def _cmd_corrdim(args) -> int:
         res = correlation_dimension(ts.data, dims=args.dims, tau=args.tau, theiler=args.theiler,
                                     dt=ts.dt, method=args.method, metric=args.metric,
                                     n_ref=args.n_ref)
-    d = res.to_dict()
-    payload = {"file": ts.path, "column": ts.columns[0], **d,
-               "params": {**d["params"], "dt_source": ts.dt_source},
-               "warnings": list(ts.notes) + list(d["warnings"])}
+    payload = envelope(args, ts, res, warnings=list(ts.notes) + list(res.warnings))
     pr = res.params
     auto = set(pr["auto"])
     name = {"gp": "Grassberger-Procaccia", "takens": "Takens-Theiler"}[res.method]

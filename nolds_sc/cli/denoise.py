@@ -7,7 +7,7 @@ import warnings
 
 from .args import _column
 from .common import CLIError, _fmt
-from .output import _check_outputs, _emit
+from .output import _check_outputs, _emit, envelope
 
 
 def register(sub) -> None:
@@ -66,7 +66,8 @@ def _cmd_denoise(args) -> int:
         targets = [n for n in names if n != tcol]
     if tcol is not None and tcol in targets:
         raise CLIError(f"column {tcol!r} is the time column; it is kept, not filtered")
-    table = read_series(args.file, column=list(names)).data.reshape(-1, len(names)).copy()
+    full = read_series(args.file, column=list(names))
+    table = full.data.reshape(-1, len(names)).copy()
     results, notes = {}, []
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", EstimateWarning)
@@ -78,9 +79,10 @@ def _cmd_denoise(args) -> int:
             notes += [f"{name}: {w}" for w in res.warnings]
     for name, res in results.items():
         table[:, names.index(name)] = res.cleaned
-    payload = {"file": args.file, "output": args.output, "method": args.method,
-               "columns": targets, "time_column": tcol,
-               "results": {n: r.to_dict() for n, r in results.items()}, "warnings": notes}
+    # one result per filtered column; the time column (kept as it is) in the selection
+    payload = envelope(args, full, {n: r.to_dict() for n, r in results.items()}, warnings=notes,
+                       selection={"time_column": tcol})
+    payload["column"] = targets
     lines = [f"Noise reduction ({args.method}) of {', '.join(targets)} in {args.file} -> "
              f"{args.output}"]
     for n, r in results.items():

@@ -4,7 +4,7 @@ from __future__ import annotations
 import warnings
 
 from .common import CLIError, _fmt, _read
-from .output import _check_outputs, _emit, _render
+from .output import _check_outputs, _emit, _render, envelope
 
 
 def _cmd_delay(args) -> int:
@@ -25,13 +25,7 @@ def _cmd_delay(args) -> int:
         else:
             curve = autocorrelation(ts.data, max_lag)
         choice = select_delay(curve, rule=args.rule)
-    payload = {
-        "file": ts.path, "column": ts.columns[0], "method": curve.kind, "tau": choice.tau,
-        "tau_time": choice.tau * ts.dt, "dt": ts.dt, "rule": choice.rule,
-        "fallback": choice.fallback,
-        "curve": {"lags": curve.lags.tolist(), "values": curve.values.tolist()},
-        "params": curve.params, "warnings": list(ts.notes) + list(choice.warnings),
-    }
+    payload = envelope(args, ts, choice, warnings=list(ts.notes) + list(choice.warnings))
     unit = "nats" if curve.kind == "mutual_information" else ""
     text = "\n".join(
         [f"Delay for column {ts.columns[0]!r} in {ts.path} ({curve.kind.replace('_', ' ')})",
@@ -65,20 +59,12 @@ def _cmd_dim(args) -> int:
         else:
             res = cao(ts.data, tau=emb.tau, dims=dims, theiler=emb.theiler)
         choice = select_dimension(res)
-    curve = {"dims": res.dims.tolist(), "values": choice.values.tolist()}
-    if args.method == "fnn":
-        curve.update(fraction_rtol=res.fraction_rtol.tolist(), fraction_atol=res.fraction_atol.tolist())
-    else:
-        curve.update(E1=res.E1.tolist(), E2=res.E2.tolist())
-    payload = {
-        "file": ts.path, "column": ts.columns[0], "method": args.method, "dim": choice.dim,
-        "rule": choice.rule, "fallback": choice.fallback, "curve": curve,
-        "params": {**res.params, "tau": emb.tau, "theiler": emb.theiler,
-                   "auto": [a for a in emb.auto if a != "dim"]},
-        # the dimension's own warnings come from the curve drawn here, not from the choice above
-        "warnings": list(ts.notes) + [w for w in emb.warnings if emb.dimension is None
-                                      or w not in emb.dimension.warnings] + list(choice.warnings),
-    }
+    # the dimension's own warnings come from the curve drawn here, not from the choice `emb` made
+    notes = list(ts.notes) + [w for w in emb.warnings if emb.dimension is None
+                              or w not in emb.dimension.warnings] + list(choice.warnings)
+    # the choice, and under "curve" the FNN or Cao result it was read from
+    payload = envelope(args, ts, {**choice.to_dict(), "curve": res.to_dict()}, embedding=emb,
+                       warnings=notes)
     vals = ", ".join(f"{d}:{v:.3g}" for d, v in zip(res.dims, choice.values))
     text = "\n".join(
         [f"Embedding dimension for column {ts.columns[0]!r} in {ts.path} ({args.method})",

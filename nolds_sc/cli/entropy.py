@@ -5,7 +5,7 @@ import warnings
 
 from .args import _add_input, _add_output
 from .common import _fmt, _read
-from .output import _check_outputs, _emit, _render_fn
+from .output import _check_outputs, _emit, _render_fn, envelope
 
 
 def register(sub) -> None:
@@ -63,19 +63,19 @@ def _cmd_entropy(args) -> int:
         else:
             res = permutation_entropy(ts.data, dim=3 if args.dim is None else args.dim,
                                       tau=args.tau, normalize=args.normalize)
-    d = res.to_dict()
-    params = {**d["params"], "dt_source": ts.dt_source}
+    p = dict(res.params)
+    selection = {}
     if args.tolerance_sd is not None:  # the library saw a number: say where it came from
-        params["tolerance_rule"] = f"{args.tolerance_sd:g} SD (--tolerance-sd)"
-    payload = {"file": ts.path, "column": ts.columns[0], **d, "params": params,
-               "warnings": list(ts.notes) + list(d["warnings"])}
-    p = params
+        p["tolerance_rule"] = f"{args.tolerance_sd:g} SD (--tolerance-sd)"
+        selection["tolerance"] = {"sd": args.tolerance_sd, "value": tol}
+    payload = envelope(args, ts, res, warnings=list(ts.notes) + list(res.warnings),
+                       selection=selection)
     unit = "(normalised)" if res.kind == "permutation" and p["normalize"] else "nats"
     lines = [f"{res.kind.capitalize()} entropy of column {ts.columns[0]!r} in {ts.path}",
              f"  value      {_fmt(res.value, 6)} {unit}",
              f"  params     dim={p['dim']}, tau={p['tau']}"
              + (f", r={_fmt(p['tolerance'])} ({p['tolerance_rule']})" if "tolerance" in p else "")]
-    lines += [f"  counts     " + ", ".join(f"{k}={_fmt(v, 8)}" for k, v in res.counts.items())]
+    lines += ["  counts     " + ", ".join(f"{k}={_fmt(v, 8)}" for k, v in res.counts.items())]
     lines += [f"  warning    {w}" for w in payload["warnings"]]
     outputs = {args.plot: _render_fn(plot_entropy, res)} if args.plot else {}
     return _emit(args, payload, "\n".join(lines), outputs)

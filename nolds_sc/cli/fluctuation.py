@@ -6,7 +6,7 @@ import warnings
 
 from .args import _add_input, _add_output, _fit_range
 from .common import _fmt, _read
-from .output import _check_outputs, _emit, _render_fn
+from .output import _check_outputs, _emit, _render_fn, envelope
 
 
 def _scales(text: str):
@@ -60,12 +60,7 @@ def _cmd_fluctuation(args) -> int:
             res = dfa(ts.data, order=args.order, scales=args.scales, fit_range=args.fit,
                       overlap=not args.no_overlap)
             key, value, label = "alpha", res.alpha, "alpha"
-    d = res.to_dict()
-    payload = {"file": ts.path, "column": ts.columns[0], **d,
-               "curve": {"scales": d["scales"], "log_fluctuation": d["log_fluctuation"],
-                         "n_windows": d["n_windows"]},
-               "params": {**d["params"], "dt_source": ts.dt_source},
-               "warnings": list(ts.notes) + list(d["warnings"])}
+    payload = envelope(args, ts, res, warnings=list(ts.notes) + list(res.warnings))
     lo, hi = res.ci95
     f = res.fit
     what = "Hurst exponent (R/S)" if key == "hurst" else f"DFA-{res.params['order']} exponent"

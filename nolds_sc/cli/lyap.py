@@ -6,39 +6,9 @@ import sys
 import time
 import warnings
 
-from .common import CLIError, _column_param, _columns_label, _fmt, _json_float, _read, _tau_text
+from .common import CLIError, _columns_label, _fmt, _read, _tau_text
 from .interrupts import check_interrupt as _check_interrupt
-from .output import _check_outputs, _curve_csv, _emit, _render
-
-
-def _lyap_json(res, ts, emb) -> dict:
-    d = res.to_dict()
-    params = dict(d["params"])
-    params["column"] = _column_param(ts)
-    params["dt_source"] = ts.dt_source
-    params["auto"] = list(emb.auto) + [a for a in params["auto"] if a not in emb.auto]
-    out = {
-        "file": ts.path,
-        "method": d["method"],
-        "exponent": d["exponent"],
-        "exponent_per_sample": d["exponent_per_sample"],
-        "exponent_bits": d["exponent_bits"],
-        "ci95": d["ci95"],
-        "ci95_per_sample": [None if v is None else v * res.params["dt"] for v in d["ci95"]],
-        "divergence": d["divergence"],
-        "params": params,
-        "fit": d["fit"],
-        "n_points": d["n_points"],
-        "n_samples": d["n_samples"],
-        "curve": {"k": d["curve"]["steps"], "t": d["curve"]["time"],
-                  "log_divergence": d["curve"]["log_divergence"],
-                  "counts": d["curve"]["counts"],
-                  "saturation_level": d["curve"]["saturation_level"]},
-        "selection": emb.to_dict(),
-        **({"by_radius": d["by_radius"]} if d["method"] == "kantz" else {}),
-        "warnings": list(ts.notes) + list(emb.warnings) + list(d["warnings"]),
-    }
-    return out
+from .output import _check_outputs, _curve_csv, _emit, _render, envelope
 
 
 def _embedding_lines(emb) -> list:
@@ -180,38 +150,28 @@ def _cmd_lyap(args) -> int:
         outputs[args.curve] = _curve_csv(res)
     if args.plot:
         outputs[args.plot] = _render(res)
-    payload = _lyap_json(res, ts, emb)
-    extra, surr_line = [], None
+    checks, extra, surr_line = {}, [], None
     if check is not None:
         verdict, note = _cross_check(res, check)
-        payload["cross_check"] = dict(
-            agree=note is None, consensus=_json_float(check.exponent),
-            ci95=[_json_float(v) for v in check.ci95], reason=check.reason,
-            trusted=list(check.trusted),
-            members=[{k: (_json_float(v) if isinstance(v, float) else
-                          [_json_float(u) for u in v] if isinstance(v, tuple) else v)
-                      for k, v in m.items()} for m in check.members])
+        # the consensus without its Rosenstein member, which is `result` itself
+        checks["cross_check"] = {**{k: v for k, v in check.to_dict().items() if k != "rosenstein"},
+                                 "agree": note is None}
         if note:
             extra.append(note)
-        payload["warnings"].extend(extra)
         surr_line = verdict
     if surr is not None:
-        payload["surrogates"], line, notes = _surrogate_report(surr)
+        checks["surrogates"], line, notes = _surrogate_report(surr)
         surr_line = line if check is None else surr_line + "\n" + line
         extra.extend(notes)
-        payload["warnings"].extend(notes)
+    payload = envelope(args, ts, res, embedding=emb, checks=checks,
+                       warnings=list(ts.notes) + list(emb.warnings) + list(res.warnings) + extra)
     text = _lyap_text(res, ts, emb, extra, surr_line)
     return _emit(args, payload, text, outputs)
 
 
 def _surrogate_report(surr):
-    """(payload entry, text line, warnings) of a surrogate test with the exponent as statistic."""
-    entry = {
-        "n": surr.n, "kind": surr.kind, "statistic": "exponent", "p_value": surr.p_value,
-        "statistic_data": surr.statistic_data if math.isfinite(surr.statistic_data) else None,
-        "statistic_surrogates": [v if math.isfinite(v) else None
-                                 for v in surr.statistic_surrogates.tolist()],
-        "alpha": surr.alpha, "reject": surr.reject, "warnings": list(surr.warnings)}
+    """(its --json entry, text line, warnings) of a surrogate test with the exponent as statistic."""
+    entry = surr.to_dict()
     beaten = surr.n - (int(round(surr.p_value * (surr.n + 1))) - 1)
     verdict = (f"rejected at {surr.alpha:g}: the exponent exceeds those of {beaten} of the "
                f"{surr.n} surrogates" if surr.reject else f"not rejected at {surr.alpha:g}")
@@ -336,23 +296,11 @@ def _cmd_wolf(args, ts) -> int:
                                  evolve=res.params["evolve"], metric=args.metric).exponent
 
         surr = surrogate_test(ts.data, exponent, n_surrogates=args.surrogates, random_state=0)
-    d = res.to_dict()
-    params = dict(d["params"], column=_column_param(ts), dt_source=ts.dt_source,
-                  auto=list(emb.auto) + list(d["params"]["auto"]))
-    payload = {
-        "file": ts.path, "method": "wolf", "exponent": d["exponent"],
-        "exponent_per_sample": d["exponent_per_sample"], "exponent_bits": d["exponent_bits"],
-        "ci95": d["ci95"], "params": params, "fit": {"range": None, "r2": None},
-        "n_points": d["n_points"], "n_samples": d["n_samples"],
-        "n_replacements": d["n_replacements"], "n_kept": d["n_kept"], "n_failed": d["n_failed"],
-        "memory": d["memory"], "running": {"t": d["times"], "exponent": d["running"]},
-        "selection": emb.to_dict(),
-        "warnings": list(ts.notes) + list(emb.warnings) + list(d["warnings"]),
-    }
-    surr_line = None
+    checks, notes, surr_line = {}, list(ts.notes) + list(emb.warnings) + list(res.warnings), None
     if surr is not None:
-        payload["surrogates"], surr_line, notes = _surrogate_report(surr)
-        payload["warnings"].extend(notes)
+        checks["surrogates"], surr_line, more = _surrogate_report(surr)
+        notes.extend(more)
+    payload = envelope(args, ts, res, embedding=emb, checks=checks, warnings=notes)
     p = res.params
     lines = [f"Largest Lyapunov exponent (Wolf et al. 1985) of {_columns_label(ts)} in {ts.path}"]
     if math.isfinite(res.exponent):
@@ -402,15 +350,8 @@ def _cmd_consensus(args, ts) -> int:
         outputs[args.curve] = _curve_csv(ros)
     if ros is not None and args.plot:
         outputs[args.plot] = _render(ros)
-    payload = _lyap_json(ros, ts, emb) if ros is not None else {
-        "file": ts.path, "selection": emb.to_dict(), "warnings": list(ts.notes) + list(emb.warnings)}
-    d = res.to_dict()
-    payload.update(
-        method="consensus", exponent=d["exponent"], exponent_per_sample=d["exponent_per_sample"],
-        exponent_bits=d["exponent_bits"], ci95=d["ci95"],
-        ci95_per_sample=[None if v is None else v * ts.dt for v in d["ci95"]],
-        consensus={k: d[k] for k in ("determined", "reason", "trusted", "members", "params")})
-    payload["warnings"] = list(payload.get("warnings", [])) + list(res.warnings)
+    payload = envelope(args, ts, res, embedding=emb,
+                       warnings=list(ts.notes) + list(emb.warnings) + list(res.warnings))
     lines = [f"Largest Lyapunov exponent (consensus of Rosenstein, Kantz and the spectrum) of "
              f"{_columns_label(ts)} in {ts.path}"]
     if res.determined:
@@ -448,18 +389,8 @@ def _cmd_lyapspec(args) -> int:
         emb = choose_embedding(ts.data, tau=args.tau, dim=args.dim, theiler=args.theiler)
         res = lyap_spectrum(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler,
                             n_neighbors=args.neighbors, evolve=args.evolve)
-    d = res.to_dict()
-    params = dict(d["params"], column=_column_param(ts), dt_source=ts.dt_source,
-                  auto=list(emb.auto) + list(d["params"]["auto"]))
-    payload = {
-        "file": ts.path, "method": "local-linear-qr", "exponents": d["exponents"],
-        "ci95": d["ci95"], "exponents_bits": d["exponents_bits"], "spurious": d["spurious"],
-        "ridge_sensitivity": d["ridge_sensitivity"], "exponents_reversed": d["exponents_reversed"],
-        "zero": d["zero"], "kaplan_yorke": d["kaplan_yorke"],
-        "kaplan_yorke_kind": d["kaplan_yorke_kind"], "params": params,
-        "n_points": d["n_points"], "selection": emb.to_dict(),
-        "warnings": list(ts.notes) + list(emb.warnings) + list(d["warnings"]),
-    }
+    payload = envelope(args, ts, res, embedding=emb,
+                       warnings=list(ts.notes) + list(emb.warnings) + list(res.warnings))
     lines = [f"Lyapunov spectrum of {_columns_label(ts)} in {ts.path} "
              f"(dim={emb.dim}, tau={_tau_text(emb.tau)}, evolve={res.params['evolve']})"]
     for a, (lam, (lo, hi)) in enumerate(zip(res.exponents, res.ci95)):

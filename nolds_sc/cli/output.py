@@ -8,7 +8,7 @@ import math
 import os
 import tempfile
 
-from .common import CLIError
+from .common import CLIError, _column_param
 from .interrupts import check_interrupt as _check_interrupt
 
 
@@ -161,6 +161,33 @@ def _check_outputs(args, inputs):
             if os.path.abspath(seen[flags[a]]) == os.path.abspath(seen[flags[b]]):
                 raise CLIError(f"{flags[a]} and {flags[b]} name the same file {seen[flags[a]]}; "
                                "give each output its own path")
+
+
+#: The version of the --json envelope (docs/cli.md). Raise it when a key of the envelope changes
+#: meaning or goes away; a new key inside `result` or `selection` does not change it.
+JSON_SCHEMA = 1
+
+#: The keys of every command's --json object, in order.
+ENVELOPE_KEYS = ("schema", "command", "file", "column", "selection", "result", "checks",
+                 "warnings")
+
+
+def envelope(args, ts, result, *, embedding=None, checks=None, warnings=(), selection=None) -> dict:
+    """The one JSON object a command prints with --json (docs/cli.md).
+
+    `result` is the command's result object (its ``to_dict()`` goes in) or an already plain dict
+    (a command with several results: `denoise`, one per column). `embedding` is the
+    EmbeddingChoice the command made (None when it embeds nothing); `checks` the plain results
+    of what was run beside the estimate (the default `lyap`'s cross-check, a surrogate test);
+    `warnings` every warning the text output shows, reader notes first; `selection` further
+    choices made for the user (e.g. entropy's tolerance from --tolerance-sd)."""
+    sel = {"dt": ts.dt, "dt_source": ts.dt_source, "n_samples": len(ts),
+           "embedding": None if embedding is None else embedding.to_dict()}
+    sel.update(selection or {})
+    return {"schema": JSON_SCHEMA, "command": args.command, "file": ts.path,
+            "column": _column_param(ts), "selection": sel,
+            "result": result if isinstance(result, dict) else result.to_dict(),
+            "checks": dict(checks or {}), "warnings": list(warnings)}
 
 
 def _emit(args, payload: dict, text: str, outputs: dict):

@@ -6,7 +6,7 @@ import warnings
 
 from .args import _add_embedding, _add_input, _add_output
 from .common import _fmt, _read
-from .output import _check_outputs, _emit, _png_of
+from .output import _check_outputs, _emit, _png_of, envelope
 
 
 def register(sub) -> None:
@@ -51,11 +51,8 @@ def _cmd_rqa(args) -> int:
         emb = choose_embedding(ts.data, tau=args.tau, dim=args.dim, theiler=args.theiler)
         res = rqa(ts.data, radius=args.radius, rate=args.rate, dim=emb.dim, tau=emb.tau,
                   theiler=emb.theiler, metric=args.metric, lmin=args.lmin, vmin=args.vmin)
-    d = res.to_dict()
-    payload = {"file": ts.path, "column": ts.columns[0], **d,
-               "params": {**d["params"], "auto": list(emb.auto), "dt": ts.dt,
-                          "dt_source": ts.dt_source},
-               "warnings": list(ts.notes) + list(emb.warnings) + list(d["warnings"])}
+    payload = envelope(args, ts, res, embedding=emb,
+                       warnings=list(ts.notes) + list(emb.warnings) + list(res.warnings))
     lines = [f"Recurrence quantification of column {ts.columns[0]!r} in {ts.path} "
              f"(dim={emb.dim}, tau={emb.tau}, theiler={emb.theiler}, {args.metric})",
              f"  radius     {_fmt(res.radius)} ({res.params['radius_source']})",

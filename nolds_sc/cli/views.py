@@ -4,13 +4,12 @@ from __future__ import annotations
 import math
 import os
 import sys
-import time
 
 import numpy as np
 
 from .args import _column
 from .common import CLIError, _fmt, _read
-from .output import _check_outputs, _emit, _png_of, _render, _render_fn, _write_all
+from .output import _check_outputs, _emit, _png_of, _render, _render_fn, _write_all, envelope
 
 
 def _cmd_report(args) -> int:
@@ -114,13 +113,7 @@ def _cmd_spectrum(args) -> int:
                        f"at most {len(ts):,} (or leave it out: the default is chosen from the length)")
     res = power_spectrum(ts.data, dt=ts.dt, method=args.method, nperseg=args.nperseg,
                          n_peaks=args.peaks)
-    d = res.to_dict()
-    payload = {"file": ts.path, "column": ts.columns[0], "method": res.method,
-               "frequency": d["frequency"], "power": d["power"],
-               "peaks": [{"frequency": q["frequency"], "power": q["power"],
-                          "fraction": q["fraction"], "line": q["line"]} for q in res.peaks],
-               "broadband": d["broadband"], "params": {**d["params"], "dt_source": ts.dt_source},
-               "warnings": list(ts.notes) + list(d["warnings"])}
+    payload = envelope(args, ts, res, warnings=list(ts.notes) + list(res.warnings))
     b = res.broadband
     lines = [f"Power spectrum of column {ts.columns[0]!r} in {ts.path} ({res.method}, "
              f"resolution {res.params['resolution']:.4g} cycles per time unit)",
@@ -171,9 +164,10 @@ def _cmd_poincare(args) -> int:
     else:
         res = stroboscopic_section(ts.time, pts, phase=ph, phase0=args.phase0,
                                    interpolation=args.interpolation)
-    payload = {"file": ts.path, "columns": list(columns), "kind": res.kind,
-               "n_points": res.n_points, "times": res.times.tolist(), "points": res.points.tolist(),
-               "params": res.params, "warnings": list(ts.notes) + list(res.warnings)}
+    payload = envelope(args, ts, res, warnings=list(ts.notes) + list(res.warnings))
+    payload["column"] = list(columns)  # the state columns (ts holds the phase column too)
+    if extra:
+        payload["selection"]["phase_column"] = ts.columns[-1]
     lines = [f"{res.kind.capitalize()} section of {', '.join(columns)} in {ts.path}: "
              f"{res.n_points} points"]
     if res.n_points:

@@ -90,6 +90,7 @@ def test_resume_reuses_finished_points_and_runs_only_the_rest(tmp_path):
     assert [r["wall_s"] for r in rows3] == pytest.approx([r["wall_s"] for r in rows2])
 
 
+@pytest.mark.slow  # a Dask cluster (10 s); the batch analysis's Dask path stays in the default tier
 def test_local_processes_and_dask_cluster_give_the_same_rows(tmp_path):
     distributed = pytest.importorskip("dask.distributed")
     pts = sw.expand_grid({"material": ["aluminum", "steel"], "omega0": [30.0]})
@@ -131,6 +132,7 @@ def test_parquet_table_round_trips_or_says_what_it_needs(tmp_path):
     assert back[0]["gt_exponent_nats_s"] == rows[0]["gt_exponent_nats_s"]
 
 
+@pytest.mark.slow  # two sweeps in worker processes (13 s)
 def test_time_limit_leaves_the_rest_for_the_next_run(tmp_path):
     out = str(tmp_path / "limit.csv")
     pts = sw.expand_grid({"material": ["aluminum"], "omega0": [26.0, 28.0, 30.0, 32.0, 34.0,
@@ -145,3 +147,15 @@ def test_time_limit_leaves_the_rest_for_the_next_run(tmp_path):
     for a, b in zip(rows, again):
         if a["status"] == "ok":
             assert b["wall_s"] == pytest.approx(a["wall_s"])  # reused
+
+
+def test_analyse_reads_the_nolds_sc_json_envelope():
+    """`sweep --analyze` runs `nolds-sc lyap --json` on each point's record and reads its
+    envelope (docs/cli.md); here on the shipped Lorenz record (x, dt = 0.01), whose exponent is
+    0.9056 per time unit (Sprott 2003)."""
+    path = os.path.join(os.path.dirname(__file__), "..", "..", "data", "lorenz.csv")
+    row = sw._analyse(path, "x", "rosenstein", 0)
+    assert row["x_rosenstein_error"] == "", row
+    lam, lo, hi = (row[f"x_rosenstein_{k}"] for k in ("exponent_nats_s", "ci_low", "ci_high"))
+    assert lo <= lam <= hi and abs(lam / 0.9056 - 1) < 0.10
+    assert row["x_rosenstein_dim"] == 3 and row["x_rosenstein_divergence"] == "exponential"
