@@ -47,6 +47,7 @@ nav:
   - Home: index.md
   - Quickstart: tutorials/quickstart.md
   - Units: units.md
+  - Command line: cli.md
   - Tutorials:
       - Choosing the embedding: tutorials/choosing-the-embedding.md
       - Exponents and surrogates: tutorials/exponents-and-surrogates.md
