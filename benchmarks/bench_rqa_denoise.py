@@ -10,11 +10,8 @@ the process's maximum resident set (resource.getrusage).
 from __future__ import annotations
 
 import argparse
-import json
-import resource
 import subprocess
 import sys
-import time
 
 CHILD = r"""
 import json, resource, sys, time

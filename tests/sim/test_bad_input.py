@@ -37,7 +37,7 @@ def no_compute(monkeypatch):
 
     import sim.lyapunov
     import sim.simulate
-    import sim.sweep
+    import sim.sweep  # noqa: F401 (imported so that sys.modules holds it to patch)
 
     monkeypatch.setattr(sys.modules["sim.simulate"], "simulate", reached)
     monkeypatch.setattr(sys.modules["sim.lyapunov"], "lyapunov", reached)
@@ -199,7 +199,7 @@ def test_sweep_grid_over_E_Pa(tmp_path, capsys):
 # ---- errors raised during the work: no traceback either
 
 def test_runtime_and_os_errors_exit_2(monkeypatch, tmp_path, capsys):
-    import sim.simulate
+    import sim.simulate  # noqa: F401 (imported so that sys.modules holds it to patch)
 
     def fail(*a, **k):
         raise RuntimeError("integrator: step size underflow at t = 0.1 s")
