@@ -120,7 +120,13 @@ def _chaotic_names():
     return sorted(n for n, r in STORED.items() if chaotic(r))
 
 
-@pytest.mark.parametrize("name", _chaotic_names()[::12])
+#: Systems of the subset whose automatic analysis takes 15-25 s on 2 cores (the rest 1-6 s): in
+#: the slow tier, which CI also runs, so the default tier stays within 5 minutes.
+SLOW_SUBSET = {"PehlivanWei"}
+
+
+@pytest.mark.parametrize("name", [pytest.param(n, marks=pytest.mark.slow) if n in SLOW_SUBSET else n
+                                  for n in _chaotic_names()[::12]])
 def test_default_estimate_on_a_corpus_subset(name):
     """A fast subset of the corpus (every 12th chaotic system, 10^4 samples, noise-free),
     fully automatic as `nolds-sc lyap` runs: a determined consensus must hold the reference in

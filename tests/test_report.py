@@ -121,6 +121,7 @@ def test_report_opens_with_the_verdict_and_the_main_figure_and_captions_say_what
         assert f"<figcaption>{FIGURE_CAPTIONS[f].split(';')[0]}" in html.replace("&#x27;", "'"), f
 
 
+@pytest.mark.slow  # a whole report in a fresh Python process (8 s)
 def test_the_library_leaves_the_callers_matplotlib_backend_alone(tmp_path):
     # issue #17: build_report and sim's plot_sweep switched a notebook's backend to Agg
     code = f"""

@@ -57,6 +57,7 @@ def test_false_positive_rate_for_ar1_is_at_the_nominal_level():
     assert rejections <= 3
 
 
+@pytest.mark.slow  # 20 surrogate tests of 19 surrogates each: 12-15 s
 def test_a_surrogate_of_lorenz_is_not_rejected():
     """A surrogate is a realisation of the null; testing it must reject at the nominal rate."""
     x = datasets.lorenz(3000, random_state=4)[:, 0]
