@@ -21,7 +21,8 @@ import numpy as np
 
 from . import _kernels
 from ._validation import as_series, check_int, check_min_length
-from .results import DelayChoice, DelayCurve, EstimateWarning
+from .results import EstimateWarning
+from .results_embedding import DelayChoice, DelayCurve
 
 __all__ = ["autocorrelation", "mutual_information", "select_delay", "mi_noise_depth", "RULES"]
 

@@ -47,7 +47,7 @@ import numpy as np
 from . import _kernels
 from ._kernels import entropy as _kernels_entropy
 from ._validation import as_series, check_int, check_min_length, check_positive
-from .results import EstimateWarning, _arrays_to_readonly, _Serializable
+from ._results_base import EstimateWarning, Result
 
 __all__ = [
     "sample_entropy",
@@ -70,8 +70,8 @@ class EntropyWarning(EstimateWarning):
     """The entropy is infinite or undefined, or rests on too few templates or patterns."""
 
 
-@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
-class EntropyResult(_Serializable):
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False, repr=False)
+class EntropyResult(Result):
     """An entropy estimate.
 
     Attributes
@@ -116,11 +116,6 @@ class EntropyResult(_Serializable):
     params: dict
     warnings: tuple[str, ...] = ()
 
-    _float_arrays = ("histogram", "bin_edges")
-
-    def __post_init__(self):
-        _arrays_to_readonly(self, ("histogram", "bin_edges"))
-        object.__setattr__(self, "warnings", tuple(self.warnings))
 
 
 def _warn(msgs, text):

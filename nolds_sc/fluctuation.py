@@ -71,7 +71,7 @@ import numpy as np
 
 from ._kernels import fluctuation as _kf
 from ._validation import as_series, check_int, check_min_length
-from .results import EstimateWarning, _arrays_to_readonly, _Serializable
+from ._results_base import EstimateWarning, Result
 
 __all__ = [
     "hurst_rs",
@@ -121,8 +121,8 @@ _DOC_ATTRS = """
 """
 
 
-@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
-class HurstResult(_Serializable):
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False, repr=False)
+class HurstResult(Result):
     __doc__ = """Hurst exponent from rescaled-range analysis.
 
     Attributes
@@ -135,7 +135,7 @@ class HurstResult(_Serializable):
         ln E(R/S)_n of white noise (Anis-Lloyd-Peters), per scale.""" + _DOC_ATTRS
 
     hurst: float
-    ci95: tuple
+    ci95: tuple[float, float]
     scales: np.ndarray
     log_scales: np.ndarray
     log_fluctuation: np.ndarray
@@ -146,17 +146,12 @@ class HurstResult(_Serializable):
     params: dict
     warnings: tuple[str, ...] = ()
 
-    _float_arrays = ("log_scales", "log_fluctuation", "expected", "jackknife")
-
-    def __post_init__(self):
-        _arrays_to_readonly(self, ("log_scales", "log_fluctuation", "expected", "jackknife"))
-        _arrays_to_readonly(self, ("scales", "n_windows"), int)
-        object.__setattr__(self, "ci95", tuple(float(v) for v in self.ci95))
-        object.__setattr__(self, "warnings", tuple(self.warnings))
+    _int_arrays = ("scales", "n_windows")
 
 
-@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
-class DFAResult(_Serializable):
+
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False, repr=False)
+class DFAResult(Result):
     __doc__ = """Detrended fluctuation analysis.
 
     Attributes
@@ -167,7 +162,7 @@ class DFAResult(_Serializable):
         95 % jackknife interval.""" + _DOC_ATTRS
 
     alpha: float
-    ci95: tuple
+    ci95: tuple[float, float]
     scales: np.ndarray
     log_scales: np.ndarray
     log_fluctuation: np.ndarray
@@ -177,13 +172,8 @@ class DFAResult(_Serializable):
     params: dict
     warnings: tuple[str, ...] = ()
 
-    _float_arrays = ("log_scales", "log_fluctuation", "jackknife")
+    _int_arrays = ("scales", "n_windows")
 
-    def __post_init__(self):
-        _arrays_to_readonly(self, ("log_scales", "log_fluctuation", "jackknife"))
-        _arrays_to_readonly(self, ("scales", "n_windows"), int)
-        object.__setattr__(self, "ci95", tuple(float(v) for v in self.ci95))
-        object.__setattr__(self, "warnings", tuple(self.warnings))
 
 
 def expected_rs(n: int) -> float:

@@ -23,7 +23,8 @@ import numpy as np
 from . import _kernels
 from ._validation import (as_points, as_series, check_int, check_min_length, check_tau, tau_param,
                           tau_span)
-from .results import CaoResult, DimensionChoice, EstimateWarning, FNNResult
+from .results import EstimateWarning
+from .results_embedding import CaoResult, DimensionChoice, FNNResult
 from .theiler import default_theiler
 
 __all__ = ["false_nearest_neighbors", "cao", "select_dimension"]

@@ -55,7 +55,7 @@ from ._kernels import noise_reduction as _k
 from ._validation import as_series, check_int, check_positive
 from .embed import delay_embed, min_length_for_embedding
 from .neighbors import nearest_neighbors
-from .results import EstimateWarning, _plain, _readonly
+from ._results_base import EstimateWarning, Result, _plain, _readonly
 
 __all__ = ["denoise", "noise_level", "noise_fraction", "DenoiseResult", "plot_denoise", "RADIUS_FACTOR",
            "METHODS"]
@@ -68,8 +68,8 @@ METHODS = ("ghkss", "lazy")
 _CHEB = _kernels.CHEBYSHEV
 
 
-@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
-class DenoiseResult:
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False, repr=False)
+class DenoiseResult(Result):  # its own __post_init__ and to_dict (the series / picture left out)
     """A noise-reduced series.
 
     Attributes
@@ -109,6 +109,11 @@ class DenoiseResult:
             object.__setattr__(self, name, _readonly(getattr(self, name)))
         object.__setattr__(self, "neighbors_median", _readonly(self.neighbors_median, np.int64))
         object.__setattr__(self, "warnings", tuple(self.warnings))
+
+    @classmethod
+    def from_dict(cls, d: dict):
+        raise TypeError(f"{cls.__name__}.to_dict() leaves out the series (cleaned, correction): the result cannot be "
+                        "rebuilt from it")
 
     def to_dict(self) -> dict:
         """Plain types; the series themselves (`cleaned`, `correction`) are left out."""

@@ -283,7 +283,7 @@ def plot(result, ax=None, **kwargs):
 
 def plot_delay(result, ax=None, *, dt: float | None = None):
     """A DelayCurve or DelayChoice: the curve against the lag, the chosen delay marked."""
-    from .results import DelayChoice
+    from .results_embedding import DelayChoice
 
     ax = _axes(ax)
     choice = result if isinstance(result, DelayChoice) else None
@@ -309,7 +309,7 @@ def plot_delay(result, ax=None, *, dt: float | None = None):
 
 def plot_dimension(result, ax=None):
     """An FNNResult, CaoResult or DimensionChoice against the embedding dimension."""
-    from .results import CaoResult, DimensionChoice, FNNResult
+    from .results_embedding import CaoResult, DimensionChoice, FNNResult
 
     ax = _axes(ax)
     if isinstance(result, FNNResult):

@@ -57,7 +57,7 @@ from ._kernels import recurrence as _k
 from ._validation import as_points, as_rng, as_series, check_int, check_positive
 from .embed import delay_embed
 from .neighbors import metric_code
-from .results import EstimateWarning, _plain, _readonly
+from ._results_base import EstimateWarning, Result, _plain, _readonly
 
 __all__ = ["rqa", "radius_for_rate", "RQAResult", "plot_recurrence", "RQA_CONVENTIONS",
            "EXACT_PAIRS"]
@@ -75,8 +75,8 @@ RQA_CONVENTIONS = (
 )
 
 
-@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
-class RQAResult:
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False, repr=False)
+class RQAResult(Result):  # its own __post_init__ and to_dict (the series / picture left out)
     """Recurrence quantification of one recurrence plot.
 
     Attributes
@@ -143,6 +143,11 @@ class RQAResult:
         object.__setattr__(self, "vertical_hist", _readonly(self.vertical_hist, np.int64))
         object.__setattr__(self, "image", _readonly(self.image))
         object.__setattr__(self, "warnings", tuple(self.warnings))
+
+    @classmethod
+    def from_dict(cls, d: dict):
+        raise TypeError(f"{cls.__name__}.to_dict() leaves out the picture (image): the result cannot be "
+                        "rebuilt from it")
 
     def to_dict(self) -> dict:
         """Plain types for JSON; the picture (`image`) is left out."""

@@ -4,20 +4,35 @@ EstimateWarning        base class of every warning the estimators emit (and reco
 NoScalingRegionWarning the divergence curve has no linear region to fit
 FitInfo                the straight-line fit of a divergence curve and its diagnostics
 DivergenceCurve        mean log-divergence against the number of steps
-LyapunovResult         a largest-Lyapunov-exponent estimate with its evidence
+LyapunovResult         a largest-Lyapunov-exponent estimate with its evidence (Rosenstein, Kantz)
+WolfResult             Wolf et al.'s estimate with its running exponent
+SpectrumResult         the Lyapunov spectrum from data
+SurrogateResult        a surrogate-data test
+PowerSpectrum          a power spectrum with its peaks and broad-band class
+PoincareResult         a Poincaré or stroboscopic section
 ConsensusResult        the exponent agreed by several estimators, or why it is not determined
 
-All dataclasses are frozen; their arrays are made read-only. ``to_dict()`` gives plain Python
-types (lists, floats, None for NaN) ready for ``json.dumps``; ``from_dict`` rebuilds the object.
+The embedding choices' results (DelayCurve, DelayChoice, FNNResult, CaoResult,
+DimensionChoice, SpaceTimeResult) are in nolds_sc.results_embedding and importable from here.
+
+Every class is a frozen dataclass on the one base, nolds_sc._results_base.Result: the fields'
+declared types drive the conversion (read-only arrays, float intervals, tuples), ``to_dict()``
+(plain Python types, None for NaN, ready for ``json.dumps``), ``from_dict`` (the object back)
+and a repr of one line (arrays by shape, nested results by name) with ``_repr_html_`` for
+notebooks.
 """
 from __future__ import annotations
 
-import dataclasses
 import math
 from dataclasses import dataclass, field
-from typing import Any
 
 import numpy as np
+
+from ._results_base import (EstimateWarning, NoScalingRegionWarning, Result, _nan,  # noqa: F401
+                            _plain, _readonly)
+# the embedding choices' results live in results_embedding; imported here too, where they were
+from .results_embedding import (CaoResult, DelayChoice, DelayCurve, DimensionChoice,  # noqa: F401
+                                FNNResult, SpaceTimeResult)
 
 __all__ = [
     "EstimateWarning",
@@ -31,46 +46,8 @@ __all__ = [
 LN2 = math.log(2.0)
 
 
-class EstimateWarning(UserWarning):
-    """An estimate was produced, but something about it needs the user's attention."""
-
-
-class NoScalingRegionWarning(EstimateWarning):
-    """The divergence curve has no region of exponential growth: no exponent can be read off it."""
-
-
-def _readonly(arr, dtype=float) -> np.ndarray:
-    a = np.array(arr, dtype=dtype, copy=True)
-    a.setflags(write=False)
-    return a
-
-
-def _plain(value: Any) -> Any:
-    """Convert numpy scalars/arrays and NaN to JSON-friendly Python values."""
-    if isinstance(value, np.ndarray):
-        return [_plain(v) for v in value.tolist()]
-    if isinstance(value, (list, tuple)):
-        return [_plain(v) for v in value]
-    if isinstance(value, dict):
-        return {str(k): _plain(v) for k, v in value.items()}
-    if isinstance(value, (np.floating, float)):
-        v = float(value)
-        return v if math.isfinite(v) else None
-    if isinstance(value, (np.integer,)):
-        return int(value)
-    if isinstance(value, np.bool_):
-        return bool(value)
-    if dataclasses.is_dataclass(value):
-        return value.to_dict()
-    return value
-
-
-def _nan(v):
-    return float("nan") if v is None else v
-
-
-@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
-class FitInfo:
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False, repr=False)
+class FitInfo(Result):
     """Straight-line fit of a divergence curve.
 
     Attributes
@@ -113,26 +90,9 @@ class FitInfo:
     window_slopes: np.ndarray = field(default_factory=lambda: _readonly([]))
     bootstrap_slopes: np.ndarray = field(default_factory=lambda: _readonly([]))
 
-    def __post_init__(self):
-        object.__setattr__(self, "window_slopes", _readonly(self.window_slopes))
-        object.__setattr__(self, "bootstrap_slopes", _readonly(self.bootstrap_slopes))
-        if self.range is not None:
-            object.__setattr__(self, "range", (int(self.range[0]), int(self.range[1])))
 
-    def to_dict(self) -> dict:
-        return {f.name: _plain(getattr(self, f.name)) for f in dataclasses.fields(self)}
-
-    @classmethod
-    def from_dict(cls, d: dict) -> "FitInfo":
-        d = dict(d)
-        for key in ("slope", "intercept", "r2", "drift", "rise", "residual"):
-            d[key] = _nan(d[key])
-        d["range"] = None if d["range"] is None else tuple(d["range"])
-        return cls(**d)
-
-
-@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
-class DivergenceCurve:
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False, repr=False)
+class DivergenceCurve(Result):
     """Logarithmic divergence of neighbouring trajectories against the number of steps.
 
     Attributes
@@ -159,25 +119,11 @@ class DivergenceCurve:
     saturation_level: float
     statistic: str = "mean"
 
-    def __post_init__(self):
-        object.__setattr__(self, "steps", _readonly(self.steps, int))
-        object.__setattr__(self, "time", _readonly(self.time))
-        object.__setattr__(self, "log_divergence", _readonly(self.log_divergence))
-        object.__setattr__(self, "counts", _readonly(self.counts, int))
-
-    def to_dict(self) -> dict:
-        return {f.name: _plain(getattr(self, f.name)) for f in dataclasses.fields(self)}
-
-    @classmethod
-    def from_dict(cls, d: dict) -> "DivergenceCurve":
-        d = dict(d)
-        d["log_divergence"] = [_nan(v) for v in d["log_divergence"]]
-        d["saturation_level"] = _nan(d["saturation_level"])
-        return cls(**d)
+    _int_arrays = ("steps", "counts")
 
 
-@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
-class LyapunovResult:
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False, repr=False)
+class LyapunovResult(Result):
     """Largest Lyapunov exponent estimated from a divergence curve.
 
     Attributes
@@ -243,264 +189,16 @@ class LyapunovResult:
     by_radius: tuple[dict, ...] = ()
     warnings: tuple[str, ...] = ()
 
-    def __post_init__(self):
-        object.__setattr__(self, "by_radius", tuple(dict(r) for r in self.by_radius))
-        object.__setattr__(self, "ci95", (float(self.ci95[0]), float(self.ci95[1])))
-        object.__setattr__(self, "half_exponents",
-                           (float(self.half_exponents[0]), float(self.half_exponents[1])))
-        object.__setattr__(self, "warnings", tuple(self.warnings))
-        object.__setattr__(self, "params", dict(self.params))
+    _row_floats = ("exponent", "ci95")  # of the by_radius rows
 
     @property
     def ci95_per_sample(self) -> tuple[float, float]:
         dt = self.params["dt"]
         return (self.ci95[0] * dt, self.ci95[1] * dt)
 
-    def to_dict(self) -> dict:
-        out = {f.name: _plain(getattr(self, f.name)) for f in dataclasses.fields(self)}
-        return out
 
-    @classmethod
-    def from_dict(cls, d: dict) -> "LyapunovResult":
-        d = dict(d)
-        for key in ("exponent", "exponent_per_sample", "exponent_bits"):
-            d[key] = _nan(d[key])
-        d["ci95"] = tuple(_nan(v) for v in d["ci95"])
-        d["half_exponents"] = tuple(_nan(v) for v in d["half_exponents"])
-        d["by_radius"] = tuple(
-            {**r, "exponent": _nan(r["exponent"]), "ci95": [_nan(v) for v in r["ci95"]]}
-            for r in d.get("by_radius", ()))
-        d["curve"] = DivergenceCurve.from_dict(d["curve"])
-        d["fit"] = FitInfo.from_dict(d["fit"])
-        d["warnings"] = tuple(d["warnings"])
-        return cls(**d)
-
-
-def _arrays_to_readonly(obj, names, dtype=float):
-    for name in names:
-        object.__setattr__(obj, name, _readonly(getattr(obj, name), dtype))
-
-
-class _Serializable:
-    """to_dict / from_dict for dataclasses whose fields are arrays, numbers, strings, dicts."""
-
-    __slots__ = ()
-    _float_arrays: tuple = ()
-
-    def to_dict(self) -> dict:
-        return {f.name: _plain(getattr(self, f.name)) for f in dataclasses.fields(self)}
-
-    @classmethod
-    def from_dict(cls, d: dict):
-        d = dict(d)
-        for key in cls._float_arrays:
-            d[key] = np.array([[_nan(v) for v in row] if isinstance(row, list) else _nan(row)
-                               for row in d[key]], float)
-        for key, value in list(d.items()):
-            if key not in cls._float_arrays and value is None and key not in ("rule",):
-                d[key] = float("nan")
-            if key == "warnings":
-                d[key] = tuple(value)
-        return cls(**d)
-
-
-@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
-class DelayCurve(_Serializable):
-    """A curve against the delay: autocorrelation or average mutual information.
-
-    Attributes
-    ----------
-    kind : str
-        ``"autocorrelation"`` (dimensionless) or ``"mutual_information"`` (nats).
-    lags : ndarray of int
-        0, 1, ..., max_lag (samples).
-    values : ndarray
-        The curve.
-    params : dict
-        Parameters used (max_lag, bins, binning, n_samples).
-    warnings : tuple of str
-    """
-
-    kind: str
-    lags: np.ndarray
-    values: np.ndarray
-    params: dict
-    warnings: tuple[str, ...] = ()
-
-    _float_arrays = ("values",)
-
-    def __post_init__(self):
-        _arrays_to_readonly(self, ("values",))
-        _arrays_to_readonly(self, ("lags",), int)
-        object.__setattr__(self, "warnings", tuple(self.warnings))
-
-
-@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
-class DelayChoice(_Serializable):
-    """A delay chosen from a DelayCurve by a rule.
-
-    Attributes
-    ----------
-    tau : int
-        The delay in samples.
-    rule : str
-        The rule that chose it (``"first_minimum"``, ``"first_zero"``, ``"1/e"``) or the fallback.
-    fallback : bool
-        True when the rule found nothing and the documented fallback was used.
-    curve : DelayCurve
-    warnings : tuple of str
-    """
-
-    tau: int
-    rule: str
-    fallback: bool
-    curve: DelayCurve
-    warnings: tuple[str, ...] = ()
-
-    def __post_init__(self):
-        object.__setattr__(self, "warnings", tuple(self.warnings))
-
-    @classmethod
-    def from_dict(cls, d: dict):
-        d = dict(d)
-        d["curve"] = DelayCurve.from_dict(d["curve"])
-        d["warnings"] = tuple(d["warnings"])
-        return cls(**d)
-
-
-@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
-class FNNResult(_Serializable):
-    """False nearest neighbours (Kennel, Brown & Abarbanel 1992) against the dimension.
-
-    Attributes
-    ----------
-    dims : ndarray of int
-        Embedding dimensions m tested.
-    fraction_rtol : ndarray
-        Fraction of neighbours (in m dimensions) whose distance grows by more than `rtol` times
-        when the (m+1)-th coordinate is added (criterion 1).
-    fraction_atol : ndarray
-        Fraction whose (m+1)-dimensional distance exceeds `atol` times the series' standard
-        deviation (criterion 2).
-    fraction : ndarray
-        Fraction false by either criterion (the combined test).
-    n_pairs : ndarray of int
-        Pairs with nonzero m-dimensional distance that entered each fraction.
-    params : dict
-    warnings : tuple of str
-    """
-
-    dims: np.ndarray
-    fraction_rtol: np.ndarray
-    fraction_atol: np.ndarray
-    fraction: np.ndarray
-    n_pairs: np.ndarray
-    params: dict
-    warnings: tuple[str, ...] = ()
-
-    _float_arrays = ("fraction_rtol", "fraction_atol", "fraction")
-
-    def __post_init__(self):
-        _arrays_to_readonly(self, ("fraction_rtol", "fraction_atol", "fraction"))
-        _arrays_to_readonly(self, ("dims", "n_pairs"), int)
-        object.__setattr__(self, "warnings", tuple(self.warnings))
-
-
-@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
-class CaoResult(_Serializable):
-    """Cao's (1997) E1 and E2 against the dimension.
-
-    Attributes
-    ----------
-    dims : ndarray of int
-        d = 1, 2, ...
-    E1 : ndarray
-        E(d+1) / E(d): saturates near 1 from the minimum embedding dimension on.
-    E2 : ndarray
-        E*(d+1) / E*(d): close to 1 at every d for stochastic data.
-    params : dict
-    warnings : tuple of str
-    """
-
-    dims: np.ndarray
-    E1: np.ndarray
-    E2: np.ndarray
-    params: dict
-    warnings: tuple[str, ...] = ()
-
-    _float_arrays = ("E1", "E2")
-
-    def __post_init__(self):
-        _arrays_to_readonly(self, ("E1", "E2"))
-        _arrays_to_readonly(self, ("dims",), int)
-        object.__setattr__(self, "warnings", tuple(self.warnings))
-
-
-@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
-class DimensionChoice(_Serializable):
-    """An embedding dimension chosen from an FNNResult or a CaoResult.
-
-    Attributes
-    ----------
-    dim : int
-    method : str
-        ``"fnn"`` or ``"cao"``.
-    rule : str
-        What chose it, e.g. ``"fraction <= 0.01"`` or ``"E1 >= 0.9"``, or the fallback.
-    fallback : bool
-    dims, values : ndarray
-        The curve the choice was read from (FNN combined fraction, or Cao's E1).
-    warnings : tuple of str
-    """
-
-    dim: int
-    method: str
-    rule: str
-    fallback: bool
-    dims: np.ndarray
-    values: np.ndarray
-    warnings: tuple[str, ...] = ()
-
-    _float_arrays = ("values",)
-
-    def __post_init__(self):
-        _arrays_to_readonly(self, ("values",))
-        _arrays_to_readonly(self, ("dims",), int)
-        object.__setattr__(self, "warnings", tuple(self.warnings))
-
-
-@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
-class SpaceTimeResult(_Serializable):
-    """Space-time separation plot (Provenzale et al. 1992).
-
-    Attributes
-    ----------
-    time_lags : ndarray of int
-        Time separations Δ (samples).
-    fractions : ndarray
-        Probabilities p of the contour lines (e.g. 0.01, 0.1, 0.5).
-    distances : ndarray, shape (len(fractions), len(time_lags))
-        Distance below which a fraction p of the pairs (i, i + Δ) lie.
-    params : dict
-    warnings : tuple of str
-    """
-
-    time_lags: np.ndarray
-    fractions: np.ndarray
-    distances: np.ndarray
-    params: dict
-    warnings: tuple[str, ...] = ()
-
-    _float_arrays = ("fractions", "distances")
-
-    def __post_init__(self):
-        _arrays_to_readonly(self, ("fractions", "distances"))
-        _arrays_to_readonly(self, ("time_lags",), int)
-        object.__setattr__(self, "warnings", tuple(self.warnings))
-
-
-@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
-class SurrogateResult(_Serializable):
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False, repr=False)
+class SurrogateResult(Result):
     """A surrogate-data test of the null hypothesis "linear Gaussian process, observed through a
     static monotone function" (IAAFT surrogates, Schreiber & Schmitz 1996).
 
@@ -537,15 +235,10 @@ class SurrogateResult(_Serializable):
     params: dict
     warnings: tuple[str, ...] = ()
 
-    _float_arrays = ("statistic_surrogates",)
+    
 
-    def __post_init__(self):
-        _arrays_to_readonly(self, ("statistic_surrogates",))
-        object.__setattr__(self, "warnings", tuple(self.warnings))
-
-
-@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
-class WolfResult(_Serializable):
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False, repr=False)
+class WolfResult(Result):
     """Largest Lyapunov exponent by Wolf et al. (1985), fixed evolution time.
 
     Attributes
@@ -579,7 +272,7 @@ class WolfResult(_Serializable):
     exponent: float
     exponent_per_sample: float
     exponent_bits: float
-    ci95: tuple
+    ci95: tuple[float, float]
     method: str
     times: np.ndarray
     running: np.ndarray
@@ -592,28 +285,10 @@ class WolfResult(_Serializable):
     n_samples: int
     warnings: tuple[str, ...] = ()
 
-    _float_arrays = ("times", "running")
+    
 
-    def __post_init__(self):
-        _arrays_to_readonly(self, ("times", "running"))
-        object.__setattr__(self, "ci95", (float(self.ci95[0]), float(self.ci95[1])))
-        object.__setattr__(self, "warnings", tuple(self.warnings))
-
-    @classmethod
-    def from_dict(cls, d: dict):
-        d = dict(d)
-        d["ci95"] = tuple(_nan(v) for v in d["ci95"])
-        for key in ("exponent", "exponent_per_sample", "exponent_bits"):
-            d[key] = _nan(d[key])
-        d["times"] = np.array(d["times"], float)
-        d["running"] = np.array([_nan(v) for v in d["running"]], float)
-        d["memory"] = _nan(d["memory"])
-        d["warnings"] = tuple(d["warnings"])
-        return cls(**d)
-
-
-@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
-class SpectrumResult(_Serializable):
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False, repr=False)
+class SpectrumResult(Result):
     """Lyapunov spectrum from local linear fits (Eckmann et al. 1986; Sano & Sawada 1985).
 
     Attributes
@@ -659,28 +334,11 @@ class SpectrumResult(_Serializable):
     n_points: int
     warnings: tuple[str, ...] = ()
 
-    _float_arrays = ("exponents", "ci95", "exponents_reversed", "exponents_bits",
-                     "ridge_sensitivity")
-
-    def __post_init__(self):
-        _arrays_to_readonly(self, ("exponents", "ci95", "exponents_reversed", "exponents_bits",
-                                   "ridge_sensitivity"))
-        _arrays_to_readonly(self, ("spurious",), bool)
-        object.__setattr__(self, "warnings", tuple(self.warnings))
-
-    @classmethod
-    def from_dict(cls, d: dict):
-        d = dict(d)
-        for key in cls._float_arrays:
-            d[key] = np.array([[_nan(v) for v in row] if isinstance(row, list) else _nan(row)
-                               for row in d[key]], float)
-        d["kaplan_yorke"] = _nan(d["kaplan_yorke"])
-        d["warnings"] = tuple(d["warnings"])
-        return cls(**d)
+    _bool_arrays = ("spurious",)
 
 
-@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
-class PowerSpectrum(_Serializable):
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False, repr=False)
+class PowerSpectrum(Result):
     """One-sided power spectral density of a record.
 
     Attributes
@@ -712,16 +370,10 @@ class PowerSpectrum(_Serializable):
     params: dict
     warnings: tuple[str, ...] = ()
 
-    _float_arrays = ("frequency", "power")
+    
 
-    def __post_init__(self):
-        _arrays_to_readonly(self, ("frequency", "power"))
-        object.__setattr__(self, "peaks", tuple(dict(p) for p in self.peaks))
-        object.__setattr__(self, "warnings", tuple(self.warnings))
-
-
-@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
-class PoincareResult(_Serializable):
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False, repr=False)
+class PoincareResult(Result):
     """Points where a trajectory crosses a section.
 
     Attributes
@@ -742,19 +394,14 @@ class PoincareResult(_Serializable):
     params: dict
     warnings: tuple[str, ...] = ()
 
-    _float_arrays = ("times", "points")
-
-    def __post_init__(self):
-        _arrays_to_readonly(self, ("times", "points"))
-        object.__setattr__(self, "warnings", tuple(self.warnings))
-
+    
     @property
     def n_points(self) -> int:
         return int(self.times.size)
 
 
-@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
-class ConsensusResult:
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False, repr=False)
+class ConsensusResult(Result):
     """Largest Lyapunov exponent agreed by several estimators (`nolds_sc.consensus`).
 
     Attributes
@@ -794,32 +441,14 @@ class ConsensusResult:
     warnings: tuple[str, ...] = ()
     method: str = "consensus"
 
+    _row_floats = ("exponent", "ci95")  # of the member rows
+
     def __post_init__(self):
-        object.__setattr__(self, "ci95", (float(self.ci95[0]), float(self.ci95[1])))
-        object.__setattr__(self, "trusted", tuple(self.trusted))
+        Result.__post_init__(self)  # (zero-argument super() fails in a slotted dataclass)
         object.__setattr__(self, "members", tuple(
             {**m, "ci95": (float(m["ci95"][0]), float(m["ci95"][1]))} for m in self.members))
-        object.__setattr__(self, "warnings", tuple(self.warnings))
-        object.__setattr__(self, "params", dict(self.params))
 
     def __repr__(self):
         state = (f"{self.exponent:.4g} [{self.ci95[0]:.4g}, {self.ci95[1]:.4g}]"
                  if self.determined else f"not determined: {self.reason[:60]}")
         return f"ConsensusResult({state}, trusted={list(self.trusted)})"
-
-    def to_dict(self) -> dict:
-        return {f.name: _plain(getattr(self, f.name)) for f in dataclasses.fields(self)}
-
-    @classmethod
-    def from_dict(cls, d: dict) -> "ConsensusResult":
-        d = dict(d)
-        for key in ("exponent", "exponent_per_sample", "exponent_bits"):
-            d[key] = _nan(d[key])
-        d["ci95"] = tuple(_nan(v) for v in d["ci95"])
-        d["members"] = tuple({**m, "exponent": _nan(m["exponent"]),
-                              "ci95": tuple(_nan(v) for v in m["ci95"])} for m in d["members"])
-        d["rosenstein"] = (None if d["rosenstein"] is None
-                           else LyapunovResult.from_dict(d["rosenstein"]))
-        d["trusted"] = tuple(d["trusted"])
-        d["warnings"] = tuple(d["warnings"])
-        return cls(**d)

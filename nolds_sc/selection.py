@@ -35,7 +35,8 @@ import numpy as np
 from ._validation import as_points, as_series, check_tau, tau_span
 from .delay import mutual_information, select_delay
 from .fnn import FNN_THRESHOLD, cao, false_nearest_neighbors, select_dimension
-from .results import DelayChoice, DimensionChoice, EstimateWarning
+from .results import EstimateWarning
+from .results_embedding import DelayChoice, DimensionChoice
 from .theiler import decorrelation_time, default_theiler, mean_period
 
 __all__ = ["choose_embedding", "EmbeddingChoice", "default_max_lag", "MAP_LIKE_SAMPLES"]

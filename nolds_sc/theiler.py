@@ -104,7 +104,7 @@ def space_time_separation(x, *, dim: int, tau: int = 1, max_lag: int | None = No
     from ._validation import as_rng, check_int
     from .embed import delay_embed
     from .neighbors import metric_code
-    from .results import SpaceTimeResult
+    from .results_embedding import SpaceTimeResult
 
     x = as_series(x)
     pts = delay_embed(x, dim, tau)

@@ -49,7 +49,7 @@ import numpy as np
 
 from ._kernels import zero_one as _kernels_zero_one
 from ._validation import as_rng, as_series, check_int, check_min_length
-from .results import EstimateWarning, _arrays_to_readonly, _Serializable
+from ._results_base import EstimateWarning, Result
 
 __all__ = ["chaos01", "oversampling", "plot_chaos01", "Chaos01Result", "OversamplingWarning",
            "CHAOS01_MIN_LENGTH"]
@@ -62,8 +62,8 @@ class OversamplingWarning(EstimateWarning):
     """The record is oversampled: the 0-1 test would call a chaotic flow regular."""
 
 
-@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
-class Chaos01Result(_Serializable):
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False, repr=False)
+class Chaos01Result(Result):
     """Outcome of the 0-1 test.
 
     Attributes
@@ -93,19 +93,14 @@ class Chaos01Result(_Serializable):
     c: np.ndarray
     n: np.ndarray
     displacement: np.ndarray
-    spread: tuple
+    spread: tuple[float, float]
     subsample: int
     suggested_subsample: int
     params: dict
     warnings: tuple[str, ...] = ()
 
-    _float_arrays = ("K_per_c", "c", "displacement")
+    _int_arrays = ("n",)
 
-    def __post_init__(self):
-        _arrays_to_readonly(self, ("K_per_c", "c", "displacement"))
-        _arrays_to_readonly(self, ("n",), int)
-        object.__setattr__(self, "spread", tuple(float(v) for v in self.spread))
-        object.__setattr__(self, "warnings", tuple(self.warnings))
 
     def __repr__(self):  # K_per_c and the displacement curve hold hundreds of values
         return (f"Chaos01Result(K={self.K:.4g}, spread=({self.spread[0]:.3g}, "

@@ -4,6 +4,7 @@ Every estimator: returns its result dataclass, rejects NaN, text, a 3-D array an
 short for its parameters with a message that says so, is deterministic for a given seed,
 records its parameters and its warnings, and (where the result keeps everything it reports)
 round-trips through to_dict / from_dict."""
+import json
 import warnings
 
 import numpy as np
@@ -110,8 +111,24 @@ def test_to_dict_round_trips(estimator):
     fn, cls, name = estimator
     if name in NO_ROUND_TRIP:
         pytest.skip(f"{name}: to_dict leaves the picture out by design")
+    for data in (X, NOISE):  # NOISE: NaN exponents, no fit range (null in JSON)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            res = fn(data)
+        d = json.loads(json.dumps(res.to_dict(), allow_nan=False))
+        assert cls.from_dict(d).to_dict() == res.to_dict()
+
+
+def test_repr_is_one_short_line_and_html_a_table(estimator):
+    """The default dataclass repr printed every array (4-30 KB for one exponent); the result
+    base prints arrays by shape and nested results by name (issue #17)."""
+    fn, cls, name = estimator
     res = fn(X)
-    assert cls.from_dict(res.to_dict()).to_dict() == res.to_dict()
+    text = repr(res)
+    assert "\n" not in text and len(text) < 600, text
+    assert text.startswith(type(res).__name__ + "(")
+    if hasattr(res, "_repr_html_"):
+        assert res._repr_html_().count("<tr>") >= 3
 
 
 #: white noise as long as X: the exponent estimators warn on it (no exponential divergence)
@@ -142,3 +159,27 @@ def test_every_package_directory_is_installed():
     found = {".".join(p.parent.relative_to(root).parts)
              for top in ("nolds_sc", "sim") for p in (root / top).rglob("__init__.py")}
     assert found == listed
+
+
+def test_no_two_public_classes_share_a_name():
+    """One name per idea: sim's ground-truth result was a second `LyapunovResult` (issue #17)."""
+    import importlib
+    import inspect
+    import pkgutil
+
+    import sim
+
+    seen = {}
+    for pkg in (importlib.import_module("nolds_sc"), sim):
+        for info in pkgutil.walk_packages(pkg.__path__, pkg.__name__ + "."):
+            if info.name.rsplit(".", 1)[-1].startswith("_") or ".cli." in info.name + ".":
+                continue
+            module = importlib.import_module(info.name)
+            for name, obj in vars(module).items():
+                if inspect.isclass(obj) and obj.__module__ == info.name and not name.startswith("_"):
+                    seen.setdefault(name, set()).add(info.name)
+    shared = {n: m for n, m in seen.items() if len(m) > 1}
+    # still open: sim.sweep holds its own copy of nolds_sc.engine's executor (sim may not import
+    # nolds_sc; issue #17 item 5 asks for one dependency-free module both import)
+    known = {"Terminated": {"nolds_sc.engine", "sim.sweep"}}
+    assert shared == known, shared
