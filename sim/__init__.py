@@ -13,11 +13,11 @@ lyapunov_spectrum(params, k, ...)     its leading k exponents and Kaplan-Yorke d
 from .io import CSV_COLUMNS, write_csv
 from .lyapunov import lyapunov
 from .params import SimParams, aluminum, preset, steel, validate
-from .results import ImpactLog, LyapunovResult, LyapunovSpectrumResult, SimRecord
+from .results import GroundTruthResult, ImpactLog, LyapunovSpectrumResult, SimRecord
 from .simulate import simulate
 from .spectrum import kaplan_yorke, lyapunov_spectrum
 
 __all__ = ["SimParams", "aluminum", "steel", "preset", "validate", "simulate", "write_csv",
            "lyapunov", "lyapunov_spectrum", "kaplan_yorke",
-           "CSV_COLUMNS", "ImpactLog", "SimRecord", "LyapunovResult",
+           "CSV_COLUMNS", "ImpactLog", "SimRecord", "GroundTruthResult",
            "LyapunovSpectrumResult"]

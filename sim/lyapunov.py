@@ -26,7 +26,7 @@ import numpy as np
 from . import _kernels as kn
 from .integrator import Trajectory
 from .params import SimParams
-from .results import LyapunovResult
+from .results import GroundTruthResult
 
 __all__ = ["lyapunov"]
 
@@ -69,7 +69,7 @@ def lyapunov(params: SimParams, *, revolutions: int = 2000, transient_revolution
              delta0: float = 1e-6, margin: float = 0.05, discard: int | None = None,
              rtol: float = 1e-9, atol: float = 1e-11,
              seed: int = 0, progress: Callable[[float], None] | None = None,
-             target_spread: float | None = None, min_revolutions: int = 2000) -> LyapunovResult:
+             target_spread: float | None = None, min_revolutions: int = 2000) -> GroundTruthResult:
     """Largest Lyapunov exponent of the simulated model, by two trajectories (spec 5.5).
 
     Parameters
@@ -110,7 +110,7 @@ def lyapunov(params: SimParams, *, revolutions: int = 2000, transient_revolution
 
     Returns
     -------
-    LyapunovResult
+    GroundTruthResult
         ``exponent`` (nats/s), ``exponent_bits`` (bits/s), ``exponent_per_revolution``
         (nats per mean revolution), ``spread`` (half range of the running estimate over the
         last half of the renormalisations), ``stderr`` (batch means over 10 blocks), the
@@ -253,7 +253,7 @@ def lyapunov(params: SimParams, *, revolutions: int = 2000, transient_revolution
     t_rev = 2 * math.pi * (ref.t - t0) / (ref.y[0] - th0)
     for a in (t_arr, l_arr, running):
         a.setflags(write=False)
-    return LyapunovResult(
+    return GroundTruthResult(
         exponent=lam, exponent_bits=lam / math.log(2.0), exponent_per_revolution=lam * t_rev,
         spread=spread, spread_std=float(np.std(half)), stderr=stderr,
         converged=bool(spread <= (target_spread or 0.05) * abs(lam)), t_s=t_arr, log_stretch=l_arr,

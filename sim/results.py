@@ -4,7 +4,7 @@ Index
 -----
 ImpactLog        one row per applied impact: time, link, d, normal velocities, impulse, energy lost
 SimRecord        uniformly sampled record of link-5 position, crank and slider, plus the impact log
-LyapunovResult   the model's own largest exponent with its convergence curve
+GroundTruthResult  the model's own largest exponent with its convergence curve
 LyapunovSpectrumResult   its leading k exponents, Kaplan-Yorke dimension, contraction check
 """
 from __future__ import annotations
@@ -15,7 +15,7 @@ import numpy as np
 
 from .params import SimParams
 
-__all__ = ["ImpactLog", "SimRecord", "LyapunovResult", "LyapunovSpectrumResult"]
+__all__ = ["ImpactLog", "SimRecord", "GroundTruthResult", "LyapunovSpectrumResult"]
 
 
 def _ro(a) -> np.ndarray:
@@ -121,7 +121,7 @@ class SimRecord:
 
 
 @dataclass(frozen=True, slots=True, kw_only=True, eq=False)
-class LyapunovResult:
+class GroundTruthResult:
     """Largest Lyapunov exponent of the model by two-trajectory renormalisation (spec 5.5).
 
     Attributes
