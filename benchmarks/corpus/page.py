@@ -183,8 +183,9 @@ noise-free record, noise estimate 0): {systematic}; on a 4x10^4-sample record wi
 
 MOVED_TEXT = """Before: `benchmarks/corpus/results_before.csv`, the stored run before the latest change
 to the estimators (now: the halved delay of item 8 below, the 37 records it re-embeds; at
-4x10^4 noise-free samples also what the full re-run added: the stall rule and Kantz's even-count
-fix on every row); after: `results.csv`. Both with the systematic terms now shipped, so an
+4x10^4 noise-free samples and at 10^4 samples with and without noise also what the full
+re-runs with the current code added, on 2026-12-17 and 2026-12-18: the stall rule and Kantz's
+even-count fix on every row); after: `results.csv`. Both with the systematic terms now shipped, so an
 interval that moved here moved through its estimate or through the term's new values.
 """
 
@@ -474,7 +475,9 @@ def cmd_page(args):
              "The 95 % intervals scaled to 50 % and 80 % (half-widths x z_p / 1.96). With the "
              "shipped systematic terms (measured on the noise-free records of 10^4, 4x10^4 and 10^5 "
              "samples and the 4x10^4-sample records with 1 % and 5 % noise of all the systems "
-             "here, see nolds_sc/calibration.py; so in-sample for those five conditions):\n",
+             "here, see nolds_sc/calibration.py; so in-sample for those five conditions, and out of "
+             "sample for the 10^4-sample records with 1 % and 5 % noise, which the noise part "
+             "was not measured on):\n",
              calibration_table(rows, methods),
              "\nOut of sample (the systems split alternately in alphabetical order; each half "
              "scored with the terms measured on the other half's records of the same five "
