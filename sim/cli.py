@@ -558,7 +558,7 @@ def _from_interrupt(exc: BaseException) -> bool:
 
 
 def _interrupted(ns, exc) -> int:
-    from .sweep import Terminated
+    from .executor import Terminated
 
     term = isinstance(exc, Terminated)
     tail = ""

@@ -9,6 +9,8 @@ run_point(point, settings) -> dict   one table row; never raises (a failure is a
 sweep(points, out, settings, ...)    run all points on local processes or a Dask cluster, resumable
 write_table(rows, path)              CSV (or Parquet, if pyarrow is installed), written whole
 plot_sweep(rows, path)               ground truth against omega0 (or another parameter)
+                                     (these two and read_table live in sim.table; the
+                                     executor and the ending of its workers in sim.executor)
 
 A point is a dict of SimParams fields (``omega0_rad_s``, ``kt_rule``, ...) plus ``material`` (the
 preset, default aluminum); short names ``omega0`` and ``M0`` are accepted. Each point's ground
@@ -34,11 +36,9 @@ from __future__ import annotations
 import concurrent.futures as cf
 import dataclasses
 import hashlib
-import io
 import itertools
 import json
 import math
-import multiprocessing
 import os
 import shutil
 import signal
@@ -51,8 +51,9 @@ import traceback
 from dataclasses import dataclass
 from typing import Callable, Iterable, Mapping, Sequence
 
-from .io import current_umask, atomic_write
+from .executor import Terminated, _end_workers, _raise_terminated, open_executor  # noqa: F401
 from .params import SimParams
+from .table import plot_sweep, read_table, write_table  # noqa: F401 (part of this module's API)
 
 __all__ = ["expand_grid", "SweepSettings", "point_key", "run_point", "sweep", "write_table",
            "read_table", "plot_sweep", "ALIASES"]
@@ -300,127 +301,6 @@ def _record_and_analyse(p: SimParams, key: str, settings: SweepSettings) -> dict
             shutil.rmtree(tmp, ignore_errors=True)
 
 
-# ---- engine ----
-
-class _Inline:
-    """A one-worker executor that runs each task when its result is asked for (no pickling)."""
-
-    def __init__(self):
-        self.futures = []
-
-    def submit(self, fn, *args):
-        f = cf.Future()
-        f.set_running_or_notify_cancel()
-        try:
-            f.set_result(fn(*args))
-        except BaseException as exc:  # noqa: BLE001 - handed to the caller via the future
-            f.set_exception(exc)
-        return f
-
-    def shutdown(self, wait=True, cancel_futures=False):
-        pass
-
-
-def open_executor(workers: int | None = None, scheduler: str | None = None):
-    """(executor, close) for local processes, one inline worker, or a Dask scheduler address."""
-    if scheduler is not None:
-        try:
-            from dask.distributed import Client
-        except ImportError:
-            raise ValueError("a scheduler address needs dask.distributed: "
-                             "pip install 'dask[distributed]'") from None
-        client = Client(scheduler, set_as_default=False, timeout="30s")
-        return client.get_executor(), client.close
-    n = os.cpu_count() or 1 if workers is None else int(workers)
-    if n < 1:
-        raise ValueError(f"workers = {workers!r}; need at least 1")
-    if n == 1:
-        ex = _Inline()
-        return ex, ex.shutdown
-    ex = cf.ProcessPoolExecutor(max_workers=n, mp_context=multiprocessing.get_context("spawn"),
-                                initializer=_worker_init)
-    return ex, lambda: ex.shutdown(wait=True, cancel_futures=True)
-
-
-class Terminated(KeyboardInterrupt):
-    """SIGTERM arrived while a sweep's worker processes ran (they have been ended)."""
-
-
-def _worker_init() -> None:
-    """Pool workers leave Ctrl-C to the main process, which ends them (see _end_workers)."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-
-
-def _raise_terminated(signum, frame):
-    raise Terminated(f"signal {signum}")
-
-
-def _children(pids: set[int]) -> set[int]:
-    """Processes whose parent is in `pids` (Linux /proc; empty elsewhere)."""
-    out = set()
-    try:
-        names = os.listdir("/proc")
-    except OSError:
-        return out
-    for name in names:
-        if not name.isdigit():
-            continue
-        try:
-            with open(f"/proc/{name}/stat", "rb") as fh:
-                stat = fh.read()
-        except OSError:
-            continue
-        fields = stat[stat.rfind(b")") + 2:].split()
-        if len(fields) > 1 and int(fields[1]) in pids:
-            out.add(int(name))
-    return out
-
-
-def _alive(pid: int) -> bool:
-    try:
-        with open(f"/proc/{pid}/stat", "rb") as fh:
-            stat = fh.read()
-        return stat[stat.rfind(b")") + 2:][:1] != b"Z"
-    except FileNotFoundError:
-        return False
-    except OSError:
-        pass
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:
-        pass
-    return True
-
-
-def _end_workers(executor, grace_s: float = 3.0) -> None:
-    """SIGTERM every worker process of `executor` and their children (the ``nolds-sc``
-    analyses), SIGKILL what is left after `grace_s`; then shut the executor down without
-    waiting. The default shutdown waits for the running points, which can take minutes."""
-    procs = list((getattr(executor, "_processes", None) or {}).values())
-    tree = {p.pid for p in procs if p.pid}
-    frontier = set(tree)
-    while frontier:
-        frontier = _children(frontier) - tree
-        tree |= frontier
-    for sig in (signal.SIGTERM, signal.SIGKILL):
-        for pid in tree:
-            try:
-                os.kill(pid, sig)
-            except OSError:
-                pass
-        deadline = time.monotonic() + grace_s
-        for p in procs:
-            p.join(max(0.0, deadline - time.monotonic()))
-        while any(_alive(pid) for pid in tree) and time.monotonic() < deadline:
-            time.sleep(0.05)
-        tree = {pid for pid in tree if _alive(pid)}
-        if not tree:
-            break
-    executor.shutdown(wait=False, cancel_futures=True)
-
-
 def _journal_path(out: str) -> str:
     return out + ".journal.jsonl"
 
@@ -570,122 +450,3 @@ def _json_default(v):
     if hasattr(v, "item"):
         return v.item()
     return str(v)
-
-
-# ---- table I/O ----
-
-def _columns(rows: Sequence[dict]) -> list[str]:
-    return list(dict.fromkeys(c for r in rows for c in r))
-
-
-def write_table(rows: Sequence[dict], path: str) -> None:
-    """Write rows (dicts) as one tidy table: CSV, or Parquet for a ``.parquet`` path."""
-    cols = _columns(rows)
-    if path.endswith(".parquet"):
-        import pandas as pd
-
-        buf = io.BytesIO()
-        pd.DataFrame(rows, columns=cols).to_parquet(buf, index=False)
-        _atomic_bytes(path, buf.getvalue())
-        return
-    import csv
-
-    def emit(fh):
-        w = csv.DictWriter(fh, fieldnames=cols, lineterminator="\n")
-        w.writeheader()
-        for r in rows:
-            w.writerow({c: _cell(r.get(c, "")) for c in cols})
-    atomic_write(path, emit)
-
-
-def _cell(v):
-    if isinstance(v, float):  # numpy floats too
-        return "" if math.isnan(v) else repr(float(v))
-    return v
-
-
-def read_table(path: str) -> list[dict]:
-    """Rows of a table written by ``write_table`` (numbers parsed, empty cells None)."""
-    if path.endswith(".parquet"):
-        import pandas as pd
-
-        return pd.read_parquet(path).to_dict("records")
-    import csv
-
-    with open(path, newline="", encoding="utf-8") as fh:
-        return [{k: _parse(v) for k, v in r.items()} for r in csv.DictReader(fh)]
-
-
-def _parse(v: str):
-    if v == "":
-        return None
-    if v in ("True", "False"):
-        return v == "True"
-    try:
-        f = float(v)
-    except ValueError:
-        return v
-    return int(f) if f.is_integer() and "." not in v and "e" not in v.lower() else f
-
-
-# ---- figure ----
-
-def plot_sweep(rows: Sequence[dict], path: str, *, x: str = "omega0_rad_s",
-               y: str = "gt_exponent_nats_s") -> None:
-    """Ground truth (+- 2 batch-means standard errors) against ``x``, one line per combination
-    of the other varied parameters; points that did not converge are drawn hollow."""
-    from matplotlib.figure import Figure  # no pyplot: the caller's backend is left alone
-
-    ok = [r for r in rows if r.get("status") == "ok" and r.get(y) is not None]
-    varied = [c for c in _columns(rows) if c not in (x, "key", "status", "error")
-              and not c.startswith(("gt_", "wall_s", "mean_revolution", "record"))
-              and "_exponent" not in c and not c.startswith(("y_c5", "x_c5"))
-              and len({str(r.get(c)) for r in rows}) > 1]
-    groups: dict[tuple, list[dict]] = {}
-    for r in ok:
-        groups.setdefault(tuple(str(r.get(c)) for c in varied), []).append(r)
-    fig = Figure(figsize=(7.5, 4.8), layout="constrained")
-    ax = fig.subplots()
-    for g, rs in sorted(groups.items()):
-        rs = sorted(rs, key=lambda r: float(r[x]))
-        xs = [float(r[x]) for r in rs]
-        ys = [float(r[y]) for r in rs]
-        es = [2 * float(r.get("gt_stderr_nats_s") or 0.0) for r in rs]
-        label = ", ".join(f"{c}={v}" for c, v in zip(varied, g)) or "ground truth"
-        line = ax.errorbar(xs, ys, yerr=es, marker="o", ms=4, capsize=2, label=label)
-        hollow = [(a, b) for a, b, r in zip(xs, ys, rs) if not r.get("gt_converged")]
-        if hollow:
-            ax.plot(*zip(*hollow), "o", ms=7, mfc="white", color=line[0].get_color())
-    failed = len(rows) - len(ok)
-    ax.set_xlabel("omega0 [rad/s]" if x == "omega0_rad_s" else x)
-    ax.set_ylabel("largest Lyapunov exponent [nats/s]" if y == "gt_exponent_nats_s" else y)
-    ax.set_title("model's own largest exponent (two-trajectory, +-2 s.e.; hollow: not "
-                 "converged to the target)" + (f"; {failed} failed" if failed else ""),
-                 fontsize=9)
-    ax.axhline(0.0, color="0.6", lw=0.8)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=120)
-    _atomic_bytes(path, buf.getvalue())
-
-
-def _atomic_bytes(path: str, data: bytes) -> None:
-    directory = os.path.dirname(os.path.abspath(path))
-    try:
-        fd, tmp = tempfile.mkstemp(prefix=".tmp_", dir=directory)
-    except OSError as exc:
-        raise OSError(exc.errno, exc.strerror, path) from None
-    try:
-        os.chmod(tmp, 0o666 & ~current_umask())  # mkstemp makes 0600: follow the umask
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-        os.replace(tmp, path)
-    except BaseException as exc:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        if isinstance(exc, OSError):  # name the target, not the temporary file
-            raise OSError(exc.errno, exc.strerror, path) from None
-        raise

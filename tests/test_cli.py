@@ -458,7 +458,7 @@ def test_outputs_follow_the_umask(tmp_path, capsys):
         assert oct(os.stat(again).st_mode & 0o777) == oct(0o640)
     finally:
         os.umask(old)
-    from sim.sweep import _atomic_bytes
+    from sim.table import _atomic_bytes
 
     old = os.umask(0o022)
     try:

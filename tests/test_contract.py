@@ -179,7 +179,7 @@ def test_no_two_public_classes_share_a_name():
                 if inspect.isclass(obj) and obj.__module__ == info.name and not name.startswith("_"):
                     seen.setdefault(name, set()).add(info.name)
     shared = {n: m for n, m in seen.items() if len(m) > 1}
-    # still open: sim.sweep holds its own copy of nolds_sc.engine's executor (sim may not import
+    # still open: sim.executor holds its own copy of nolds_sc.engine's executor (sim may not import
     # nolds_sc; issue #17 item 5 asks for one dependency-free module both import)
-    known = {"Terminated": {"nolds_sc.engine", "sim.sweep"}}
+    known = {"Terminated": {"nolds_sc.engine", "sim.executor"}}
     assert shared == known, shared
