@@ -65,13 +65,12 @@ from __future__ import annotations
 
 import math
 import warnings as _warnings
-from dataclasses import dataclass
 
 import numpy as np
 
 from ._kernels import fluctuation as _kf
 from ._validation import as_series, check_int, check_min_length
-from ._results_base import EstimateWarning, Result
+from .results_fluctuation import CrossoverWarning, DFAResult, HurstResult
 
 __all__ = [
     "hurst_rs",
@@ -93,87 +92,6 @@ FIT_MIN = {"rs": 64, "dfa1": 16, "dfa2": 32}
 #: Blocks of the jackknife interval.
 N_BLOCKS = 10
 _T975 = 2.2621571627409915  # t quantile, 9 degrees of freedom
-
-
-class CrossoverWarning(EstimateWarning):
-    """The fluctuation function bends inside the fit range: two exponents, not one."""
-
-
-_DOC_ATTRS = """
-    scales : ndarray of int
-        Window sizes n (samples) of the curve.
-    log_scales : ndarray
-        ln n.
-    log_fluctuation : ndarray
-        The fitted curve: ln F(n) (DFA), ln (R/S)_n - ln E(R/S)_n (corrected R/S) or
-        ln (R/S)_n (uncorrected); NaN where undefined.
-    n_windows : ndarray of int
-        Windows behind each point.
-    fit : dict
-        ``range`` (first and last n fitted), ``n_scales``, ``slope``, ``intercept``, ``r2``,
-        ``se`` (jackknife standard error of the slope), ``halves`` (slopes of the lower and
-        upper halves of the range), ``chosen`` (``"auto"`` or ``"user"``).
-    jackknife : ndarray
-        The G leave-one-block-out exponents.
-    params : dict
-        Everything used (order, overlap, correction, scales rule, n_samples, blocks).
-    warnings : tuple of str
-"""
-
-
-@dataclass(frozen=True, slots=True, kw_only=True, eq=False, repr=False)
-class HurstResult(Result):
-    __doc__ = """Hurst exponent from rescaled-range analysis.
-
-    Attributes
-    ----------
-    hurst : float
-        H (0.5 for white noise; > 0.5 persistent, < 0.5 anti-persistent).
-    ci95 : (float, float)
-        95 % jackknife interval.
-    expected : ndarray
-        ln E(R/S)_n of white noise (Anis-Lloyd-Peters), per scale.""" + _DOC_ATTRS
-
-    hurst: float
-    ci95: tuple[float, float]
-    scales: np.ndarray
-    log_scales: np.ndarray
-    log_fluctuation: np.ndarray
-    expected: np.ndarray
-    n_windows: np.ndarray
-    fit: dict
-    jackknife: np.ndarray
-    params: dict
-    warnings: tuple[str, ...] = ()
-
-    _int_arrays = ("scales", "n_windows")
-
-
-
-@dataclass(frozen=True, slots=True, kw_only=True, eq=False, repr=False)
-class DFAResult(Result):
-    __doc__ = """Detrended fluctuation analysis.
-
-    Attributes
-    ----------
-    alpha : float
-        The DFA exponent (fGn: alpha = H; white noise 0.5; fBm/random walk: H + 1).
-    ci95 : (float, float)
-        95 % jackknife interval.""" + _DOC_ATTRS
-
-    alpha: float
-    ci95: tuple[float, float]
-    scales: np.ndarray
-    log_scales: np.ndarray
-    log_fluctuation: np.ndarray
-    n_windows: np.ndarray
-    fit: dict
-    jackknife: np.ndarray
-    params: dict
-    warnings: tuple[str, ...] = ()
-
-    _int_arrays = ("scales", "n_windows")
-
 
 
 def expected_rs(n: int) -> float:
