@@ -1,4 +1,4 @@
-"""Reading records (the only module that imports pandas).
+"""Reading records (with nolds_sc.io_text, its file formats, the only modules that import pandas).
 
 read_series    read one or several columns of a CSV, whitespace text (.txt/.dat) or .npy file
 list_columns   the column names of a file and which one is the time column
@@ -20,13 +20,14 @@ the header) and, where it can, the line of the file, and says how to fix it.
 """
 from __future__ import annotations
 
-import codecs
 import math
 import os
 import re
 from dataclasses import dataclass, field
 
 import numpy as np
+
+from .io_text import _check_npy, _file_line_of_row, _read_table
 
 __all__ = ["read_series", "list_columns", "TimeSeries", "TIME_COLUMN_NAMES"]
 
@@ -88,175 +89,6 @@ def _norm(name: str) -> str:
     return name
 
 
-def _parses_as_float(token: str) -> bool:
-    try:
-        float(token.replace(",", "."))
-        return True
-    except ValueError:
-        return False
-
-
-_COMPRESSION = ((b"\x1f\x8b", "gzip"), (b"BZh", "bz2"), (b"\xfd7zXZ\x00", "xz"))
-_NPY_MAGIC = b"\x93NUMPY"
-_SNIFF_BYTES = 1 << 16
-
-
-@dataclass(frozen=True, slots=True)
-class _Format:
-    """How a text table is stored: compression (None, "gzip", "bz2", "xz") and encoding."""
-
-    compression: str | None
-    encoding: str
-    note: str | None = None
-
-
-def _open_raw(path: str, compression: str | None):
-    if compression == "gzip":
-        import gzip
-
-        return gzip.open(path, "rb")
-    if compression == "bz2":
-        import bz2
-
-        return bz2.open(path, "rb")
-    if compression == "xz":
-        import lzma
-
-        return lzma.open(path, "rb")
-    return open(path, "rb")
-
-
-def _sniff_format(path: str) -> _Format:
-    """Compression and text encoding of a table, from its first bytes; ValueError for binary."""
-    with open(path, "rb") as fh:
-        head = fh.read(_SNIFF_BYTES)
-    compression = next((name for magic, name in _COMPRESSION if head.startswith(magic)), None)
-    if compression is not None:
-        try:
-            with _open_raw(path, compression) as fh:
-                head = fh.read(_SNIFF_BYTES)
-        except (OSError, EOFError, ValueError) as exc:
-            raise ValueError(f"{path}: {compression}-compressed data that cannot be decompressed "
-                             f"({exc}); check that the file is complete") from None
-        if not head:
-            raise ValueError(f"{path}: the file is empty ({compression}-compressed, no data)")
-    if head.startswith(_NPY_MAGIC):
-        raise ValueError(f"{path}: this is a NumPy .npy array, not a text table; name it "
-                         f"{os.path.splitext(path)[0]}.npy")
-    if head.startswith((codecs.BOM_UTF16_LE, codecs.BOM_UTF16_BE)):
-        return _Format(compression, "utf-16")
-    if head.startswith(b"PK\x03\x04"):
-        raise ValueError(f"{path}: this is a zip archive, not a text table; extract the table "
-                         "from it first")
-    nul = head.find(b"\x00")
-    control = sum(head.count(bytes([c])) for c in range(32) if c not in (9, 10, 12, 13))
-    if nul >= 0 or control > 0.01 * len(head):
-        where = f"a NUL byte at offset {nul}" if nul >= 0 else f"{control} control bytes"
-        raise ValueError(f"{path}: not a text table: the file holds binary data ({where} in the "
-                         "first 64 KiB); give a CSV or whitespace-separated text file, or a .npy "
-                         "array")
-    try:
-        codecs.getincrementaldecoder("utf-8")().decode(head, final=False)
-    except UnicodeDecodeError as exc:
-        return _Format(compression, "latin-1",
-                       f"the file is not UTF-8 (byte 0x{head[exc.start]:02x} at offset "
-                       f"{exc.start}): read as Latin-1; save it as UTF-8 if names look wrong")
-    return _Format(compression, "utf-8-sig")
-
-
-def _open_text(path: str, fmt: _Format):
-    return codecs.getreader(fmt.encoding)(_open_raw(path, fmt.compression), errors="replace")
-
-
-def _first_data_lines(path: str, n: int = 5, fmt: _Format | None = None):
-    """First `n` non-empty, non-comment lines with their 1-based line numbers."""
-    out = []
-    with _open_text(path, fmt or _sniff_format(path)) as fh:
-        for lineno, line in enumerate(fh, 1):
-            s = line.strip()
-            if not s or s.startswith("#"):
-                continue
-            out.append((lineno, s))
-            if len(out) >= n:
-                break
-    return out
-
-
-def _file_line_of_row(path: str, header: bool, row: int) -> int | None:
-    """File line (1-based) of data row `row` (1-based), skipping comments, blanks and the header."""
-    seen = -1 if header else 0
-    try:
-        fmt = _sniff_format(path)
-    except ValueError:
-        return None
-    with _open_text(path, fmt) as fh:
-        for lineno, line in enumerate(fh, 1):
-            s = line.strip()
-            if not s or s.startswith("#"):
-                continue
-            seen += 1
-            if seen == row:
-                return lineno
-    return None
-
-
-def _separator(first: str, ext: str) -> str:
-    """The field separator of a table from its first data line (and its extension)."""
-    counts = {sep: first.count(sep) for sep in ("\t", ";", ",")}
-    sep, n = max(counts.items(), key=lambda kv: kv[1])  # ties: tab, then semicolon
-    if n:
-        return sep
-    if ext == ".csv" and not first.split(maxsplit=1)[1:]:
-        return ","  # one column
-    return r"\s+"
-
-
-def _read_table(path: str, notes: list | None = None):
-    """Return (DataFrame, has_header) for a text file; the frame's columns are strings."""
-    import pandas as pd
-
-    fmt = _sniff_format(path)
-    lines = _first_data_lines(path, fmt=fmt)
-    if not lines:
-        raise ValueError(f"{path}: the file is empty (no data rows); check that it is the right file")
-    first = lines[0][1]
-    sep = _separator(first, os.path.splitext(path)[1].lower())
-    tokens = re.split(sep, first) if sep != r"\s+" else first.split()
-    tokens = [t.strip().strip('"').strip("'") for t in tokens]
-    header = not all(_parses_as_float(t) for t in tokens if t != "")
-    decimal = "."
-    if sep in (";", "\t"):
-        probe = lines[1][1] if header and len(lines) > 1 else first
-        if "," in probe and "." not in probe:
-            decimal = ","
-    encoding = fmt.encoding
-    for attempt in (0, 1):
-        try:
-            df = pd.read_csv(
-                path, sep=sep, header=0 if header else None, comment="#", decimal=decimal,
-                skipinitialspace=True, engine="c",
-                skip_blank_lines=True, compression=fmt.compression, encoding=encoding,
-            )
-            break
-        except UnicodeDecodeError as exc:  # a non-UTF-8 byte after the sniffed head
-            if attempt or encoding == "latin-1":
-                raise ValueError(f"{path}: the file is not valid {encoding} text ({exc}); save it "
-                                 "as UTF-8") from None
-            encoding = "latin-1"
-            fmt = _Format(fmt.compression, encoding,
-                          f"the file is not UTF-8 ({exc.reason} at byte {exc.start} of a block): "
-                          "read as Latin-1; save it as UTF-8 if names look wrong")
-        except pd.errors.EmptyDataError:
-            raise ValueError(f"{path}: the file is empty (no data rows)") from None
-        except pd.errors.ParserError as exc:
-            raise ValueError(f"{path}: could not parse the file as a table ({exc}); check the "
-                             "separator and that every row has the same number of fields") from None
-    if len(df) == 0:
-        raise ValueError(f"{path}: the file has a header but no data rows")
-    df.columns = [str(c).strip() for c in df.columns]
-    if notes is not None and fmt.note:
-        notes.append(fmt.note)
-    return df, header
 
 
 def _resolve(spec, names: list[str], what: str, path: str) -> int:
@@ -355,20 +187,6 @@ def _time_step(t: np.ndarray, name: str, path: str) -> float:
     return float(dt)
 
 
-def _check_npy(path: str) -> None:
-    """Refuse a file named .npy that is not a NumPy array, saying what it looks like."""
-    with open(path, "rb") as fh:
-        head = fh.read(_SNIFF_BYTES)
-    if head.startswith(_NPY_MAGIC):
-        return
-    stem = os.path.splitext(path)[0]
-    try:
-        _sniff_format(path)
-    except ValueError:
-        raise ValueError(f"{path}: not a NumPy .npy file (it does not start with the .npy "
-                         "header); save the array with numpy.save") from None
-    raise ValueError(f"{path}: not a NumPy .npy file but a text file; rename it to "
-                     f"{stem}.csv (or .txt) to read it as a table")
 
 
 def read_series(path, column=None, time_column=None, dt=None, *,
@@ -406,58 +224,90 @@ def read_series(path, column=None, time_column=None, dt=None, *,
         non-increasing time column, or a non-positive dt. The message names the file, the
         column and the row.
     """
-    path = os.fspath(path)
-    if not os.path.exists(path):
-        raise FileNotFoundError(f"{path}: no such file")
-    if os.path.isdir(path):
-        raise ValueError(f"{path}: is a directory, not a data file")
-    if os.path.getsize(path) == 0:
-        raise ValueError(f"{path}: the file is empty (0 bytes)")
+    path = _check_path(os.fspath(path), empty=True)
     if dt is not None:
         if not (isinstance(dt, (int, float)) and math.isfinite(dt) and dt > 0):
             raise ValueError(f"dt must be a positive number of time units, got {dt!r}")
         dt = float(dt)
     notes = []
-    if path.lower().endswith(".npy"):
-        _check_npy(path)
-        try:
-            arr = np.load(path, allow_pickle=False)
-        except Exception as exc:
-            raise ValueError(f"{path}: not a readable .npy file ({exc})") from None
-        if arr.ndim == 1:
-            arr = arr.reshape(-1, 1)
-        if arr.ndim != 2 or arr.shape[0] == 0:
-            raise ValueError(f"{path}: expected a non-empty 1-D or 2-D array, got shape {arr.shape}")
-        if not np.issubdtype(arr.dtype, np.number):
-            raise ValueError(f"{path}: array dtype {arr.dtype} is not numeric")
-        names = [str(i) for i in range(arr.shape[1])]
-
-        def getcol(i):
-            if np.issubdtype(arr.dtype, np.complexfloating):
-                raise ValueError(f"{path}: the array is complex ({arr.dtype}); save its real "
-                                 "part, modulus or phase as a real array")
-            with np.errstate(over="ignore"):
-                v = arr[:, i].astype(np.float64)
-            _check_finite(v, names[i], path, None)
-            return v
-
-        header = False
+    names, getcol = _open_record(path, notes)
+    idxs, single, t_idx = _choose_columns(path, names, column, time_column, time_as_data, dt,
+                                          notes)
+    cols = [getcol(i) for i in idxs]
+    for i, v in zip(idxs, cols):
+        _check_scale(v, names[i], path)
+    t0, tname = 0.0, None
+    if t_idx is not None and t_idx not in idxs:
+        t = getcol(t_idx)
+        step = _time_step(t, names[t_idx], path)
+        t0, tname = float(t[0]), names[t_idx]
+        if dt is None:
+            dt, source = step, f"time column {tname!r}"
+        else:
+            source = "given"
+            if abs(step - dt) > TIME_STEP_RTOL * dt:
+                notes.append(f"dt={dt:g} was given but time column {tname!r} has step "
+                             f"{step:.6g}; using the given dt")
+    elif dt is None:
+        dt, source = 1.0, "default (no time column)"
     else:
+        source = "given"
+    data = cols[0] if single else np.column_stack(cols)
+    return TimeSeries(data=data, columns=tuple(names[i] for i in idxs), dt=float(dt),
+                      dt_source=source, time_column=tname, t0=t0, path=path, notes=tuple(notes))
+
+
+def _check_path(path: str, empty: bool = False) -> str:
+    """The path, if it names a file (and, with `empty`, a non-empty one)."""
+    if not os.path.exists(path):
+        raise FileNotFoundError(f"{path}: no such file")
+    if os.path.isdir(path):
+        raise ValueError(f"{path}: is a directory, not a data file")
+    if empty and os.path.getsize(path) == 0:
+        raise ValueError(f"{path}: the file is empty (0 bytes)")
+    return path
+
+
+def _open_record(path: str, notes: list):
+    """(column names, getcol(i) -> the i-th column as float64, checked) of a .npy or text file."""
+    if not path.lower().endswith(".npy"):
         df, header = _read_table(path, notes)
         names = list(df.columns) if header else [str(i) for i in range(df.shape[1])]
         df.columns = names
+        return names, lambda i: _numeric_column(df, i, names[i], path, header)
+    _check_npy(path)
+    try:
+        arr = np.load(path, allow_pickle=False)
+    except Exception as exc:
+        raise ValueError(f"{path}: not a readable .npy file ({exc})") from None
+    if arr.ndim == 1:
+        arr = arr.reshape(-1, 1)
+    if arr.ndim != 2 or arr.shape[0] == 0:
+        raise ValueError(f"{path}: expected a non-empty 1-D or 2-D array, got shape {arr.shape}")
+    if not np.issubdtype(arr.dtype, np.number):
+        raise ValueError(f"{path}: array dtype {arr.dtype} is not numeric")
+    names = [str(i) for i in range(arr.shape[1])]
 
-        def getcol(i):
-            return _numeric_column(df, i, names[i], path, header)
+    def getcol(i):
+        if np.issubdtype(arr.dtype, np.complexfloating):
+            raise ValueError(f"{path}: the array is complex ({arr.dtype}); save its real "
+                             "part, modulus or phase as a real array")
+        with np.errstate(over="ignore"):
+            v = arr[:, i].astype(np.float64)
+        _check_finite(v, names[i], path, None)
+        return v
 
+    return names, getcol
+
+
+def _choose_columns(path, names, column, time_column, time_as_data, dt, notes):
+    """(indices of the data columns, whether one column was asked for, index of the time
+    column or None), with the refusals of read_series."""
     t_idx = None
     if time_column is not None:
         t_idx = _resolve(time_column, names, "time column", path)
     else:
-        for i, n in enumerate(names):
-            if _norm(n) in TIME_COLUMN_NAMES:
-                t_idx = i
-                break
+        t_idx = next((i for i, n in enumerate(names) if _norm(n) in TIME_COLUMN_NAMES), None)
     if column is None:
         candidates = [i for i in range(len(names)) if i != t_idx]
         if not candidates:
@@ -486,39 +336,12 @@ def read_series(path, column=None, time_column=None, dt=None, *,
             others = ", ".join(repr(n) for i, n in enumerate(names) if i != t_idx) or "none"
             raise ValueError(f"{path}: column {names[t_idx]!r} is the time column (recognised by "
                              f"its name), not a signal; choose a data column ({others})")
-    cols = [getcol(i) for i in idxs]
-    for i, v in zip(idxs, cols):
-        _check_scale(v, names[i], path)
-    t0 = 0.0
-    if t_idx is not None and t_idx not in idxs:
-        t = getcol(t_idx)
-        step = _time_step(t, names[t_idx], path)
-        t0 = float(t[0])
-        if dt is None:
-            dt, source = step, f"time column {names[t_idx]!r}"
-        else:
-            source = "given"
-            if abs(step - dt) > TIME_STEP_RTOL * dt:
-                notes.append(f"dt={dt:g} was given but time column {names[t_idx]!r} has step {step:.6g}; using the given dt")
-        tname = names[t_idx]
-    else:
-        tname = None
-        if dt is None:
-            dt, source = 1.0, "default (no time column)"
-        else:
-            source = "given"
-    data = cols[0] if single else np.column_stack(cols)
-    return TimeSeries(data=data, columns=tuple(names[i] for i in idxs), dt=float(dt),
-                      dt_source=source, time_column=tname, t0=t0, path=path, notes=tuple(notes))
+    return idxs, single, t_idx
 
 
 def list_columns(path) -> tuple[list[str], str | None]:
     """(names of the columns of `path`, name of the detected time column or None)."""
-    path = os.fspath(path)
-    if not os.path.exists(path):
-        raise FileNotFoundError(f"{path}: no such file")
-    if os.path.isdir(path):
-        raise ValueError(f"{path}: is a directory, not a data file")
+    path = _check_path(os.fspath(path))
     if path.lower().endswith(".npy"):
         _check_npy(path)
         try:
