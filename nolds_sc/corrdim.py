@@ -68,7 +68,6 @@ exponents in dynamical systems", Physica D 56 (1992) 185-187.
 """
 from __future__ import annotations
 
-import math
 import warnings as _warnings
 
 import numpy as np
@@ -77,7 +76,7 @@ from . import _kernels
 from ._kernels.corrdim import node_time_ranges, pair_count_blocks
 from ._validation import as_rng, as_series, check_int, check_min_length, check_positive
 from .embed import delay_embed
-from .fit import find_scaling_region, linear_fit, window_sensitivity
+from .corrdim_decision import _bootstrap, _decide, _fit_dimension, takens_theiler
 from .neighbors import metric_code
 from .plots_corrdim import plot_corrdim
 from .results import EstimateWarning, NoScalingRegionWarning
@@ -214,152 +213,6 @@ def _check_geometric(r):
     return r
 
 
-def takens_theiler(radii, csum):
-    """Takens–Theiler estimate D(r_k) = C(r_k) / int_0^{r_k} C(s)/s ds at every grid radius.
-
-    Between grid points C is taken as a power law through its two values (Theiler 1988); below
-    the first nonzero value, as a power law with the slope of the first interval above it.
-    `csum` may be 2-D (one curve per row, as in the bootstrap). NaN where C is 0.
-    """
-    lr = np.log(np.asarray(radii, float))
-    c = np.asarray(csum, float)
-    h = np.diff(lr)
-    c0, c1 = c[..., :-1], c[..., 1:]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        rising = (c1 > c0) & (c0 > 0)
-        s = np.where(rising, np.log(np.where(rising, c1 / np.where(c0 > 0, c0, 1.0), 1.0)) / h, np.nan)
-        seg = np.where(c0 > 0, np.where(rising, (c1 - c0) / s, c0 * h), 0.0)
-        nz = c > 0
-        first = nz & (np.cumsum(nz, axis=-1) == 1)
-        s_next = np.concatenate([s, np.full(c.shape[:-1] + (1,), np.nan)], axis=-1)
-        head = np.where(first & (s_next > 0), c / s_next, 0.0)
-        integ = (np.cumsum(head, axis=-1)
-                 + np.concatenate([np.zeros(c.shape[:-1] + (1,)), np.cumsum(seg, axis=-1)], axis=-1))
-        return np.where(nz & (integ > 0), c / integ, np.nan)
-
-
-# ------------------------------------------------------------------------------------------
-# the decision
-
-
-def _plateau(dims, values, tol, min_plateau):
-    """(start, members) of the plateau of `values` over the highest finite dims, or None, reason."""
-    ok = np.flatnonzero(np.isfinite(values))
-    if ok.size < min_plateau:
-        return None, (f"only {ok.size} of {len(dims)} dimensions have a scaling region "
-                      f"(at least {min_plateau} needed to see saturation)")
-    best = None
-    for s in range(ok.size - min_plateau + 1):  # smallest start -> longest plateau
-        v = values[ok[s:]]
-        mean = v.mean()
-        if mean > 0 and (v.max() - v.min()) <= tol * mean:
-            best = ok[s:]
-            break
-    if best is None:
-        v = values[ok[-min_plateau:]]
-        return None, (f"the slope does not saturate with the dimension: over dims "
-                      f"{', '.join(str(int(d)) for d in dims[ok[-min_plateau:]])} it is "
-                      f"{', '.join(f'{t:.3g}' for t in v)} (more than {100 * tol:.0f} % apart); "
-                      "noise, or a record too short for the dimension")
-    return best, None
-
-
-def _boot_weights(n_boot, n_blocks, rng):
-    picks = rng.integers(0, n_blocks, size=(n_boot, n_blocks))
-    w = np.zeros((n_boot, n_blocks))
-    np.add.at(w, (np.repeat(np.arange(n_boot), n_blocks), picks.ravel()), 1.0)
-    return w
-
-
-def _interval(est, boot, win_lo, win_hi, values):
-    """95 % interval around `est` from the bootstrap, the window and the dimension spreads."""
-    boot = boot[np.isfinite(boot)]
-    b_lo, b_hi = np.percentile(boot, [2.5, 97.5]) if boot.size >= 10 else (est, est)
-    d_hw = 0.5 * (values.max() - values.min())
-    lo = est - math.sqrt(max(est - b_lo, 0.0) ** 2 + win_lo ** 2 + d_hw ** 2)
-    hi = est + math.sqrt(max(b_hi - est, 0.0) ** 2 + win_hi ** 2 + d_hw ** 2)
-    return float(lo), float(hi)
-
-
-def _decide(kind, values, window_devs, boot_values, dims, plateau_tol, min_plateau, n):
-    """Plateau, estimate, interval of one estimator's per-dimension values."""
-    nan2 = (float("nan"), float("nan"))
-    members, reason = _plateau(dims, values, plateau_tol, min_plateau)
-    if members is None:
-        return float("nan"), nan2, None, np.array([], np.int64), reason
-    est = float(values[members].mean())
-    limit = 2.0 * math.log10(n)
-    if est > limit:
-        return (float("nan"), nan2, int(dims[members[0]]), dims[members],
-                f"the {kind} estimate {est:.3g} exceeds 2 log10(N) = {limit:.3g} (Eckmann & "
-                "Ruelle 1992): more than a record of this length can show")
-    win_lo = float(np.mean([window_devs[k][0] for k in members]))
-    win_hi = float(np.mean([window_devs[k][1] for k in members]))
-    boot = boot_values[:, members].mean(axis=1)
-    ci = _interval(est, boot, win_lo, win_hi, values[members])
-    return est, ci, int(dims[members[0]]), dims[members], None
-
-
-def _fit_dimension(m, y, lr, radii, csum, counts, cfg, min_span):
-    """Scaling region, GP slope and Takens-Theiler value of one curve ln C (y) against ln r (lr).
-
-    Returns (CorrelationFit, GP window deviations (below, above), Takens window deviations).
-    """
-    nan = float("nan")
-    h = float(np.mean(np.diff(lr)))
-    min_points = max(4, int(math.ceil(math.log(min_span) / h)) + 1)
-    region = find_scaling_region(y, min_points=cfg.get("min_points", min_points),
-                                 min_rise=cfg["min_rise"], max_drift=cfg["max_drift"],
-                                 max_residual=cfg["max_residual"])
-    if region is None:
-        return (CorrelationFit(dim=m, range=None, radius_range=None, slope=nan, intercept=nan,
-                               r2=nan, drift=nan, residual=nan), (nan, nan), (nan, nan))
-    tt = takens_theiler(radii, csum)
-    a, b = region
-    xs, seg = lr[a:b + 1], y[a:b + 1]
-    slope, intercept, r2 = linear_fit(xs, seg)
-    parts = 4 if seg.size >= 12 else 2
-    e = np.round(np.arange(parts + 1) * (seg.size - 1) / parts).astype(int)
-    sub = [linear_fit(xs[e0:e1 + 1], seg[e0:e1 + 1])[0] for e0, e1 in zip(e[:-1], e[1:])]
-    resid = seg - (intercept + slope * xs)
-    rise = slope * (lr[b] - lr[a])
-    ws = window_sensitivity(y, a, b) / h  # per grid step -> per unit of ln r
-    s = max(1, int(round(0.1 * (b - a))))
-    tw = tt[[k for k in (b - s, b, min(b + s, tt.size - 1)) if k >= a]]
-    tw = tw[np.isfinite(tw)]
-    fit = CorrelationFit(dim=m, range=(a, b), radius_range=(float(radii[a]), float(radii[b])),
-                         slope=slope, intercept=intercept, r2=r2,
-                         drift=float((max(sub) - min(sub)) / abs(slope)),
-                         residual=float(np.sqrt(np.mean(resid ** 2)) / abs(rise)),
-                         window_slopes=ws, takens=float(tt[b]), pairs=int(counts[a]))
-    w_gp = (slope - ws.min(), ws.max() - slope) if ws.size else (0.0, 0.0)
-    w_tt = (max(tt[b] - tw.min(), 0.0), max(tw.max() - tt[b], 0.0)) if tw.size else (0.0, 0.0)
-    return fit, w_gp, w_tt
-
-
-def _bootstrap(hists, totals, lr, radii, ranges, n_boot, n_blocks, rng):
-    """GP slopes and Takens-Theiler values over each fit range for block resamples of the
-    reference points (the same resample for every dimension): two (n_boot, n_dims) arrays."""
-    n_d = len(ranges)
-    boot_gp = np.full((n_boot, n_d), np.nan)
-    boot_tt = np.full((n_boot, n_d), np.nan)
-    if not n_boot or n_blocks < 2:
-        return boot_gp, boot_tt
-    w = _boot_weights(n_boot, n_blocks, rng)
-    for q, rng_q in enumerate(ranges):
-        if rng_q is None:
-            continue
-        a, b = rng_q
-        cb = np.cumsum(w @ hists[q], axis=1) / (w @ totals[q])[:, None]
-        with np.errstate(divide="ignore"):
-            yb = np.log(cb[:, a:b + 1])
-        dk = lr[q, a:b + 1] - lr[q, a:b + 1].mean()
-        good = np.all(np.isfinite(yb), axis=1)
-        boot_gp[good, q] = (yb[good] - yb[good].mean(axis=1, keepdims=True)) @ dk / (dk @ dk)
-        boot_tt[:, q] = takens_theiler(radii[q, :b + 1], cb[:, :b + 1])[:, b]
-    return boot_gp, boot_tt
-
-
 def _check_dims(dims):
     try:
         d = sorted({check_int(v, "dims", minimum=1) for v in dims})
@@ -472,8 +325,6 @@ def correlation_dimension(x, *, dims=range(1, 9), tau: int | None = None,
     >>> round(res.dimension, 1)
     1.2
     """
-    from .selection import choose_embedding
-
     x = as_series(x)
     n = x.size
     dims = _check_dims(dims)
@@ -491,68 +342,23 @@ def correlation_dimension(x, *, dims=range(1, 9), tau: int | None = None,
     plateau_tol = check_positive(plateau_tol, "plateau_tol")
     min_plateau = check_int(min_plateau, "min_plateau", minimum=1)
     n_boot = check_int(n_boot, "n_boot", minimum=0)
-    if tau is not None:
-        tau = check_int(tau, "tau", minimum=1)
-    if theiler is not None:
-        theiler = check_int(theiler, "theiler", minimum=0)
     user_radii = None if radii is None else _check_geometric(_check_radii(radii))
     max_dim = int(dims[-1])
-    if tau is None or theiler is None:
-        check_min_length(n, corrdim_min_length(max_dim=max_dim, tau=tau or 1,
-                                               theiler=theiler or 0),
-                         f"dims up to {max_dim}", "use a longer record or fewer dims")
-        choice = choose_embedding(x, tau=tau, dim=max_dim, theiler=theiler)
-        tau, theiler, auto, notes = choice.tau, choice.theiler, list(choice.auto), list(choice.warnings)
-        auto = [a for a in auto if a != "dim"]
-    else:
-        auto, notes = [], []
-    check_min_length(n, corrdim_min_length(max_dim=max_dim, tau=tau, theiler=theiler),
-                     f"dims up to {max_dim}, tau={tau}{' (automatic)' if 'tau' in auto else ''}, "
-                     f"theiler={theiler}{' (automatic)' if 'theiler' in auto else ''}",
-                     "use a longer record or lower the largest dimension, tau or theiler")
+    tau, theiler, auto, warn = _embedding(x, max_dim, tau, theiler)
     rng = as_rng(random_state)
-    warn = list(notes)
-
-    # reference points: rows that exist at the largest dimension, the same for every dimension
-    m_min = n - (max_dim - 1) * tau
-    if n_ref is None:
-        n_ref_used = int(min(m_min, max(1000, max_pairs / (n * c_max))))
-    else:
-        n_ref_used = check_int(n_ref, "n_ref", minimum=10)
-        if n_ref_used > m_min:
-            warn.append(f"n_ref={n_ref_used} exceeds the {m_min:,} delay vectors of dimension "
-                        f"{max_dim}; all of them are used")
-            _warnings.warn(warn[-1], EstimateWarning, stacklevel=2)
-            n_ref_used = m_min
-    if n_ref_used >= m_min:
-        refs = np.arange(m_min, dtype=np.int64)
-    else:
-        refs = np.sort(rng.choice(m_min, size=n_ref_used, replace=False)).astype(np.int64)
+    refs = _reference_points(n - (max_dim - 1) * tau, n, n_ref, max_pairs, c_max, rng, max_dim,
+                             warn)
     n_blocks = int(np.clip(refs.size // 50, 2, 64))
     edges = np.linspace(0, refs.size, n_blocks + 1).round().astype(np.int64)
-
-    n_d = dims.size
-    radii_all = np.empty((n_d, user_radii.size if user_radii is not None else n_radii))
-    hists, totals = [], []
-    for q, m in enumerate(dims):
-        pts = np.ascontiguousarray(delay_embed(x, int(m), tau))
-        if user_radii is None:
-            r, tree = _auto_radii(pts, refs, theiler, code, n_radii, c_max, rng)
-        else:
-            r, tree = user_radii, None
-        radii_all[q] = r
-        hists.append(_count(pts, refs, edges, r, theiler, code, tree))
-        ppr = _pairs_per_ref(refs, pts.shape[0], theiler)
-        totals.append(np.add.reduceat(ppr, edges[:-1]).astype(float))
-    hists = np.array(hists)  # (n_d, n_blocks, n_r)
-    totals = np.array(totals)  # (n_d, n_blocks)
+    hists, totals, radii_all = _pair_counts(x, dims, tau, theiler, code, refs, edges,
+                                            user_radii, n_radii, c_max, rng)
     counts = np.cumsum(hists.sum(axis=1), axis=1)
     csum = counts / totals.sum(axis=1)[:, None]
     lr = np.log(radii_all)
     with np.errstate(divide="ignore"):
         y = np.where(counts >= min_count, np.log(np.maximum(csum, 1e-300)), np.nan)
     local = np.full_like(y, np.nan)
-    for q in range(n_d):
+    for q in range(dims.size):
         local[q] = np.gradient(y[q], lr[q])
 
     cfg = dict(CORRDIM_DETECTOR)
@@ -560,37 +366,18 @@ def correlation_dimension(x, *, dims=range(1, 9), tau: int | None = None,
     fitted = [_fit_dimension(int(m), y[q], lr[q], radii_all[q], csum[q], counts[q], cfg, min_span)
               for q, m in enumerate(dims)]
     fits = [f for f, _, _ in fitted]
-    win_gp = [w for _, w, _ in fitted]
-    win_tt = [w for _, _, w in fitted]
     slopes = np.array([f.slope for f in fits])
     takens = np.array([f.takens for f in fits])
-    no_region = [f.dim for f in fits if f.range is None]
     boot_gp, boot_tt = _bootstrap(hists, totals, lr, radii_all, [f.range for f in fits], n_boot,
                                   n_blocks, rng)
-
-    gp = _decide("GP", slopes, win_gp, boot_gp, dims, plateau_tol, min_plateau, n)
-    tk = _decide("Takens-Theiler", takens, win_tt, boot_tt, dims, plateau_tol, min_plateau, n)
-    chosen = gp if method == "gp" else tk
-    dimension, ci95, sat_dim, plateau_dims, reason = chosen
-
-    if no_region:
-        msg = (f"no scaling region of ln C(r) at dims {', '.join(map(str, no_region))} "
-               "(too few pairs, or C(r) not a power law there)")
+    gp = _decide("GP", slopes, [w for _, w, _ in fitted], boot_gp, dims, plateau_tol,
+                 min_plateau, n)
+    tk = _decide("Takens-Theiler", takens, [w for _, _, w in fitted], boot_tt, dims,
+                 plateau_tol, min_plateau, n)
+    dimension, ci95, sat_dim, plateau_dims, reason = gp if method == "gp" else tk
+    for msg, category in _outcome_warnings(fits, gp, tk, method, reason):
         warn.append(msg)
-        _warnings.warn(msg, NoScalingRegionWarning, stacklevel=2)
-    if reason is not None:
-        msg = f"correlation dimension not determined: {reason}"
-        warn.append(msg)
-        _warnings.warn(msg, NoSaturationWarning, stacklevel=2)
-    else:
-        other = tk if method == "gp" else gp
-        if np.isfinite(other[0]) and abs(other[0] - dimension) > max(0.05 * dimension,
-                                                                     ci95[1] - ci95[0]):
-            msg = (f"the GP ({gp[0]:.4g}) and Takens-Theiler ({tk[0]:.4g}) estimates disagree "
-                   "by more than the interval: C(r) is not a clean power law below the "
-                   "scaling region")
-            warn.append(msg)
-            _warnings.warn(msg, EstimateWarning, stacklevel=2)
+        _warnings.warn(msg, category, stacklevel=2)
     if user_radii is None:
         auto.append("radii")
     params = dict(tau=int(tau), theiler=int(theiler), dims=dims.tolist(), dt=dt, metric=metric,
@@ -606,3 +393,83 @@ def correlation_dimension(x, *, dims=range(1, 9), tau: int | None = None,
         slopes=slopes, takens=takens, fit=fits, radii=radii_all, correlation_sum=csum,
         pair_counts=counts, local_slopes=local, n_points=n, n_ref=int(refs.size), params=params,
         warnings=tuple(warn))
+
+
+def _embedding(x, max_dim, tau, theiler):
+    """(tau, theiler, the automatic choices, notes): the given ones, else chosen as the exponents
+    do (nolds_sc.selection), with the record checked long enough for both."""
+    from .selection import choose_embedding
+
+    n = x.size
+    if tau is not None:
+        tau = check_int(tau, "tau", minimum=1)
+    if theiler is not None:
+        theiler = check_int(theiler, "theiler", minimum=0)
+    auto, notes = [], []
+    if tau is None or theiler is None:
+        check_min_length(n, corrdim_min_length(max_dim=max_dim, tau=tau or 1,
+                                               theiler=theiler or 0),
+                         f"dims up to {max_dim}", "use a longer record or fewer dims")
+        choice = choose_embedding(x, tau=tau, dim=max_dim, theiler=theiler)
+        tau, theiler, notes = choice.tau, choice.theiler, list(choice.warnings)
+        auto = [a for a in choice.auto if a != "dim"]
+    check_min_length(n, corrdim_min_length(max_dim=max_dim, tau=tau, theiler=theiler),
+                     f"dims up to {max_dim}, tau={tau}{' (automatic)' if 'tau' in auto else ''}, "
+                     f"theiler={theiler}{' (automatic)' if 'theiler' in auto else ''}",
+                     "use a longer record or lower the largest dimension, tau or theiler")
+    return tau, theiler, auto, notes
+
+
+def _reference_points(m_min, n, n_ref, max_pairs, c_max, rng, max_dim, warn):
+    """Reference rows: those that exist at the largest dimension (m_min of them), the same for
+    every dimension; all, or a seeded random subset sorted in time."""
+    if n_ref is None:
+        n_ref_used = int(min(m_min, max(1000, max_pairs / (n * c_max))))
+    else:
+        n_ref_used = check_int(n_ref, "n_ref", minimum=10)
+        if n_ref_used > m_min:
+            warn.append(f"n_ref={n_ref_used} exceeds the {m_min:,} delay vectors of dimension "
+                        f"{max_dim}; all of them are used")
+            _warnings.warn(warn[-1], EstimateWarning, stacklevel=3)
+            n_ref_used = m_min
+    if n_ref_used >= m_min:
+        return np.arange(m_min, dtype=np.int64)
+    return np.sort(rng.choice(m_min, size=n_ref_used, replace=False)).astype(np.int64)
+
+
+def _pair_counts(x, dims, tau, theiler, code, refs, edges, user_radii, n_radii, c_max, rng):
+    """(pair-count histograms (dims, blocks, radii), admissible pairs (dims, blocks), radii
+    (dims, radii)) of every embedding dimension."""
+    radii_all = np.empty((dims.size, user_radii.size if user_radii is not None else n_radii))
+    hists, totals = [], []
+    for q, m in enumerate(dims):
+        pts = np.ascontiguousarray(delay_embed(x, int(m), tau))
+        if user_radii is None:
+            r, tree = _auto_radii(pts, refs, theiler, code, n_radii, c_max, rng)
+        else:
+            r, tree = user_radii, None
+        radii_all[q] = r
+        hists.append(_count(pts, refs, edges, r, theiler, code, tree))
+        ppr = _pairs_per_ref(refs, pts.shape[0], theiler)
+        totals.append(np.add.reduceat(ppr, edges[:-1]).astype(float))
+    return np.array(hists), np.array(totals), radii_all
+
+
+def _outcome_warnings(fits, gp, tk, method, reason):
+    """(message, category) of what the user must know about the fits and the decision."""
+    out = []
+    no_region = [f.dim for f in fits if f.range is None]
+    if no_region:
+        out.append((f"no scaling region of ln C(r) at dims {', '.join(map(str, no_region))} "
+                    "(too few pairs, or C(r) not a power law there)", NoScalingRegionWarning))
+    if reason is not None:
+        out.append((f"correlation dimension not determined: {reason}", NoSaturationWarning))
+        return out
+    dimension, ci95 = (gp if method == "gp" else tk)[:2]
+    other = tk if method == "gp" else gp
+    if np.isfinite(other[0]) and abs(other[0] - dimension) > max(0.05 * dimension,
+                                                                 ci95[1] - ci95[0]):
+        out.append((f"the GP ({gp[0]:.4g}) and Takens-Theiler ({tk[0]:.4g}) estimates disagree "
+                    "by more than the interval: C(r) is not a clean power law below the "
+                    "scaling region", EstimateWarning))
+    return out
