@@ -49,3 +49,28 @@ def test_rhs_matches_naive_twin(p):
         kn.rhs(y, m.A, m.Iv, m.w, m.sig, m.aC, fp, out, ws, kn.size_tag(m.N))
         ref = _naive_rhs(m, y)
         np.testing.assert_allclose(out, ref, rtol=1e-9, atol=1e-9 * np.abs(ref).max())
+
+
+def test_the_written_out_dop853_tableau_is_scipys():
+    """sim/_kernels/tableau.py holds the DOP853 coefficients so that the simulator imports no
+    private SciPy module; they must be SciPy's exactly (Hairer, Norsett & Wanner's table)."""
+    dc = pytest.importorskip("scipy.integrate._ivp.dop853_coefficients")
+    from sim._kernels import tableau
+
+    assert tableau._NS == dc.N_STAGES
+    for ours, theirs in [(tableau._RA, dc.A), (tableau._RB, dc.B), (tableau._RC, dc.C),
+                         (tableau._E3, dc.E3), (tableau._E5, dc.E5), (tableau._RD, dc.D)]:
+        np.testing.assert_array_equal(ours, np.asarray(theirs, dtype=np.float64))
+
+
+def test_the_simulator_imports_no_private_scipy_module():
+    import ast
+    import pathlib
+
+    root = pathlib.Path(__file__).resolve().parents[2] / "sim"
+    for path in root.rglob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, (ast.Import, ast.ImportFrom)):
+                names = [node.module or ""] if isinstance(node, ast.ImportFrom) else \
+                    [a.name for a in node.names]
+                assert not any("scipy" in n and "._" in n for n in names), (path, names)
