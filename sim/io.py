@@ -77,9 +77,10 @@ def current_umask() -> int:
     return mask
 
 
-def atomic_write(path, write, suffix: str = "") -> None:
-    """Write a text file whole or not at all: `write(fh)` fills a temporary file beside `path`,
-    which then replaces it (normal permissions); on any error the temporary file is removed."""
+def atomic_write(path, write, suffix: str = "", binary: bool = False) -> None:
+    """Write a file whole or not at all: `write(fh)` fills a temporary file beside `path` (text,
+    or bytes with `binary`), which then replaces it (normal permissions); on any error the
+    temporary file is removed."""
     path = os.fspath(path)
     directory = os.path.dirname(os.path.abspath(path))
     try:
@@ -88,7 +89,7 @@ def atomic_write(path, write, suffix: str = "") -> None:
         raise OSError(exc.errno, exc.strerror, path) from None
     try:
         os.chmod(tmp, 0o666 & ~current_umask())
-        with os.fdopen(fd, "w", newline="\n") as fh:
+        with (os.fdopen(fd, "wb") if binary else os.fdopen(fd, "w", newline="\n")) as fh:
             write(fh)
         os.replace(tmp, path)
     except BaseException as exc:

@@ -9,11 +9,9 @@ from __future__ import annotations
 
 import io
 import math
-import os
-import tempfile
 from typing import Sequence
 
-from .io import atomic_write, current_umask
+from .io import atomic_write
 
 __all__ = ["write_table", "read_table", "plot_sweep"]
 
@@ -115,21 +113,5 @@ def plot_sweep(rows: Sequence[dict], path: str, *, x: str = "omega0_rad_s",
 
 
 def _atomic_bytes(path: str, data: bytes) -> None:
-    directory = os.path.dirname(os.path.abspath(path))
-    try:
-        fd, tmp = tempfile.mkstemp(prefix=".tmp_", dir=directory)
-    except OSError as exc:
-        raise OSError(exc.errno, exc.strerror, path) from None
-    try:
-        os.chmod(tmp, 0o666 & ~current_umask())  # mkstemp makes 0600: follow the umask
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-        os.replace(tmp, path)
-    except BaseException as exc:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        if isinstance(exc, OSError):  # name the target, not the temporary file
-            raise OSError(exc.errno, exc.strerror, path) from None
-        raise
+    """`data` written to `path` whole or not at all (sim.io.atomic_write)."""
+    atomic_write(path, lambda fh: fh.write(data), binary=True)
