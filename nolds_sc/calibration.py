@@ -58,10 +58,11 @@ COVERAGE_TARGET = 0.90
 #: Measured on the corpus runs of 2026-12-16/17 (benchmarks/corpus/results.csv) with
 #: ``python benchmarks/bench_corpus.py calibrate``; measured again after the embedding's
 #: halved-delay rule (`nolds_sc.selection`, 2026-12-17) changed 37 of the records' embeddings,
-#: and Kantz's once more after the full re-runs with the current code of the 4x10^4 noise-free
-#: records (2026-12-17) and of the 10^4-sample records (2026-12-18).
+#: and Kantz's and Rosenstein's once more after the full re-runs with the current code of the
+#: 4x10^4 noise-free records (2026-12-17), of the 10^4-sample records and of the 4x10^4-sample
+#: records with 1 % and 5 % noise (2026-12-18): every row of results.csv but the 10^5 ones.
 SYSTEMATIC = {
-    "rosenstein": (0.0776, 0.0, 2.677),
+    "rosenstein": (0.0775, 2.8, 2.506),
     "kantz": (0.0949, 77.3, 3.313),
     "wolf": (0.2319, 0.0, 1.073),
     "spectrum": (0.2595, 178.5, 4.754),
