@@ -90,6 +90,7 @@ def _inverse(v):
     return 1 / v
 
 
+@pytest.mark.slow  # two whole reports in worker processes (9 s)
 def test_report_of_several_files_writes_one_directory_each_and_a_summary(records, tmp_path,
                                                                         capsys):
     out = tmp_path / "reports"

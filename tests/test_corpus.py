@@ -80,8 +80,8 @@ def test_corpus_holds_at_least_sixty_systems_with_converged_references():
         assert abs(r["first_half"][0] - r["second_half"][0]) <= tol + 1e-12, r["name"]
 
 
-@pytest.mark.parametrize("name", ["Arneodo", "HyperLu", "Lozi"])
-def test_stored_reference_is_reproduced(name):
+@pytest.mark.parametrize("name", ["Arneodo", pytest.param("HyperLu", marks=pytest.mark.slow), "Lozi"])
+def test_stored_reference_is_reproduced(name):  # HyperLu: 9 s, in the slow tier
     """Recompute a system from its equations: the same step, mean period and attractor state as
     the table, and the first half of its reference run (these three converged in the first
     1000 mean periods, so the stored first half is the first 500 from the stored state)."""

@@ -13,7 +13,13 @@ PAGES = sorted(p for p in glob.glob(os.path.join(ROOT, "docs", "tutorials", "*.m
                if "<!-- tested by " not in open(p, encoding="utf-8").read())
 
 
-@pytest.mark.parametrize("page", PAGES, ids=[os.path.basename(p) for p in PAGES])
+#: Tutorials that take 10-20 s (a whole report, a Dask cluster): in the slow tier, which CI runs.
+SLOW_PAGES = {"views-and-report.md", "batch-and-sweeps.md"}
+
+
+@pytest.mark.parametrize("page", [pytest.param(p, marks=pytest.mark.slow)
+                                  if os.path.basename(p) in SLOW_PAGES else p for p in PAGES],
+                         ids=[os.path.basename(p) for p in PAGES])
 def test_tutorial_runs(page, monkeypatch):
     monkeypatch.chdir(ROOT)
     text = open(page, encoding="utf-8").read()

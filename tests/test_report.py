@@ -26,10 +26,12 @@ def report_dir(tmp_path_factory):
     return out
 
 
+@pytest.mark.slow  # the whole report of 8,000 Lorenz samples (the fixture, 18 s)
 def test_every_file_is_there(report_dir):
     assert set(os.listdir(report_dir)) == FIGURES | {"summary.json", "index.html"}
 
 
+@pytest.mark.slow  # the whole report of 8,000 Lorenz samples (the fixture, 18 s)
 def test_figures_are_not_blank(report_dir):
     import matplotlib.image as mpimg
 
@@ -39,6 +41,7 @@ def test_figures_are_not_blank(report_dir):
         assert img[..., :3].std() > 0.05, f"{name} looks blank"
 
 
+@pytest.mark.slow  # the whole report of 8,000 Lorenz samples (the fixture, 18 s)
 def test_summary_matches_the_library(report_dir):
     s = json.loads((report_dir / "summary.json").read_text())
     ts = read_series(LORENZ, column="x")
@@ -78,6 +81,7 @@ def _browser():
     return None
 
 
+@pytest.mark.slow  # the whole report of 8,000 Lorenz samples (the fixture, 18 s)
 @pytest.mark.skipif(_browser() is None, reason="no headless browser: install Debian's chromium "
                     "(apt-get install chromium) to run this test; .ci/run does")
 def test_html_loads_in_a_headless_browser_with_all_images(report_dir, tmp_path):
@@ -107,6 +111,7 @@ def test_plot_command(tmp_path, kind):
     assert out.read_bytes()[:4] == b"\x89PNG"
 
 
+@pytest.mark.slow  # the whole report of 8,000 Lorenz samples (the fixture, 18 s)
 def test_report_opens_with_the_verdict_and_the_main_figure_and_captions_say_what_they_show(report_dir):
     # issue #18: the figures came in alphabetical order with their file names as captions (the
     # main exponent figure 7th) and the page had no verdict

@@ -34,6 +34,7 @@ def _probe(cache_dir, mode):
     return out.stdout.split()
 
 
+@pytest.mark.slow  # compiles a kernel into an empty cache in a fresh process (8 s)
 def test_an_empty_cache_is_cold_and_a_compiled_kernel_is_warm_afterwards(tmp_path):
     # a fresh NUMBA_CACHE_DIR holds nothing: every cached kernel of _kernels is cold
     first = _probe(tmp_path, "compile")
