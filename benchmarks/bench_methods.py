@@ -65,7 +65,7 @@ def bench_embedding():
     row("false nearest neighbours, dims 1-10, N = 1e5 (Lorenz x, tau 17)", f"{t:.2f}",
         "fractions " + ", ".join(f"{v:.3g}" for v in res.fraction[:4]) + ", ...")
     x6 = series("lorenz", 1_000_000, 1)
-    t, res = timed(lambda: mutual_information(x6, 100))
+    t, res = timed(lambda: mutual_information(x6, max_lag=100))
     row("mutual information, lags 0-100, N = 1e6 (16 bins)", f"{t:.2f}", f"I(0) = {res.values[0]:.3f} nats")
     t, emb = timed(lambda: choose_embedding(x), repeats=1)
     row("choose_embedding (MI + FNN + Theiler), N = 1e5", f"{t:.2f}", f"tau {emb.tau}, dim {emb.dim}, theiler {emb.theiler}")
@@ -147,7 +147,7 @@ def bench_surrogates():
     for name, make, kw in cases:
         for stat in ("prediction_error", "exponent"):
             extra = dict(kw, dt=DT["lorenz"]) if (stat == "exponent" and "Lorenz" in name) else kw
-            n_rej = sum(surrogate_test(make(s), stat, random_state=s, **extra).reject for s in range(20))
+            n_rej = sum(surrogate_test(make(s), statistic=stat, random_state=s, **extra).reject for s in range(20))
             row(name, stat, n_rej)
 
 

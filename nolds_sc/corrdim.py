@@ -163,7 +163,7 @@ def correlation_sums(points, radii, *, theiler: int = 0, refs=None, metric: str 
     Parameters
     ----------
     points : array_like, shape (n, d)
-        Points in time order (for example ``delay_embed(x, dim, tau)``).
+        Points in time order (for example ``delay_embed(x, dim=dim, tau=tau)``).
     radii : array_like
         Ascending positive radii (units of the points).
     theiler : int
@@ -443,7 +443,7 @@ def _pair_counts(x, dims, tau, theiler, code, refs, edges, user_radii, n_radii, 
     radii_all = np.empty((dims.size, user_radii.size if user_radii is not None else n_radii))
     hists, totals = [], []
     for q, m in enumerate(dims):
-        pts = np.ascontiguousarray(delay_embed(x, int(m), tau))
+        pts = np.ascontiguousarray(delay_embed(x, dim=int(m), tau=tau))
         if user_radii is None:
             r, tree = _auto_radii(pts, refs, theiler, code, n_radii, c_max, rng)
         else:

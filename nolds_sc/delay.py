@@ -43,7 +43,7 @@ def _check_not_constant(x):
         raise ValueError("the series is constant: it has no dynamics to embed; check the column")
 
 
-def autocorrelation(x, max_lag: int = 100) -> DelayCurve:
+def autocorrelation(x, *, max_lag: int = 100) -> DelayCurve:
     """Normalised autocorrelation r(k) = c(k) / c(0), k = 0..max_lag (biased estimator).
 
     Parameters
@@ -80,7 +80,7 @@ def _codes(x, bins, binning):
     raise ValueError(f"unknown binning {binning!r}; use 'equal-width' or 'equiprobable'")
 
 
-def mutual_information(x, max_lag: int = 100, *, bins: int = 16,
+def mutual_information(x, *, max_lag: int = 100, bins: int = 16,
                        binning: str = "equal-width") -> DelayCurve:
     """Average mutual information between x(t) and x(t + k), k = 0..max_lag, in nats.
 
@@ -144,7 +144,7 @@ def mi_noise_depth(curve: DelayCurve) -> float:
     return max(0.01, 5.0 * (bins - 1) ** 2 / (2.0 * n))
 
 
-def select_delay(curve: DelayCurve, rule: str | None = None) -> DelayChoice:
+def select_delay(curve: DelayCurve, *, rule: str | None = None) -> DelayChoice:
     """Choose a delay from a curve.
 
     Parameters

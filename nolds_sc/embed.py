@@ -27,7 +27,7 @@ def min_length_for_embedding(dim: int, tau: int, n_vectors: int = 1) -> int:
     return (dim - 1) * tau + n_vectors
 
 
-def delay_embed(x, dim: int, tau: int = 1) -> np.ndarray:
+def delay_embed(x, *, dim: int, tau: int = 1) -> np.ndarray:
     """Delay-embed a scalar series.
 
     Parameters
@@ -53,7 +53,7 @@ def delay_embed(x, dim: int, tau: int = 1) -> np.ndarray:
     Examples
     --------
     >>> import numpy as np
-    >>> delay_embed(np.arange(6.0), 3, 2)
+    >>> delay_embed(np.arange(6.0), dim=3, tau=2)
     array([[0., 2., 4.],
            [1., 3., 5.]])
     """
@@ -66,7 +66,7 @@ def delay_embed(x, dim: int, tau: int = 1) -> np.ndarray:
     return window[:, ::tau]
 
 
-def embed_multivariate(data, dims, taus) -> np.ndarray:
+def embed_multivariate(data, *, dims, taus) -> np.ndarray:
     """Embed several channels at once and put their delay vectors side by side.
 
     Parameters

@@ -123,17 +123,17 @@ def _warn(msgs, text):
     _warnings.warn(text, EntropyWarning, stacklevel=3)
 
 
-def sample_entropy_min_length(dim: int = 2, tau: int = 1) -> int:
+def sample_entropy_min_length(*, dim: int = 2, tau: int = 1) -> int:
     """Fewest samples `sample_entropy` accepts: dim*tau + 2 (two templates to compare)."""
     return check_int(dim, "dim", minimum=1) * check_int(tau, "tau", minimum=1) + 2
 
 
-def approximate_entropy_min_length(dim: int = 2, tau: int = 1) -> int:
+def approximate_entropy_min_length(*, dim: int = 2, tau: int = 1) -> int:
     """Fewest samples `approximate_entropy` accepts: dim*tau + 1."""
     return check_int(dim, "dim", minimum=1) * check_int(tau, "tau", minimum=1) + 1
 
 
-def permutation_entropy_min_length(dim: int = 3, tau: int = 1) -> int:
+def permutation_entropy_min_length(*, dim: int = 3, tau: int = 1) -> int:
     """Fewest samples `permutation_entropy` accepts: (dim - 1)*tau + 1 (one pattern)."""
     return (check_int(dim, "dim", minimum=2) - 1) * check_int(tau, "tau", minimum=1) + 1
 
@@ -267,7 +267,8 @@ def sample_entropy(x, *, dim: int = 2, tau: int = 1, tolerance: float | None = N
     if definition not in ("richman-moorman", "nolds"):
         raise ValueError(f"unknown definition {definition!r}; use 'richman-moorman' or 'nolds'")
     x = as_series(x)
-    dim, tau = _templates(x, dim, tau, sample_entropy_min_length(dim, tau), "sample entropy")
+    dim, tau = _templates(x, dim, tau, sample_entropy_min_length(dim=dim, tau=tau),
+                          "sample entropy")
     r, how = _tolerance(x, tolerance, dim, definition)
     closed = definition == "richman-moorman"
     n = x.size - dim * tau
@@ -333,7 +334,7 @@ def approximate_entropy(x, *, dim: int = 2, tau: int = 1,
     USA 88 (1991) 2297-2301.
     """
     x = as_series(x)
-    dim, tau = _templates(x, dim, tau, approximate_entropy_min_length(dim, tau),
+    dim, tau = _templates(x, dim, tau, approximate_entropy_min_length(dim=dim, tau=tau),
                           "approximate entropy")
     r, how = _tolerance(x, tolerance, dim, "richman-moorman")
     n_m = x.size - (dim - 1) * tau
@@ -389,7 +390,7 @@ def permutation_entropy(x, *, dim: int = 3, tau: int = 1, normalize: bool = Fals
     x = as_series(x)
     dim = check_int(dim, "dim", minimum=2, maximum=MAX_ORDER)
     tau = check_int(tau, "tau", minimum=1)
-    check_min_length(x.size, permutation_entropy_min_length(dim, tau),
+    check_min_length(x.size, permutation_entropy_min_length(dim=dim, tau=tau),
                      f"permutation entropy with dim={dim}, tau={tau}",
                      "lower dim or tau, or use a longer record")
     n = x.size - (dim - 1) * tau

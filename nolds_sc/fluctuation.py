@@ -111,7 +111,7 @@ def expected_rs(n: int) -> float:
     return (n - 0.5) / n * middle * back
 
 
-def scale_grid(lo: int, hi: int, per_octave: int = 4) -> np.ndarray:
+def scale_grid(lo: int, hi: int, *, per_octave: int = 4) -> np.ndarray:
     """Distinct integers from `lo` to `hi` spaced by about 2^(1/per_octave)."""
     lo = check_int(lo, "lo", minimum=2)
     hi = check_int(hi, "hi", minimum=lo)

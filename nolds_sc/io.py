@@ -189,7 +189,7 @@ def _time_step(t: np.ndarray, name: str, path: str) -> float:
 
 
 
-def read_series(path, column=None, time_column=None, dt=None, *,
+def read_series(path, *, column=None, time_column=None, dt=None,
                 time_as_data: bool = True) -> TimeSeries:
     """Read one or several numeric columns of a record.
 

@@ -36,7 +36,7 @@ def nearest_neighbors(points, *, theiler: int = 0, metric: str = "euclidean", le
     Parameters
     ----------
     points : array_like, shape (n, d)
-        Points in time order (for example ``delay_embed(x, dim, tau)``).
+        Points in time order (for example ``delay_embed(x, dim=dim, tau=tau)``).
     theiler : int
         Theiler window in samples: neighbours j with |i - j| <= theiler are excluded (the point
         itself always is). 0 excludes only the point itself.

@@ -131,7 +131,7 @@ def noise_level(x, *, dim: int = 7, tau: int = 1) -> float:
     high for low noise or short records (0.9-1.7 sigma on Hénon / Lorenz, 1-5 % noise, 10^4
     samples).
     """
-    pts = delay_embed(as_series(x), check_int(dim, "dim", minimum=1), check_int(tau, "tau", minimum=1))
+    pts = delay_embed(as_series(x), dim=check_int(dim, "dim", minimum=1), tau=check_int(tau, "tau", minimum=1))
     _, dist = nearest_neighbors(pts, theiler=0, metric="chebyshev")
     dist = dist[np.isfinite(dist)]
     return float(np.median(dist) / math.sqrt(2.0)) if dist.size else 0.0
@@ -267,7 +267,7 @@ def denoise(x, *, method: str = "ghkss", dim: int = 7, tau: int = 1, q: int = 3,
     weights[0] = weights[-1] = END_WEIGHT
     n_chunks = 64
     for _ in range(iterations):
-        pts = np.ascontiguousarray(delay_embed(y, dim, tau))
+        pts = np.ascontiguousarray(delay_embed(y, dim=dim, tau=tau))
         tree = _kernels.kdtree_build(pts, 16)
         before = y.copy()
         if method == "lazy":

@@ -202,7 +202,7 @@ def plot_phase_portrait(x, *, dim: int = 3, tau: int = 1, ax=None, labels=None,
     if x.ndim == 1:
         from .embed import delay_embed
 
-        pts = np.asarray(delay_embed(x, dim, tau))
+        pts = np.asarray(delay_embed(x, dim=dim, tau=tau))
         labels = labels or [f"x(t + {k * tau} dt)" if k else "x(t)" for k in range(dim)]
     else:
         pts = x[:, :dim]

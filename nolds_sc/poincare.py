@@ -174,7 +174,7 @@ def stroboscopic_section(t, points, *, period: float | None = None, phase=None,
                           warnings=tuple(warn))
 
 
-def return_map(values, lag: int = 1):
+def return_map(values, *, lag: int = 1):
     """First-return map of a sequence (e.g. one coordinate of a section): (v[:-lag], v[lag:])."""
     v = as_series(values, name="values")
     if not 1 <= lag < v.size:

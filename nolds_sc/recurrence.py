@@ -166,7 +166,7 @@ def _embed(x, dim, tau):
             raise ValueError(f"x has shape {arr.shape} (points already embedded) but dim={dim}; "
                              "pass a 1-D series to embed, or leave dim=1 for points")
         return as_points(arr, name="x")
-    return np.ascontiguousarray(delay_embed(as_series(x), dim, tau))
+    return np.ascontiguousarray(delay_embed(as_series(x), dim=dim, tau=tau))
 
 
 def _admissible_pairs(n, theiler):
@@ -203,7 +203,7 @@ def _bound_for_rate(pts, rate, theiler, code, n_pairs, random_state):
     return float(np.partition(acc, k - 1)[k - 1]), source, int(acc.size)
 
 
-def radius_for_rate(x, rate, *, dim: int = 1, tau: int = 1, theiler: int = 0,
+def radius_for_rate(x, *, rate, dim: int = 1, tau: int = 1, theiler: int = 0,
                     metric: str = "euclidean", n_pairs: int = 2_000_000, random_state=0) -> float:
     """Radius (units of x) at which a share `rate` of the admissible pairs recur.
 

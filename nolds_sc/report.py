@@ -202,7 +202,7 @@ def build_report(ts, *, phase=None, period=None, surrogates: int = 19, progress=
         from .embed import delay_embed
 
         # three delay coordinates: a plane through the first leaves a two-dimensional picture
-        pts = np.asarray(delay_embed(x, 3, emb.tau))
+        pts = np.asarray(delay_embed(x, dim=3, tau=emb.tau))
         if phase is not None or period is not None:
             t = ts.time[: pts.shape[0]]
             sec = stroboscopic_section(t, pts, phase=None if phase is None else phase[: pts.shape[0]],

@@ -61,9 +61,9 @@ def _embed(x, dim, tau):
     arr = np.asarray(x) if not hasattr(x, "to_numpy") else x.to_numpy()
     if arr.ndim == 2 and arr.shape[1] > 1:
         pts = as_points(arr, name="x")
-        return pts, embed_multivariate(pts, dim, tau), pts[:, 0], np.empty(0)
+        return pts, embed_multivariate(pts, dims=dim, taus=tau), pts[:, 0], np.empty(0)
     xs = as_series(x)
-    return xs, np.ascontiguousarray(delay_embed(xs, dim, tau)), xs, np.ascontiguousarray(xs)
+    return xs, np.ascontiguousarray(delay_embed(xs, dim=dim, tau=tau)), xs, np.ascontiguousarray(xs)
 
 
 #: Bins of the ln d histograms behind the median curve, and their memory budget.
@@ -83,7 +83,7 @@ def _log_range(points, nn_dist, metric):
     return lo, (hi - lo) / MEDIAN_BINS
 
 
-def smooth_trajectory(points, max_rows=20_001) -> float:
+def smooth_trajectory(points, *, max_rows=20_001) -> float:
     """Median cosine of the angle between successive steps X[i+1] - X[i] and X[i+2] - X[i+1]
     (over the first `max_rows` rows): near 1 for a finely sampled flow, at or below 0 for maps
     and noise."""
@@ -361,7 +361,7 @@ def _half_curves(points, theiler, steps, code, statistic, subsample, xs, tau, dr
     return out
 
 
-def refit_rosenstein(result: LyapunovResult, fit_range: tuple[int, int]) -> LyapunovResult:
+def refit_rosenstein(result: LyapunovResult, *, fit_range: tuple[int, int]) -> LyapunovResult:
     """Return a new result with the exponent refitted over `fit_range` of the same curve.
 
     Works on a Kantz result too (its reported radius's curve; the method label is kept). The

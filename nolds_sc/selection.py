@@ -226,7 +226,7 @@ def _choose_delay(x, max_lag, bins) -> DelayChoice:
     """The delay of one channel: tau = 1 for a map-like series, else `select_delay` on its
     mutual information."""
     lag = default_max_lag(x) if max_lag is None else max_lag
-    curve = mutual_information(x, lag, bins=bins)
+    curve = mutual_information(x, max_lag=lag, bins=bins)
     if decorrelation_time(x) <= MAP_LIKE_SAMPLES:
         # decorrelates within a sample or two (a map, or an undersampled flow): any delay
         # beyond one sample only discards information

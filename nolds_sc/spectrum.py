@@ -127,7 +127,7 @@ def power_spectrum(x, *, dt: float = 1.0, method: str = "welch", nperseg: int | 
                     variance=float(total)))
 
 
-def harmonics(spectrum: PowerSpectrum, fundamental: float, *, n: int = 10) -> list[dict]:
+def harmonics(spectrum: PowerSpectrum, *, fundamental: float, n: int = 10) -> list[dict]:
     """Power at k * fundamental, k = 1..n: the largest PSD value within one bin of each.
 
     Returns a list of ``{"k", "frequency", "power"}`` (frequency of the bin found).

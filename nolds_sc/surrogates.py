@@ -91,7 +91,7 @@ def prediction_error(x, *, dim: int, tau: int = 1, horizon: int | None = None,
     check_min_length(x.size, span + horizon + 2 * (theiler + 1) + n_neighbors + 1,
                      f"dim={dim}, tau={tau}, horizon={horizon}, theiler={theiler}",
                      "use a longer record or lower dim, tau, horizon or theiler")
-    pts = np.ascontiguousarray(delay_embed(x, dim, tau)[: x.size - span - horizon])
+    pts = np.ascontiguousarray(delay_embed(x, dim=dim, tau=tau)[: x.size - span - horizon])
     tree = _kernels.kdtree_build(pts, 16)
     queries = np.arange(pts.shape[0], dtype=np.int64)
     idx, _ = _kernels.kdtree_knn_theiler(pts, queries, *tree, theiler, _kernels.EUCLIDEAN,
@@ -107,7 +107,7 @@ def prediction_error(x, *, dim: int, tau: int = 1, horizon: int | None = None,
     return float(err / sd) if sd > 0 else float("nan")
 
 
-def surrogate_test(x, statistic="prediction_error", *, n_surrogates: int = 19,
+def surrogate_test(x, *, statistic="prediction_error", n_surrogates: int = 19,
                    kind: str = "iaaft", random_state=0, alpha: float = 0.05,
                    **statistic_kwargs) -> SurrogateResult:
     """Test the data against IAAFT surrogates with a nonlinear statistic.

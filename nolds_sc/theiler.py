@@ -107,7 +107,7 @@ def space_time_separation(x, *, dim: int, tau: int = 1, max_lag: int | None = No
     from .results_embedding import SpaceTimeResult
 
     x = as_series(x)
-    pts = delay_embed(x, dim, tau)
+    pts = delay_embed(x, dim=dim, tau=tau)
     m = pts.shape[0]
     if max_lag is None:
         max_lag = min(4 * default_theiler(x), max(1, m // 4))

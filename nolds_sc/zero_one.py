@@ -127,7 +127,7 @@ def oversampling(x) -> tuple[int, str]:
         return 1, f"autocorrelation below 1/e within {t} sample(s): not oversampled"
     with _warnings.catch_warnings():
         _warnings.simplefilter("ignore", EstimateWarning)
-        choice = select_delay(mutual_information(x, default_max_lag(x)))
+        choice = select_delay(mutual_information(x, max_lag=default_max_lag(x)))
     if choice.fallback:
         return max(2, int(t)), f"1/e autocorrelation time {t} samples (no mutual-information minimum)"
     return max(2, int(choice.tau)), f"first minimum of the mutual information at lag {choice.tau}"

@@ -114,7 +114,7 @@ def test_delay(henon_csv, capsys):
     path, x = henon_csv
     env = _envelope(["delay", path], capsys, "delay")
     assert env["selection"]["embedding"] is None
-    choice = _quiet(select_delay, mutual_information(x, default_max_lag(x)))
+    choice = _quiet(select_delay, mutual_information(x, max_lag=default_max_lag(x)))
     assert env["result"] == _plain(choice)
 
 

@@ -183,3 +183,63 @@ def test_no_two_public_classes_share_a_name():
     # nolds_sc; issue #17 item 5 asks for one dependency-free module both import)
     known = {"Terminated": {"nolds_sc.engine", "sim.executor"}}
     assert shared == known, shared
+
+
+#: Public functions that take more than one argument positionally, each with its reason. Any
+#: other public function takes its data positionally and everything else by keyword (issue
+#: #17), so that a parameter carried over from another tool in the wrong place fails at once.
+POSITIONAL_OK = {
+    # figures: the result and the matplotlib axes it is drawn into, as matplotlib's own
+    **{f"{m}.{f}": "result, ax" for m, f in [
+        ("plots", "plot"), ("plots", "plot_delay"), ("plots", "plot_dimension"),
+        ("plots", "plot_divergence"), ("plots", "plot_power_spectrum"), ("plots", "plot_running"),
+        ("plots", "plot_section"), ("plots", "plot_spacetime"), ("plots", "plot_spectrum_lyap"),
+        ("plots", "plot_surrogates"), ("plots_corrdim", "plot_corrdim"),
+        ("corrdim", "plot_corrdim"), ("entropy", "plot_entropy"),
+        ("fluctuation", "plot_fluctuation"), ("noise_reduction", "plot_denoise"),
+        ("recurrence", "plot_recurrence"), ("zero_one", "plot_chaos01")]},
+    # two data arrays
+    "plots.plot_series": "t, x", "poincare.stroboscopic_section": "t, points",
+    "corrdim.correlation_sums": "points, radii", "corrdim.takens_theiler": "radii, csum",
+    "corrdim_decision.takens_theiler": "radii, csum", "fit.linear_fit": "k, y",
+    "spectrum_lyap.kaplan_yorke_estimate": "exponents, spurious",
+    # a range, like range()
+    "fluctuation.scale_grid": "lo, hi",
+    # the label of a result
+    "plots.section_coordinates": "result, labels", "spectrum_lyap.kaplan_yorke_text": "value, kind",
+    # the core layer's internal machinery (used by the estimators, documented, not user API)
+    **{f"divergence.{f}": "internal" for f in ("assemble_result", "check_fit_range",
+                                                 "classify_curve", "default_windows",
+                                                 "half_slopes", "saturation_level",
+                                                 "still_rising")},
+    **{f"fit.{f}": "internal" for f in ("combine_interval", "window_sensitivity", "window_stats")},
+    **{f"calibration.{f}": "internal" for f in ("record_noise", "systematic", "widen",
+                                                  "widen_by")},
+    "consensus.contradiction": "internal",
+    "embed.embedding_length": "internal", "embed.min_length_for_embedding": "internal",
+    "engine.map_ordered": "fn, items", "engine.open_executor": "internal",
+}
+
+
+def test_data_positional_everything_else_keyword_only():
+    import importlib
+    import inspect
+    import pkgutil
+
+    import nolds_sc
+
+    found = set()
+    for info in pkgutil.walk_packages(nolds_sc.__path__, "nolds_sc."):
+        if "._" in info.name or ".cli" in info.name:
+            continue
+        module = importlib.import_module(info.name)
+        for name in getattr(module, "__all__", []):
+            fn = getattr(module, name, None)
+            if not inspect.isfunction(fn):
+                continue
+            positional = [p for p in inspect.signature(fn).parameters.values()
+                          if p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD)]
+            if len(positional) > 1:
+                found.add(f"{info.name.removeprefix('nolds_sc.')}.{name}")
+    assert found - set(POSITIONAL_OK) == set(), sorted(found - set(POSITIONAL_OK))
+    assert set(POSITIONAL_OK) - found == set(), sorted(set(POSITIONAL_OK) - found)

@@ -49,8 +49,8 @@ def naive_counts(points, radii, theiler, refs=None, metric="euclidean"):
 CASES = [
     ("gauss2", lambda rng: rng.normal(size=(700, 2)), 0),
     ("gauss5", lambda rng: rng.normal(size=(600, 5)), 3),
-    ("henon3", lambda rng: np.ascontiguousarray(delay_embed(datasets.henon(800, random_state=3)[:, 0], 3, 1)), 2),
-    ("lorenz4", lambda rng: np.ascontiguousarray(delay_embed(datasets.lorenz(900, random_state=2)[:, 0], 4, 5)), 40),
+    ("henon3", lambda rng: np.ascontiguousarray(delay_embed(datasets.henon(800, random_state=3)[:, 0], dim=3, tau=1)), 2),
+    ("lorenz4", lambda rng: np.ascontiguousarray(delay_embed(datasets.lorenz(900, random_state=2)[:, 0], dim=4, tau=5)), 40),
     # integer grid: many exact ties, distances equal to radii, duplicated points
     ("grid", lambda rng: rng.integers(0, 6, size=(500, 3)).astype(float), 1),
 ]
@@ -102,7 +102,7 @@ def test_estimator_counts_equal_naive_twin_for_every_dimension():
         res = correlation_dimension(x, dims=[1, 2, 4], tau=6, theiler=30, n_ref=10**6)
     m_min = x.size - 3 * 6
     for q, m in enumerate(res.dims):
-        pts = delay_embed(x, int(m), 6)
+        pts = delay_embed(x, dim=int(m), tau=6)
         want, total = naive_counts(pts, res.radii[q], 30, refs=np.arange(m_min))
         np.testing.assert_array_equal(res.pair_counts[q], want)
         np.testing.assert_allclose(res.correlation_sum[q], want / total, rtol=1e-15)
@@ -110,7 +110,7 @@ def test_estimator_counts_equal_naive_twin_for_every_dimension():
 
 
 def test_counts_identical_for_any_thread_count():
-    pts = np.ascontiguousarray(delay_embed(datasets.henon(3000, random_state=1)[:, 0], 3, 1))
+    pts = np.ascontiguousarray(delay_embed(datasets.henon(3000, random_state=1)[:, 0], dim=3, tau=1))
     radii = np.geomspace(1e-3, 0.5, 30)
     n0 = numba.get_num_threads()
     try:

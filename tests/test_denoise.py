@@ -56,7 +56,7 @@ def naive_ghkss_pass(pts, radius, theiler, k, q, weights):
 def _noisy_henon_points(n=400, dim=5, seed=3):
     x = datasets.henon(n + dim, random_state=seed)[:, 0]
     x = x + 0.03 * np.random.default_rng(seed).normal(size=x.size)
-    return np.ascontiguousarray(delay_embed(x, dim, 1))
+    return np.ascontiguousarray(delay_embed(x, dim=dim, tau=1))
 
 
 @pytest.mark.parametrize("radius,theiler", [(0.05, 0), (0.15, 3), (1e-4, 0)])
@@ -97,7 +97,7 @@ def test_denoise_pipeline_equals_naive_twin():
     w[0] = w[-1] = END_WEIGHT
     y = x.copy()
     for _ in range(2):
-        pts = delay_embed(y, dim, tau)
+        pts = delay_embed(y, dim=dim, tau=tau)
         corr, _ = naive_ghkss_pass(pts, radius, 0, k, q, w)
         tot, cnt = np.zeros(y.size), np.zeros(y.size)
         for a in range(dim):

@@ -195,7 +195,7 @@ def test_errors_and_warnings():
         sample_entropy(np.ones(100))
     with pytest.raises(ValueError, match="needs at least"):
         sample_entropy(np.arange(4.0), dim=3)
-    assert sample_entropy_min_length(2, 1) == 4
+    assert sample_entropy_min_length(dim=2, tau=1) == 4
     sample_entropy(np.random.default_rng(0).normal(size=4), dim=2)  # exactly the minimum
     with pytest.raises(ValueError, match="definition"):
         sample_entropy(np.arange(10.0), definition="pincus")

@@ -185,7 +185,7 @@ def test_errors_and_minimum_lengths():
         dfa(rng.normal(size=100), scales=[4, 100])
     with pytest.raises(ValueError, match="fit range"):
         dfa(rng.normal(size=1000), fit_range=(500, 600))
-    assert list(scale_grid(4, 64, 1)) == [4, 8, 16, 32, 64]
+    assert list(scale_grid(4, 64, per_octave=1)) == [4, 8, 16, 32, 64]
 
 
 def test_results_round_trip_and_plot():

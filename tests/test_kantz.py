@@ -114,6 +114,6 @@ def test_refitting_a_kantz_result_keeps_its_label_and_radii():
     from nolds_sc import refit_rosenstein
 
     res = lyap_kantz(datasets.henon(5000, random_state=2)[:, 0], dim=2)
-    again = refit_rosenstein(res, (1, 6))
+    again = refit_rosenstein(res, fit_range=(1, 6))
     assert again.method == "kantz" and again.by_radius == res.by_radius
     assert again.fit.range == (1, 6)

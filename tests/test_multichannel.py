@@ -31,7 +31,7 @@ def test_fnn_with_one_delay_per_channel_equals_brute_force(rng):
     n_rows = ch.shape[0] - 3 * max(taus)
     r_a = np.sqrt(np.mean(ch.var(axis=0)))
     for m, got in zip([1, 2, 3], res.fraction):
-        pts = embed_multivariate(ch, m, taus)[:n_rows]
+        pts = embed_multivariate(ch, dims=m, taus=taus)[:n_rows]
         nn, dist = naive.nearest_neighbors(pts, theiler)
         ok = (nn >= 0) & (dist > 0)
         i, j = np.flatnonzero(ok), nn[ok]

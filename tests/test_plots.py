@@ -14,14 +14,14 @@ RESULTS = {
     "kantz": lambda: ns.lyap_kantz(X, dim=2),
     "wolf": lambda: ns.lyap_wolf(X, dim=2),
     "lyapunov spectrum": lambda: ns.lyap_spectrum(X, dim=2),
-    "delay curve": lambda: ns.mutual_information(X, 20),
-    "delay choice": lambda: ns.select_delay(ns.autocorrelation(X, 20), "1/e"),
+    "delay curve": lambda: ns.mutual_information(X, max_lag=20),
+    "delay choice": lambda: ns.select_delay(ns.autocorrelation(X, max_lag=20), rule="1/e"),
     "fnn": lambda: ns.false_nearest_neighbors(X, dims=range(1, 4)),
     "cao": lambda: ns.cao(X, dims=range(1, 4)),
     "dimension choice": lambda: ns.select_dimension(ns.false_nearest_neighbors(X, dims=range(1, 4))),
     "space-time": lambda: ns.space_time_separation(X, dim=2, max_lag=20),
     "power spectrum": lambda: ns.power_spectrum(X),
-    "section": lambda: ns.poincare_section(ns.delay_embed(X, 2, 1), plane=(0, 0.0)),
+    "section": lambda: ns.poincare_section(ns.delay_embed(X, dim=2, tau=1), plane=(0, 0.0)),
     "surrogates": lambda: ns.surrogate_test(X[:1000], dim=2, n_surrogates=19),
 }
 

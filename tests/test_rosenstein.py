@@ -285,7 +285,7 @@ def test_user_fit_range_and_refit(henon_x):
     user = lyap_rosenstein(henon_x, dim=2, max_steps=20, fit_range=auto.fit.range)
     assert user.exponent == pytest.approx(auto.exponent, rel=1e-12)
     assert user.fit.chosen == "user"
-    bad = refit_rosenstein(auto, (0, 20))  # includes saturation: not a scaling region
+    bad = refit_rosenstein(auto, fit_range=(0, 20))  # includes saturation: not a scaling region
     assert bad.fit.chosen == "user" and not bad.fit.scaling_region
     assert any("not a scaling region" in w for w in bad.warnings)
     assert bad.exponent < auto.exponent

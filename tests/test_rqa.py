@@ -44,7 +44,7 @@ def _series(kind, n, seed):
 def test_equals_the_dense_twin_exactly(case):
     kind, dim, tau, w, metric, rate, radius = case
     x = _series(kind, 260, 11)
-    pts = np.ascontiguousarray(delay_embed(x, dim, tau))
+    pts = np.ascontiguousarray(delay_embed(x, dim=dim, tau=tau))
     res = rqa(x, dim=dim, tau=tau, theiler=w, metric=metric, rate=rate, radius=radius)
     bound = rate_bound(pts, rate, w, metric) if rate else (radius ** 2 if metric == "euclidean" else radius)
     R = dense_recurrence(pts, bound, w, metric)
@@ -59,7 +59,7 @@ def test_equals_the_dense_twin_exactly(case):
 
 def test_lmin_vmin_and_downsampled_picture_match_the_twin():
     x = _series("walk", 300, 3)
-    pts = np.ascontiguousarray(delay_embed(x, 2, 1))
+    pts = np.ascontiguousarray(delay_embed(x, dim=2, tau=1))
     res = rqa(x, dim=2, theiler=2, rate=0.05, lmin=3, vmin=4, max_pixels=40)
     R = dense_recurrence(pts, rate_bound(pts, 0.05, 2), 2)
     ref, _, _ = measures(R, lmin=3, vmin=4, theiler=2)
@@ -146,7 +146,7 @@ def test_rate_from_random_pairs_on_long_records():
     assert 4000 * 3999 / 2 > EXACT_PAIRS
     assert "random" in res.params["radius_source"]
     assert res.RR == pytest.approx(0.01, rel=0.03)
-    r = radius_for_rate(x, 0.01, dim=2, theiler=1)
+    r = radius_for_rate(x, rate=0.01, dim=2, theiler=1)
     assert r == pytest.approx(res.radius, rel=1e-12)
 
 
@@ -172,7 +172,7 @@ def test_result_dict_params_and_errors():
         rqa(x[:5], rate=0.01, theiler=10)
     col = rqa(x.reshape(-1, 1), dim=2, tau=1, rate=0.02)  # one column is a series: embedded
     assert col.params["dim"] == 2 and col.n_points == res.n_points and col.RR == res.RR
-    assert rqa(delay_embed(x, 2, 1), rate=0.02).params["dim"] == 1  # points given
+    assert rqa(delay_embed(x, dim=2, tau=1), rate=0.02).params["dim"] == 1  # points given
     empty = rqa(x, radius=1e-9)
     assert empty.n_recurrences == 0 and math.isnan(empty.DET) and empty.warnings
 

@@ -43,7 +43,7 @@ def test_two_incommensurate_tones_are_quasi_periodic():
 def test_square_wave_is_periodic_with_odd_harmonics():
     s = power_spectrum(np.sign(np.sin(2 * np.pi * 2.0 * T + 0.1)), dt=DT, method="periodogram")
     assert s.broadband["class"] == "periodic"
-    h = harmonics(s, 2.0, n=5)
+    h = harmonics(s, fundamental=2.0, n=5)
     assert h[1]["power"] < 1e-3 * h[0]["power"]  # no even harmonics
     assert h[2]["power"] > 1e-2 * h[0]["power"]  # 1/9 of the fundamental's power at 3 f0
 

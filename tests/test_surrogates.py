@@ -22,7 +22,7 @@ def test_iaaft_is_seeded():
 
 def test_p_value_is_the_rank_formula():
     calls = iter([5.0] + [1.0, 2.0, 6.0, 7.0])  # data 5, surrogates 1, 2, 6, 7
-    res = surrogate_test(np.arange(100.0) % 7, lambda v: next(calls), n_surrogates=4)
+    res = surrogate_test(np.arange(100.0) % 7, statistic=lambda v: next(calls), n_surrogates=4)
     assert res.p_value == pytest.approx((1 + 2) / 5)  # two surrogates at least as large
     assert not res.reject
     assert res.warnings  # 4 surrogates cannot reach alpha = 0.05
@@ -30,9 +30,9 @@ def test_p_value_is_the_rank_formula():
 
 def test_nan_statistic_is_the_least_extreme():
     vals = iter([float("nan")] + [1.0] * 19)
-    assert surrogate_test(np.arange(100.0) % 7, lambda v: next(vals)).p_value == 1.0
+    assert surrogate_test(np.arange(100.0) % 7, statistic=lambda v: next(vals)).p_value == 1.0
     vals = iter([1.0] + [float("nan")] * 19)
-    assert surrogate_test(np.arange(100.0) % 7, lambda v: next(vals)).p_value == pytest.approx(0.05)
+    assert surrogate_test(np.arange(100.0) % 7, statistic=lambda v: next(vals)).p_value == pytest.approx(0.05)
 
 
 def test_rejects_for_henon_and_lorenz():
@@ -43,7 +43,7 @@ def test_rejects_for_henon_and_lorenz():
 
 
 def test_exponent_statistic_rejects_for_henon():
-    res = surrogate_test(datasets.henon(3000, random_state=2)[:, 0], "exponent", dim=2, tau=1)
+    res = surrogate_test(datasets.henon(3000, random_state=2)[:, 0], statistic="exponent", dim=2, tau=1)
     assert res.reject and np.isfinite(res.statistic_data)
 
 
@@ -78,7 +78,7 @@ def test_bad_inputs():
     with pytest.raises(ValueError, match="unknown surrogate kind"):
         surrogate_test(np.arange(100.0), dim=2, kind="aaft")
     with pytest.raises(ValueError, match="unknown statistic"):
-        surrogate_test(np.arange(100.0), "entropy")
+        surrogate_test(np.arange(100.0), statistic="entropy")
 
 
 def test_fast_length_is_the_largest_11_smooth_length_not_above_n():

@@ -159,7 +159,7 @@ def figures() -> None:
             ts = read_series(_record(material, omega), column="x_c5_m")
             row = next(r for r in est if r["material"] == material and r["omega0_rad_s"] == omega
                        and r["column"] == "x_c5_m")
-            pts = np.asarray(delay_embed(ts.data[:6000], 3, row["tau"]))
+            pts = np.asarray(delay_embed(ts.data[:6000], dim=3, tau=row["tau"]))
             ax = fig.add_subplot(1, 3, j + 1, projection="3d")
             ax.plot(pts[:, 0], pts[:, 1], pts[:, 2], lw=0.25)
             ax.set_title(f"{material}, omega0 = {omega:g} rad/s, tau = {row['tau']} samples",

@@ -21,9 +21,9 @@ def _cmd_delay(args) -> int:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", EstimateWarning)
         if args.method == "mi":
-            curve = mutual_information(ts.data, max_lag, bins=args.bins)
+            curve = mutual_information(ts.data, max_lag=max_lag, bins=args.bins)
         else:
-            curve = autocorrelation(ts.data, max_lag)
+            curve = autocorrelation(ts.data, max_lag=max_lag)
         choice = select_delay(curve, rule=args.rule)
     payload = envelope(args, ts, choice, warnings=list(ts.notes) + list(choice.warnings))
     unit = "nats" if curve.kind == "mutual_information" else ""

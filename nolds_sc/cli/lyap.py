@@ -143,7 +143,7 @@ def _cmd_lyap(args) -> int:
                                  metric=args.metric, n_boot=0, **options).exponent
 
         stage(f"{args.surrogates} surrogates")
-        surr = surrogate_test(ts.data, exponent, n_surrogates=args.surrogates, random_state=0)
+        surr = surrogate_test(ts.data, statistic=exponent, n_surrogates=args.surrogates, random_state=0)
     stage("done")
     outputs = {}
     if args.curve:
@@ -295,7 +295,7 @@ def _cmd_wolf(args, ts) -> int:
                 return lyap_wolf(v, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler,
                                  evolve=res.params["evolve"], metric=args.metric).exponent
 
-        surr = surrogate_test(ts.data, exponent, n_surrogates=args.surrogates, random_state=0)
+        surr = surrogate_test(ts.data, statistic=exponent, n_surrogates=args.surrogates, random_state=0)
     checks, notes, surr_line = {}, list(ts.notes) + list(emb.warnings) + list(res.warnings), None
     if surr is not None:
         checks["surrogates"], surr_line, more = _surrogate_report(surr)

@@ -90,7 +90,7 @@ def _cmd_plot(args) -> int:
             pts, labels = x, list(ts.columns)
         else:  # three delay coordinates: the plane through the first leaves a 2-D picture
             t_ = tau or 1
-            pts = np.asarray(delay_embed(x, 3, t_))
+            pts = np.asarray(delay_embed(x, dim=3, tau=t_))
             c = ts.columns[0]
             labels = [f"{c}(t)", f"{c}(t + {t_} dt)", f"{c}(t + {2 * t_} dt)"]
         data = _render(poincare_section(pts, plane=(0, float(pts[:, 0].mean())), dt=ts.dt),
