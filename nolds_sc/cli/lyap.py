@@ -70,7 +70,7 @@ def _lyap_text(res, ts, emb, extra=(), surr_line=None) -> str:
     lines.extend(_embedding_lines(emb))
     if surr_line:
         lines.append(surr_line)
-    notes = list(ts.notes) + list(emb.warnings) + list(res.warnings) + list(extra)
+    notes = _notes(ts, emb, res, extra)
     if notes:
         lines.append("  warnings")
         lines.extend(f"    - {w}" for w in notes)
@@ -133,17 +133,10 @@ def _cmd_lyap(args) -> int:
                             **options)
     surr = None
     if args.surrogates:
-        from ..surrogates import surrogate_test
-
-        def exponent(v):
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore", EstimateWarning)
-                return estimator(v, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler,
-                                 max_steps=res.params["max_steps"], fit_range=args.fit,
-                                 metric=args.metric, n_boot=0, **options).exponent
-
         stage(f"{args.surrogates} surrogates")
-        surr = surrogate_test(ts.data, statistic=exponent, n_surrogates=args.surrogates, random_state=0)
+        surr = _surrogates(ts.data, args.surrogates, estimator, dim=emb.dim, tau=emb.tau,
+                           dt=ts.dt, theiler=emb.theiler, max_steps=res.params["max_steps"],
+                           fit_range=args.fit, metric=args.metric, n_boot=0, **options)
     stage("done")
     outputs = {}
     if args.curve:
@@ -164,9 +157,29 @@ def _cmd_lyap(args) -> int:
         surr_line = line if check is None else surr_line + "\n" + line
         extra.extend(notes)
     payload = envelope(args, ts, res, embedding=emb, checks=checks,
-                       warnings=list(ts.notes) + list(emb.warnings) + list(res.warnings) + extra)
+                       warnings=_notes(ts, emb, res, extra))
     text = _lyap_text(res, ts, emb, extra, surr_line)
     return _emit(args, payload, text, outputs)
+
+
+def _notes(ts, emb, res, extra=()) -> list:
+    """Every warning of an estimate, in the order the text and --json show them: the reader's
+    notes, the embedding choice's, the estimate's own, then those of its checks."""
+    return list(ts.notes) + list(emb.warnings) + list(res.warnings) + list(extra)
+
+
+def _surrogates(x, n, estimator, **kwargs):
+    """IAAFT surrogate test of `x` with the exponent of ``estimator(v, **kwargs)`` as the
+    statistic (the estimator's warnings on each surrogate silenced)."""
+    from ..results import EstimateWarning
+    from ..surrogates import surrogate_test
+
+    def exponent(v):  # the statistic's name in the result is this function's
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", EstimateWarning)
+            return estimator(v, **kwargs).exponent
+
+    return surrogate_test(x, statistic=exponent, n_surrogates=n, random_state=0)
 
 
 def _surrogate_report(surr):
@@ -287,16 +300,10 @@ def _cmd_wolf(args, ts) -> int:
                         metric=args.metric)
     surr = None
     if args.surrogates:
-        from ..surrogates import surrogate_test
-
-        def exponent(v):
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore", EstimateWarning)
-                return lyap_wolf(v, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler,
-                                 evolve=res.params["evolve"], metric=args.metric).exponent
-
-        surr = surrogate_test(ts.data, statistic=exponent, n_surrogates=args.surrogates, random_state=0)
-    checks, notes, surr_line = {}, list(ts.notes) + list(emb.warnings) + list(res.warnings), None
+        surr = _surrogates(ts.data, args.surrogates, lyap_wolf, dim=emb.dim, tau=emb.tau,
+                           dt=ts.dt, theiler=emb.theiler, evolve=res.params["evolve"],
+                           metric=args.metric)
+    checks, notes, surr_line = {}, _notes(ts, emb, res), None
     if surr is not None:
         checks["surrogates"], surr_line, more = _surrogate_report(surr)
         notes.extend(more)
@@ -351,7 +358,7 @@ def _cmd_consensus(args, ts) -> int:
     if ros is not None and args.plot:
         outputs[args.plot] = _render(ros)
     payload = envelope(args, ts, res, embedding=emb,
-                       warnings=list(ts.notes) + list(emb.warnings) + list(res.warnings))
+                       warnings=_notes(ts, emb, res))
     lines = [f"Largest Lyapunov exponent (consensus of Rosenstein, Kantz and the spectrum) of "
              f"{_columns_label(ts)} in {ts.path}"]
     if res.determined:
@@ -390,7 +397,7 @@ def _cmd_lyapspec(args) -> int:
         res = lyap_spectrum(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler,
                             n_neighbors=args.neighbors, evolve=args.evolve)
     payload = envelope(args, ts, res, embedding=emb,
-                       warnings=list(ts.notes) + list(emb.warnings) + list(res.warnings))
+                       warnings=_notes(ts, emb, res))
     lines = [f"Lyapunov spectrum of {_columns_label(ts)} in {ts.path} "
              f"(dim={emb.dim}, tau={_tau_text(emb.tau)}, evolve={res.params['evolve']})"]
     for a, (lam, (lo, hi)) in enumerate(zip(res.exponents, res.ci95)):
