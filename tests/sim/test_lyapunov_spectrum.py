@@ -116,6 +116,19 @@ def _fd_ln_det(tr, t_end, h, n_imp):
     return np.linalg.slogdet(J)[1]
 
 
+FD_STEPS = (1e-5, 3e-6, 1e-6, 3e-7)
+
+
+def _fd_median(tr, t_end, n_imp):
+    """Median of the finite-difference ln |det| over four steps h, and the median absolute
+    deviation of the four: the adaptive integrator's step control branches differently for the
+    perturbed copies, so a single h can be off by 1e-3 (measured on an AMD EPYC: -2.49687 at
+    h = 1e-6 against -2.49602 ... -2.49614 at the other three, analytic -2.49603)."""
+    v = np.array([_fd_ln_det(tr, t_end, h, n_imp) for h in FD_STEPS])
+    med = float(np.median(v))
+    return med, float(np.median(np.abs(v - med)))
+
+
 def _analytic_ln_det(tr, t_end, n_samples=4000):
     """-int tr(D W) dt - Delta ln det M_red + sum of ln|det S| along one reference copy."""
     c = tr.copy()
@@ -142,7 +155,7 @@ def test_flow_contraction_matches_finite_difference_determinant():
     # 20 ms of smooth flow (no impact): ln|det DPhi| = -int tr(D W) dt - Delta ln det M_red.
     # Measured: analytic -1.72917, finite differences -1.72916 (h = 1e-6) and -1.72921
     # (h = 3e-7); the flow integral alone is -2.08, so the boundary term (+0.35) is needed.
-    # Tolerance 1e-3: 20x the finite differences' own h-dependence.
+    # Tolerance 1e-3, against the median over four h (`_fd_median`; their spread is ~1e-4).
     p, tr = _state_after_transient()
     # go to just after an impact so that the next 20 ms are impact-free
     tr.advance(tr.t + 10 * p.drop_period_s, stop_at_impact=True)
@@ -151,9 +164,8 @@ def test_flow_contraction_matches_finite_difference_determinant():
     an, flow, jumps, nimp = _analytic_ln_det(tr, t_end)
     assert nimp == 0 and jumps == 0.0
     assert flow < -1.0  # a real contraction (the motor), not a vanishing quantity
-    fd = _fd_ln_det(tr, t_end, 1e-6, 0)
-    fd2 = _fd_ln_det(tr, t_end, 3e-7, 0)
-    assert abs(fd - fd2) < 2e-4
+    fd, spread = _fd_median(tr, t_end, 0)
+    assert spread < 5e-4
     assert an == pytest.approx(fd, abs=1e-3)
     assert abs(flow - fd) > 0.1
 
@@ -172,9 +184,8 @@ def test_impact_saltation_determinant_matches_finite_differences():
     an, flow, jumps, nimp = _analytic_ln_det(tr, t_end)
     assert nimp == 1
     assert abs(jumps) > 0.3
-    fd = _fd_ln_det(tr, t_end, 1e-6, 1)
-    fd2 = _fd_ln_det(tr, t_end, 3e-7, 1)
-    assert abs(fd - fd2) < 2e-4
+    fd, spread = _fd_median(tr, t_end, 1)
+    assert spread < 5e-4
     assert an == pytest.approx(fd, abs=1e-3)
     assert abs((an - jumps) - fd) > 0.3  # the impact term is needed
 
