@@ -297,7 +297,7 @@ def _build() -> argparse.ArgumentParser:
     run.add_argument("-o", "--output", required=True, help="output CSV path")
     run.add_argument("--columns", default=None,
                      help="comma-separated columns (default: all: t_s,x_c5_m,y_c5_m,"
-                     "theta1_rad,omega1_rad_s,x_slider_m)")
+                     "theta1_rad,omega1_rad_s,x_slider_m,bend_c5_rad)")
     run.add_argument("--digits", type=int, default=7,
                      help="significant digits of the data columns (default: 7)")
     run.add_argument("--decimals", type=int, default=None,

@@ -22,7 +22,8 @@ from .results import ImpactLog, SimRecord
 __all__ = ["write_csv", "write_impacts_csv", "CSV_COLUMNS"]
 
 #: The columns a record can write: each is the SimRecord field of the same name.
-CSV_COLUMNS = ("t_s", "x_c5_m", "y_c5_m", "theta1_rad", "omega1_rad_s", "x_slider_m")
+CSV_COLUMNS = ("t_s", "x_c5_m", "y_c5_m", "theta1_rad", "omega1_rad_s", "x_slider_m",
+               "bend_c5_rad")
 
 
 def _time_decimals(dt: float) -> int:

@@ -88,6 +88,9 @@ class SimRecord:
     x_c5_m, y_c5_m : mass centre of the output link (link 5 by default) (m)
     theta1_rad, omega1_rad_s : crank angle (unwrapped) and speed
     x_slider_m : slider position (m)
+    bend_c5_rad : bending of the output link: the mean of the spring angles at its two end
+        joints, (Theta_{i+1} - Theta_{i-1}) / 2 for link i (rad); what a strain gauge on the link
+        measures, up to the factor h k_t / (2 l E I) (surface strain per radian)
     states : (n_samples, 2N) array (q in rad, qdot in rad/s) or None (``all_states=False``)
     work_motor_J, work_damping_J : cumulative motor and damping work since t = 0 (J)
     impacts : ImpactLog of the impacts within the recorded window
@@ -102,6 +105,7 @@ class SimRecord:
     theta1_rad: np.ndarray
     omega1_rad_s: np.ndarray
     x_slider_m: np.ndarray
+    bend_c5_rad: np.ndarray
     work_motor_J: np.ndarray
     work_damping_J: np.ndarray
     states: np.ndarray | None

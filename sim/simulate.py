@@ -39,7 +39,8 @@ def simulate(params: SimParams, *, t_end: float, dt_out: float = 1e-3, transient
     transient : float
         Initial time (s) that is integrated but not recorded. Spec 4.1 advises 100 revolutions.
     link : int
-        Rod link (paper numbering 2..n+1) whose mass centre is recorded as x_c5_m, y_c5_m.
+        Rod link (paper numbering 2..n+1) whose mass centre is recorded as x_c5_m, y_c5_m
+        and whose bending (the spring angles at its two end joints) as bend_c5_rad.
     all_states : bool
         Also keep the full state (q, qdot) at every sample in ``record.states``.
     rtol, atol : float
@@ -92,6 +93,12 @@ def simulate(params: SimParams, *, t_end: float, dt_out: float = 1e-3, transient
     q = out[:, :N]
     x5, y5 = link_cm(params, q, link)
     xs = np.cos(q) @ tr.model.aC
+    # python index k = link - 1; the end joints of a link at the rod's ends (2 or n+1) are pins
+    # without a spring (model-spec E2), whose side counts as straight
+    k = link - 1
+    lo = q[:, k - 1] if k >= 2 else q[:, k]
+    hi = q[:, k + 1] if k + 1 <= N - 1 else q[:, k]
+    bend = 0.5 * (hi - lo)
     t_s = transient + dt_out * np.arange(filled)
     log_all = ImpactLog.from_array(imp_all, kn.LOG_NAMES)
     log_win = ImpactLog.from_array(imp_all[imp_all[:, kn.L_T] >= transient], kn.LOG_NAMES)
@@ -106,7 +113,7 @@ def simulate(params: SimParams, *, t_end: float, dt_out: float = 1e-3, transient
         return a
 
     return SimRecord(t_s=ro(t_s), x_c5_m=ro(x5), y_c5_m=ro(y5), theta1_rad=ro(q[:, 0]),
-                     omega1_rad_s=ro(out[:, N]), x_slider_m=ro(xs),
+                     omega1_rad_s=ro(out[:, N]), x_slider_m=ro(xs), bend_c5_rad=ro(bend),
                      work_motor_J=ro(out[:, 2 * N]), work_damping_J=ro(out[:, 2 * N + 1]),
                      states=states, impacts=log_win, impacts_all=log_all, params=params,
                      link=link, dt_s=float(dt_out), transient_s=float(transient), rtol=rtol,

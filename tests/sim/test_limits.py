@@ -38,6 +38,17 @@ def test_rigid_limit_kinematics():
     assert a4 < 1e-4 and s4 < 1e-5
 
 
+def test_bending_channel_is_the_end_joint_angles_and_vanishes_in_the_rigid_limit():
+    # bend_c5_rad = (Theta_6 - Theta_4) / 2 (paper numbering), the mean spring angle at the two
+    # end joints of link 5; like every angle of the chain it deviates from the rigid motion by
+    # O(1/k_t) (spec 5.5), so a factor 100 in k_t must shrink it ~100-fold (asserted > 50)
+    p2, r2, _, _, _ = _rigid_dev(1e2)
+    _, r4, _, _, _ = _rigid_dev(1e4)
+    q = r2.states[:, :p2.n_segments + 1]
+    assert np.array_equal(r2.bend_c5_rad, 0.5 * (q[:, 5] - q[:, 3]))
+    assert np.max(np.abs(r2.bend_c5_rad)) / np.max(np.abs(r4.bend_c5_rad)) > 50
+
+
 def test_rigid_limit_against_one_dof_equation():
     # spec 5.5: compare theta1(t) with the rigid 1-DOF equation of motion
     # J(th) th'' + J'(th) th'^2 / 2 = M0 (1 - th'/omega0) - dV_g/dth
