@@ -24,7 +24,7 @@ import dataclasses
 import numpy as np
 
 from . import _kernels
-from .calibration import record_noise
+from .calibration import NOISE_WARN, record_noise
 from ._validation import (as_points, as_rng, as_series, check_int, check_min_length, check_positive,
                           check_tau, n_channels, tau_param, tau_span)
 from .embed import delay_embed, embed_multivariate
@@ -179,13 +179,22 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
         How the ln-distances of the pairs are averaged at each step. ``"mean"`` is Rosenstein et
         al.'s definition (and nolds'). ``"median"`` is robust to the pairs that saturate early:
         with the mean, the upper tail of ln d(k) reaches the attractor size long before the
-        typical pair does and bends the whole curve (Lorenz: -5 % at N = 1e5, in every tool),
-        while the median moves only once half of the pairs have saturated (Lorenz: +1.0 %
-        averaged over five records of 1e5). The median is noisier, though: on short records
-        (Lorenz 1e4-2e4) its curve wanders and single estimates can be far off. ``"auto"``
-        (default) takes the median when there are at least `MEDIAN_MIN_INDEPENDENT` = 500
-        reference points per Theiler window length (n_points / (theiler + 1), a count of nearly
-        independent pairs), else the mean; `params["statistic"]` records the choice. The median
+        typical pair does and bends the whole curve (Lorenz x, N = 1e5, dim 5, tau 10: -2.4 %
+        averaged over five records, -1.6 to -3.8 %; -5 % in the existing tools), while the
+        median moves only once half of the pairs have saturated (+1.0 %, -0.6 to +4.6 %). The median is noisier, though: on short records
+        (Lorenz 1e4-2e4) its curve wanders and single estimates can be far off; and its slope is
+        not the mean stretching rate once the spread of the pairs' finite-time exponents grows
+        along the curve (on the 60 chaotic systems of the validation corpus, 4x10^4 noise-free
+        samples: within 10 % of the reference on 79 % of the numbers with the median, 95 % with
+        the mean). With 1 % measurement noise the median is the better (median error 8.5 %
+        against 14 %). ``"auto"`` (default) takes the median when the record carries noise
+        (`calibration.record_noise` at least ``calibration.NOISE_WARN`` = 1 %) and there are at
+        least `MEDIAN_MIN_INDEPENDENT` = 500 reference points per Theiler window length
+        (n_points / (theiler + 1), a count of nearly independent pairs), else the mean; and when
+        the mean curve's only straight part lies within the embedding window (``"early"``: its
+        upper tail bent it) and there are that many references, the median curve is tried and
+        reported if it has a scaling region (a warning says so). `params["statistic"]` records
+        the statistic of the reported curve. The median
         comes from per-block histograms of ln d (400 bins from below the smallest neighbour
         distance to the diameter of the data). See docs/performance.md for the measurements.
     subsample : {"auto", True, False}
@@ -269,15 +278,45 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
     check_min_length(n, rosenstein_min_length(dim=dim, tau=tau, theiler=theiler, max_steps=steps),
                      what, "use a longer record or lower dim, tau, max_steps or theiler")
     fit_range, steps = check_fit_range(fit_range, steps, max_steps)
+    noise, noise_msg = record_noise(raw, theiler)
+    fallback = False
     if statistic == "auto":
         auto.append("statistic")
         n_ref_guess = points.shape[0] - steps
-        statistic = "median" if n_ref_guess / (theiler + 1) >= MEDIAN_MIN_INDEPENDENT else "mean"
+        many = n_ref_guess / (theiler + 1) >= MEDIAN_MIN_INDEPENDENT
+        # the median for noisy records (noise at the warning level), the mean (Rosenstein's
+        # definition) otherwise; a mean curve whose only straight part lies within the
+        # embedding window is tried again as the median (see `statistic` in the docstring)
+        noisy = np.isfinite(noise) and noise >= NOISE_WARN
+        statistic = "median" if many and noisy else "mean"
+        fallback = many and statistic == "mean"
     if isinstance(subsample, str):
         auto.append("subsample")
         subsample = smooth_trajectory(points) >= SMOOTH_MIN
     subsample = bool(subsample)
     sat = saturation_level(points, theiler, code, rng)
+    args = dict(points=points, raw=raw, first=first, xs=xs, dim=dim, tau=tau, theiler=theiler,
+                steps=steps, code=code, subsample=subsample, sat=sat, auto=auto, dt=dt,
+                fit_range=fit_range, n_boot=n_boot, rng=rng, detector=detector, metric=metric,
+                check_halves=check_halves, n=n, noise=noise, noise_msg=noise_msg,
+                min_steps=min_steps)
+    result = _curve_and_fit(statistic=statistic, **args)
+    if fallback and result.divergence == "early":
+        again = _curve_and_fit(statistic="median", **args)
+        if np.isfinite(again.exponent):
+            result = dataclasses.replace(again, warnings=(
+                "the mean-of-ln-d curve's only straight part lies within the embedding window "
+                "(the upper tail of the pairs saturates early and bends it); the median curve, "
+                "robust to that, has a scaling region after it and gives the estimate",)
+                + tuple(again.warnings))
+    return short_record(stalled(result))
+
+
+def _curve_and_fit(*, statistic, points, raw, first, xs, dim, tau, theiler, steps, code, subsample,
+                   sat, auto, dt, fit_range, n_boot, rng, detector, metric, check_halves, n,
+                   noise, noise_msg, min_steps):
+    """The divergence curve with one statistic (the automatic max_steps search included), its
+    half-record curves, and the assembled result (before the stall and short-record rules)."""
     m = points.shape[0]
     # the automatic max_steps search keeps at least half of the delay vectors as references
     cap = min(m // 2, m - 2 * (theiler + 1) - MIN_REFERENCES)
@@ -318,10 +357,9 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
             f"the divergence curve has not saturated by max_steps={steps}: the scaling region may "
             "extend further; raise max_steps"
         )
-    noise, noise_msg = record_noise(raw, theiler)
     if noise_msg:
         notes.append(noise_msg)
-    result = assemble_result(
+    return assemble_result(
         y, cnt, sat, dt=dt, fit_range=fit_range, n_boot=n_boot, rng=rng, detector=detector,
         params=dict(dim=dim, tau=tau_param(tau), theiler=theiler, dt=dt, max_steps=steps, metric=metric,
                     statistic=statistic, subsample=subsample, n_blocks=int(blocks.n_blocks),
@@ -329,7 +367,6 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
         n_points=n_ref, n_samples=n, notes=notes, blocks=blocks, halves=halves,
         bounded_steps=bounded_min_steps(first),
     )
-    return short_record(stalled(result))
 
 
 def _near_window_fraction(nn, theiler):

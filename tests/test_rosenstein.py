@@ -332,21 +332,22 @@ def test_logistic(dim):
 def test_lorenz():
     """Lorenz x, N = 1e5, dt = 0.01, dim 5, tau 10 (the parameters of the reference notes).
 
-    With Rosenstein's mean of ln d the existing tools reach -5 % at this N (reference notes) and
-    so do we (statistic="mean": -5.1 % over 5 records, docs/performance.md). statistic="auto"
-    uses the median of ln d here (>= 500 references per Theiler window), which is not bent by
-    early-saturating pairs: +0.6 % over 5 records, interval half-width about 4 %. Tolerance 5 %.
+    With Rosenstein's mean of ln d the existing tools reach -5 % at this N (reference notes);
+    here the mean gives -2.4 % over 5 records (-1.6 to -3.8 %) and the median of ln d, which
+    early-saturating pairs do not bend, +1.0 % (-0.6 to +4.6 %). statistic="auto" takes the
+    mean on this noise-free record (noise estimate below 1 %; the median wins only on noisy
+    records, see the docstring). Tolerance 5 % (the issue's).
     """
     x = datasets.lorenz(100_000, random_state=1)[:, 0]
     res = lyap_rosenstein(x, dim=5, tau=10, dt=0.01)
-    assert res.params["statistic"] == "median" and "statistic" in res.params["auto"]
+    assert res.params["statistic"] == "mean" and "statistic" in res.params["auto"]
     assert res.divergence == "exponential"
-    assert abs(res.exponent / 0.9056 - 1) < 0.05
+    assert -0.05 < res.exponent / 0.9056 - 1 < 0.0  # the known bias of the mean, from below
     assert res.ci95[0] <= 0.9056 <= res.ci95[1]
     # the fit must avoid the steep alignment transient of the first ~0.5 time units
     assert res.fit.range[0] * 0.01 >= 0.5
-    mean = lyap_rosenstein(x, dim=5, tau=10, dt=0.01, statistic="mean")
-    assert -0.08 < mean.exponent / 0.9056 - 1 < 0.0  # the known bias of the mean, from below
+    med = lyap_rosenstein(x, dim=5, tau=10, dt=0.01, statistic="median")
+    assert abs(med.exponent / 0.9056 - 1) < 0.05 and med.ci95[0] <= 0.9056 <= med.ci95[1]
 
 
 def test_rossler():
@@ -415,18 +416,22 @@ def test_quasi_periodic_signal_is_not_chaos():
     assert not (res.exponent > 0.02)  # NaN or about 0
 
 
-@pytest.mark.parametrize("fit_range", [None, (1, 8)])
-def test_halves_that_disagree_are_warned_about(fit_range):
+@pytest.mark.parametrize("fit_range, statistic", [(None, "auto"), ((1, 8), "median")])
+def test_halves_that_disagree_are_warned_about(fit_range, statistic):
     """A record whose halves are two different maps (logistic r = 4, exponent ln 2; tent map of
     slope 1.5, exponent ln 1.5, both analytic): the halves' exponents differ by 0.29 per step,
-    far more than the interval is wide, with an automatic or a given fit range."""
+    more than the interval is wide, with an automatic or a given fit range. (The rule compares
+    with the interval after the record-length term widened it, so that a stationary short
+    record is not flagged: Lorenz 2x10^4 has halves 0.98 and 0.81. With the mean of ln d and
+    the range (1, 8) that widened interval is 0.38 wide here, so the given-range case uses the
+    median, whose interval stays narrower.)"""
     a = datasets.logistic(10_000, random_state=1)
     b = np.empty(10_000)
     v = 0.3
     for i in range(b.size):
         v = 1.5 * min(v, 1.0 - v) + 0.25 * (1.0 - 1.5 / 2.0)  # tent map of slope 1.5 on [0.125, 0.875]
         b[i] = v
-    res = lyap_rosenstein(np.concatenate([a, b]), dim=1, fit_range=fit_range)
+    res = lyap_rosenstein(np.concatenate([a, b]), dim=1, fit_range=fit_range, statistic=statistic)
     h1, h2 = res.half_exponents
     assert h1 > h2 + 0.2
     assert any("the two halves of the record give different exponents" in w for w in res.warnings)
