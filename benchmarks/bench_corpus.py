@@ -11,6 +11,9 @@ Run by hand (2 worker processes; the machine has 2 cores):
                                                   # written before the estimators made them (~6 min)
     python benchmarks/bench_corpus.py rerun       # after a change to the automatic embedding: re-run
                                                   # only the records whose embedding changed (~14 min)
+    python benchmarks/bench_corpus.py rerun --noise-below 0.01 --lengths 10000 40000
+                                                  # after a change that acts only on records with a
+                                                  # noise estimate below 1 % (Rosenstein's statistic)
 
 Records (benchmarks/corpus/systems.py, System.record): the first coordinate; 10^4, 4x10^4 and
 10^5 samples; flows at 25, 35, 50, 70 or 100 samples per mean period (assigned to the systems in
@@ -282,10 +285,20 @@ def cmd_rerun(args):
     methods = {}
     for r in rows:
         methods.setdefault((r["n"], r["noise"]), set()).add(r["method"])
-    with ProcessPoolExecutor(args.workers) as pool:
-        changed = [key for key, emb in pool.map(_embedding_of, sorted(stored), chunksize=1)
-                   if emb != stored[key]]
-    print(f"{len(changed)} of {len(stored)} records have a new embedding", flush=True)
+    if args.lengths:
+        stored = {k: v for k, v in stored.items() if k[1] in args.lengths}
+    if args.noise_below is not None:
+        # a change that acts only on records whose noise estimate is below a level (Rosenstein's
+        # statistic="auto"): the estimate stored with the rows is the one the estimators compute
+        est = {(r["system"], r["n"], r["spp"], r["noise"], r["seed"]): r["noise_est"] for r in rows}
+        changed = [k for k in sorted(stored) if not est[k] >= args.noise_below]
+        print(f"{len(changed)} of {len(stored)} records have a noise estimate below "
+              f"{args.noise_below} (or none)", flush=True)
+    else:
+        with ProcessPoolExecutor(args.workers) as pool:
+            changed = [key for key, emb in pool.map(_embedding_of, sorted(stored), chunksize=1)
+                       if emb != stored[key]]
+        print(f"{len(changed)} of {len(stored)} records have a new embedding", flush=True)
     ref = load_reference()
     tasks = []
     for name, n, spp, noise, _ in changed:
@@ -355,9 +368,15 @@ def main(argv=None):
     e.add_argument("--workers", type=int, default=2)
     d = sub.add_parser("calibrate", help="print the systematic spreads for nolds_sc/calibration.py")
     d.add_argument("--results", default=str(RESULTS))
-    f = sub.add_parser("rerun", help="re-run the records whose automatic embedding changed")
+    f = sub.add_parser("rerun", help="re-run the records whose automatic embedding changed "
+                       "(or, with --noise-below, whose noise estimate is below a level)")
     f.add_argument("--results", default=str(RESULTS))
     f.add_argument("--workers", type=int, default=2)
+    f.add_argument("--lengths", nargs="*", type=int, default=None,
+                   help="only records of these lengths")
+    f.add_argument("--noise-below", type=float, default=None,
+                   help="re-run the records whose stored noise estimate is below this (or "
+                   "missing) instead of those with a new embedding")
     args = ap.parse_args(argv)
     from benchmarks.corpus import page  # the tables and the page
 
