@@ -82,8 +82,10 @@ def _add_lyap(sub) -> None:
     p.add_argument("--statistic", choices=("auto", "mean", "median"), default="auto",
                    help="Rosenstein: the curve as the mean of ln d (Rosenstein 1993, nolds, "
                         "TISEAN) or its median (not bent by the pairs that saturate first); "
-                        "auto (default): the median when there are at least 500 reference "
-                        "points per Theiler window, else the mean")
+                        "auto (default): the mean, or the median on a noisy record (noise "
+                        "estimate at least 1 %%) with at least 500 reference points per Theiler "
+                        "window; a mean curve whose straight part lies within the embedding "
+                        "window is tried again as the median")
     p.add_argument("--subsample", choices=("auto", "on", "off"), default="auto",
                    help="Rosenstein: follow each neighbour from its closest approach between "
                         "samples (on) or from the nearest sample (off, as nolds and TISEAN); "
