@@ -60,7 +60,9 @@ COVERAGE_TARGET = 0.90
 #: halved-delay rule (`nolds_sc.selection`, 2026-12-17) changed 37 of the records' embeddings,
 #: and Kantz's and Rosenstein's once more after the full re-runs with the current code of the
 #: 4x10^4 noise-free records (2026-12-17), of the 10^4-sample records and of the 4x10^4-sample
-#: records with 1 % and 5 % noise (2026-12-18): every row of results.csv but the 10^5 ones.
+#: records with 1 % and 5 % noise (2026-12-18): every row of results.csv but the 10^5 ones;
+#: measured again after Rosenstein's automatic statistic became the mean on noise-free records
+#: (2026-12-20, those records and the 10^5 Rosenstein rows re-run): no term moved.
 SYSTEMATIC = {
     "rosenstein": (0.0775, 2.8, 2.506),
     "kantz": (0.0949, 77.3, 3.313),
