@@ -181,22 +181,23 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
         with the mean, the upper tail of ln d(k) reaches the attractor size long before the
         typical pair does and bends the whole curve (Lorenz x, N = 1e5, dim 5, tau 10: -2.4 %
         averaged over five records, -1.6 to -3.8 %; -5 % in the existing tools), while the
-        median moves only once half of the pairs have saturated (+1.0 %, -0.6 to +4.6 %). The median is noisier, though: on short records
-        (Lorenz 1e4-2e4) its curve wanders and single estimates can be far off; and its slope is
-        not the mean stretching rate once the spread of the pairs' finite-time exponents grows
-        along the curve (on the 60 chaotic systems of the validation corpus, 4x10^4 noise-free
-        samples: within 10 % of the reference on 79 % of the numbers with the median, 95 % with
-        the mean). With 1 % measurement noise the median is the better (median error 8.5 %
-        against 14 %). ``"auto"`` (default) takes the median when the record carries noise
-        (`calibration.record_noise` at least ``calibration.NOISE_WARN`` = 1 %) and there are at
-        least `MEDIAN_MIN_INDEPENDENT` = 500 reference points per Theiler window length
-        (n_points / (theiler + 1), a count of nearly independent pairs), else the mean; and when
-        the mean curve's only straight part lies within the embedding window (``"early"``: its
-        upper tail bent it) and there are that many references, the median curve is tried and
-        reported if it has a scaling region (a warning says so). `params["statistic"]` records
-        the statistic of the reported curve. The median
-        comes from per-block histograms of ln d (400 bins from below the smallest neighbour
-        distance to the diameter of the data). See docs/performance.md for the measurements.
+        median moves only once half of the pairs have saturated (+1.0 %, -0.6 to +4.6 %). The
+        median is noisier, though: on short records (Lorenz 1e4-2e4) its curve wanders and
+        single estimates can be far off; and its slope is not the mean stretching rate once the
+        spread of the pairs' finite-time exponents grows along the curve (on the 60 chaotic
+        systems of the validation corpus, 4x10^4 noise-free samples: within 10 % of the
+        reference on 79 % of the numbers with the median, 95 % with the mean). With 1 %
+        measurement noise the median is the better (median error 8.5 % against 14 %). ``"auto"``
+        (default) takes the median when the record carries noise (`calibration.record_noise` at
+        least ``calibration.NOISE_WARN`` = 1 %) and there are at least `MEDIAN_MIN_INDEPENDENT`
+        = 500 reference points per Theiler window length (n_points / (theiler + 1), a count of
+        nearly independent pairs), else the mean; and when the mean curve's only straight part
+        lies within the embedding window (``"early"``: its upper tail bent it) and there are
+        that many references, the median curve is tried and reported if it has a scaling region
+        (a warning says so). `params["statistic"]` records the statistic of the reported curve.
+        The median comes from per-block histograms of ln d (400 bins from below the smallest
+        neighbour distance to the diameter of the data). See docs/performance.md for the
+        measurements.
     subsample : {"auto", True, False}
         Follow each neighbour from the sub-sample time at which its trajectory passes closest
         to the reference point (cubic interpolation between the samples, shift within one
