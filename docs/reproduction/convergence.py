@@ -21,16 +21,14 @@ from __future__ import annotations
 import json
 import math
 import os
-import subprocess
 import sys
-import tempfile
-import time
 
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, ROOT)
+sys.path.insert(0, HERE)
 TRUTH = 1.124  # nats/s, ground_truth_8000.csv
 D_FLOW = 3.2  # D_KY + 1 at aluminium 25 (table_spectrum.md)
 REVOLUTIONS = (1000, 2000, 5000, 10_000)
@@ -60,14 +58,12 @@ def _deflection(x, theta):
 
 
 def _lyap(x, dt):
-    with tempfile.TemporaryDirectory() as d:
-        path = os.path.join(d, "record.csv")
-        np.savetxt(path, x, fmt="%.9g", header="x_c5_m", comments="")
-        t0 = time.perf_counter()
-        out = subprocess.run([sys.executable, "-m", "nolds_sc", "lyap", path, "--column",
-                              "x_c5_m", "--dt", repr(dt), "--json"], capture_output=True,
-                             text=True, cwd=ROOT, check=True)
-        return json.loads(out.stdout), time.perf_counter() - t0
+    from strain import default_lyap  # docs/reproduction/strain.py, beside this script
+
+    env, err, secs = default_lyap(x, dt, "x_c5_m", fmt="%.9g")
+    if err is not None:
+        raise RuntimeError(f"nolds-sc lyap failed: {err}")
+    return env, secs
 
 
 def main(cache=None):

@@ -59,19 +59,27 @@ def _section(theta, x, t):
     return x[i] + frac * (x[i + 1] - x[i]), float(np.mean(np.diff(t[i] + frac * (t[i + 1] - t[i]))))
 
 
-def _lyap(values, dt, label):
-    """The default `nolds-sc lyap` on a one-column record -> summary dict."""
+def default_lyap(values, dt, column, fmt="%.10g"):
+    """The default `nolds-sc lyap --json` on a one-column record, run as a user runs it ->
+    (envelope or None, stderr tail or None, seconds). Also used by convergence.py."""
     with tempfile.TemporaryDirectory() as d:
         path = os.path.join(d, "record.csv")
-        np.savetxt(path, values, fmt="%.10g", header="bend", comments="")
+        np.savetxt(path, values, fmt=fmt, header=column, comments="")
         t0 = time.perf_counter()
-        out = subprocess.run([sys.executable, "-m", "nolds_sc", "lyap", path, "--column", "bend",
+        out = subprocess.run([sys.executable, "-m", "nolds_sc", "lyap", path, "--column", column,
                               "--dt", repr(dt), "--json"], capture_output=True, text=True,
                              cwd=ROOT)
         secs = time.perf_counter() - t0
     if out.returncode != 0:
-        return dict(record=label, n=len(values), error=out.stderr.strip()[-300:], seconds=secs)
-    env = json.loads(out.stdout)
+        return None, out.stderr.strip()[-300:], secs
+    return json.loads(out.stdout), None, secs
+
+
+def _lyap(values, dt, label):
+    """`default_lyap` on the bending record -> summary dict."""
+    env, err, secs = default_lyap(values, dt, "bend")
+    if err is not None:
+        return dict(record=label, n=len(values), error=err, seconds=secs)
     r = env["result"]
     ex = r.get("exponent")
     return dict(record=label, n=len(values), dt=dt, exponent=ex, ci95=r.get("ci95"),
