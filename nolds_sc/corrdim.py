@@ -77,7 +77,7 @@ from ._kernels.corrdim import node_time_ranges, pair_count_blocks
 from ._validation import as_rng, as_series, check_int, check_min_length, check_positive
 from .embed import delay_embed
 from .corrdim_decision import _bootstrap, _decide, _fit_dimension, takens_theiler
-from .neighbors import metric_code
+from .neighbors import build_tree, knn_theiler, metric_code
 from .plots_corrdim import plot_corrdim
 from .results import EstimateWarning, NoScalingRegionWarning
 from .results_corrdim import CorrelationDimensionResult, CorrelationFit, NoSaturationWarning
@@ -138,9 +138,8 @@ def _auto_radii(pts, refs, theiler, code, n_radii, c_max, rng, n_sample=20000):
             raise ValueError("every pair of delay vectors is at distance 0 (a constant or "
                              "almost constant series); no dimension can be measured")
         r_hi = float(np.quantile(pos, c_max))
-    tree = _kernels.kdtree_build(pts, LEAF_SIZE)
-    _, nn = _kernels.kdtree_knn_theiler(pts, refs, *tree, theiler, code, 1, np.inf,
-                                        int(min(refs.size, 256)))
+    tree = build_tree(pts, LEAF_SIZE)
+    _, nn = knn_theiler(pts, refs, 1, theiler, code, tree=tree)
     nn = nn[:, 0]
     nn = nn[np.isfinite(nn) & (nn > 0)]
     r_lo = float(np.quantile(nn, min(0.5, 10.0 / refs.size))) if nn.size else r_hi / 100.0
@@ -150,7 +149,7 @@ def _auto_radii(pts, refs, theiler, code, n_radii, c_max, rng, n_sample=20000):
 
 def _count(pts, refs, edges, radii, theiler, code, tree=None):
     if tree is None:
-        tree = _kernels.kdtree_build(pts, LEAF_SIZE)
+        tree = build_tree(pts, LEAF_SIZE)
     r2 = radii * radii if code == _kernels.EUCLIDEAN else radii.copy()
     tmin, tmax = node_time_ranges(tree[0], tree[1], tree[2], tree[3])
     return pair_count_blocks(pts, *tree, tmin, tmax, refs, edges, np.ascontiguousarray(r2),

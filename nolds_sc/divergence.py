@@ -6,6 +6,7 @@ classify_curve     what a curve without a scaling region shows (bounded, immedia
 half_slopes        slopes of the two half-record curves over a fit range
 assemble_result    fit range, fit, interval and warnings of a curve -> LyapunovResult
 short_record       a result whose record spans too few Lyapunov times -> "not determined"
+curve_min_length, auto_steps_cap   the shortest record for a curve; the automatic search's cap
 stalled            a result whose curve stops rising far below saturation after its straight
                    part -> "not determined"
 not_determined     a result with its exponent NaN and the reason (short_record's, the CLI's
@@ -45,6 +46,11 @@ from .results import (
 #: A curve whose second half still rises by this much (nats) is followed further.
 STILL_RISING_NATS = 0.1
 
+#: Reference points needed beyond the 2 * (theiler + 1) that a Theiler window removes.
+MIN_REFERENCES = 20
+#: Upper limit of the automatic max_steps search.
+MAX_AUTO_STEPS = 20_000
+
 #: An exponent is reported only from a record that spans at least this many e-folding times
 #: of the estimate (exponent x record duration). On the validation corpus every noise-free
 #: Rosenstein estimate from a record of fewer than 30 such times was 0.4-0.7x the reference
@@ -71,7 +77,8 @@ STALL_FRACTION = 0.3
 STALL_MIN_GAP = 1.0
 
 __all__ = ["saturation_level", "still_rising", "classify_curve", "half_slopes", "assemble_result",
-           "default_windows", "check_fit_range", "bounded_min_steps", "short_record", "stalled", "stall_message",
+           "default_windows", "check_fit_range", "curve_min_length", "auto_steps_cap",
+           "MIN_REFERENCES", "MAX_AUTO_STEPS", "bounded_min_steps", "short_record", "stalled", "stall_message",
            "BOUNDED_MIN_PERIODS", "MIN_LYAPUNOV_TIMES", "STALL_FRACTION", "STALL_MIN_GAP"]
 
 
@@ -167,6 +174,18 @@ def not_determined(result, reason: str, divergence: str):
     if hasattr(result, "divergence"):
         changes["divergence"] = divergence
     return dataclasses.replace(result, **changes)
+
+
+def curve_min_length(*, dim: int, tau, theiler: int, max_steps: int) -> int:
+    """Shortest record a divergence curve of max_steps steps can be computed from:
+    (dim-1)*tau + max_steps + 2*(theiler+1) + MIN_REFERENCES (Rosenstein's and Kantz's)."""
+    return (dim - 1) * tau_span(tau) + max_steps + 2 * (theiler + 1) + MIN_REFERENCES
+
+
+def auto_steps_cap(n_vectors: int, theiler: int) -> int:
+    """Largest max_steps the automatic search doubles to on `n_vectors` delay vectors: it keeps
+    at least half of them as reference points, and MAX_AUTO_STEPS at most."""
+    return min(n_vectors // 2, n_vectors - 2 * (theiler + 1) - MIN_REFERENCES, MAX_AUTO_STEPS)
 
 
 def default_windows(first, n, theiler, max_steps, auto):

@@ -4,17 +4,22 @@ delay_embed            (n - (dim-1)*tau, dim) read-only strided view of a 1-D se
 embed_multivariate     several channels, each with its own dim and tau, side by side (a copy)
 embedding_length       number of delay vectors a series of n samples gives
 min_length_for_embedding  smallest n that gives at least `n_vectors` delay vectors
+embed_record           a record (one or several channels) -> Embedded(raw, points, first, series),
+                       what every exponent estimator starts from
 
 Row i of an embedding is (x[i], x[i+tau], ..., x[i+(dim-1)*tau]): forward delays, as in TISEAN
 and nolds, so row i belongs to time index i.
 """
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
 from ._validation import as_points, as_series, check_int, check_min_length
 
-__all__ = ["delay_embed", "embed_multivariate", "embedding_length", "min_length_for_embedding"]
+__all__ = ["delay_embed", "embed_multivariate", "embedding_length", "min_length_for_embedding",
+           "Embedded", "embed_record"]
 
 
 def embedding_length(n: int, dim: int, tau: int) -> int:
@@ -103,3 +108,33 @@ def embed_multivariate(data, *, dims, taus) -> np.ndarray:
             out[:, col] = pts[k * t : k * t + m, ch]
             col += 1
     return out
+
+
+class Embedded(NamedTuple):
+    """A record and its delay vectors, as the exponent estimators use them.
+
+    raw     the record as checked: (n,) for one channel, (n, c) for several
+    points  the delay vectors, C-contiguous: `delay_embed` of one channel, `embed_multivariate`
+            of several (dim and tau per channel)
+    first   the first channel, (n,) (what Theiler window and mean period are measured on)
+    series  the scalar series the delay vectors are made of, points[r, c] = series[r + c*tau]
+            (the kernels interpolate between samples on it); empty for several channels
+    """
+
+    raw: np.ndarray
+    points: np.ndarray
+    first: np.ndarray
+    series: np.ndarray
+
+
+def embed_record(x, *, dim: int, tau) -> Embedded:
+    """Check a record (array, Series or DataFrame; one column or several) and delay-embed it:
+    one channel with `dim` and `tau`, several with `dim` delays each and `tau` an int or one
+    delay per channel."""
+    arr = x.to_numpy() if hasattr(x, "to_numpy") else np.asarray(x)
+    if arr.ndim == 2 and arr.shape[1] > 1:
+        pts = as_points(arr, name="x")
+        return Embedded(pts, embed_multivariate(pts, dims=dim, taus=tau), pts[:, 0], np.empty(0))
+    xs = as_series(x)
+    return Embedded(xs, np.ascontiguousarray(delay_embed(xs, dim=dim, tau=tau)), xs,
+                    np.ascontiguousarray(xs))

@@ -44,10 +44,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import _kernels
 from ._kernels import entropy as _kernels_entropy
 from ._validation import as_series, check_int, check_min_length, check_positive
 from ._results_base import EstimateWarning, Result
+from .neighbors import build_tree
 
 __all__ = [
     "sample_entropy",
@@ -180,7 +180,7 @@ def _counts(points, r, closed):
         rank2[order2] = np.arange(points.shape[0])
         sorted2 = np.ascontiguousarray(points[order2, 1])
         return _kernels_entropy.sweep_counts_2d(points, order1, sorted2, rank2, r, closed)
-    perm, start, end, left, right, lo, hi, pp = _kernels.kdtree_build(points, _LEAF)
+    perm, start, end, left, right, lo, hi, pp = build_tree(points, _LEAF)
     roots = _subtree_roots(left, right)
     return _kernels_entropy.dual_range_counts(perm, start, end, left, right, lo, hi, pp, r,
                                               closed, roots)
@@ -209,7 +209,7 @@ def _pair_total(points, r, closed):
     if points.shape[1] <= 2:
         c = _counts(points, r, closed)
         return int(c.sum() - c.size) // 2
-    perm, start, end, left, right, lo, hi, pp = _kernels.kdtree_build(points, 12)
+    perm, start, end, left, right, lo, hi, pp = build_tree(points, 12)
     pa, pb = _start_pairs(left, right)
     return int(_kernels_entropy.dual_pair_total(start, end, left, right, lo, hi, pp, float(r),
                                                 bool(closed), pa, pb).sum())

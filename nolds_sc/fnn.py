@@ -23,11 +23,22 @@ import numpy as np
 from . import _kernels
 from ._validation import (as_points, as_series, check_int, check_min_length, check_tau, tau_param,
                           tau_span)
+from .embed import embed_multivariate
+from .neighbors import nearest_theiler
 from .results import EstimateWarning
 from .results_embedding import CaoResult, DimensionChoice, FNNResult
 from .theiler import default_theiler
 
-__all__ = ["false_nearest_neighbors", "cao", "select_dimension"]
+__all__ = ["false_nearest_neighbors", "cao", "select_dimension", "fnn_min_length", "MIN_PAIRS"]
+
+#: Delay vectors a record must give beyond the two Theiler windows, at the largest dimension.
+MIN_PAIRS = 20
+
+
+def fnn_min_length(*, max_dim: int, tau, theiler: int) -> int:
+    """Shortest series `false_nearest_neighbors` accepts with dimensions up to max_dim (`cao`:
+    up to max_dim - 1; each test looks one delay further): max_dim*tau + 2*(theiler+1) + MIN_PAIRS."""
+    return max_dim * tau_span(tau) + 2 * (theiler + 1) + MIN_PAIRS
 
 
 def _channels(x):
@@ -40,19 +51,11 @@ def _channels(x):
 def _embed(ch, m, taus, n_rows):
     """(n_rows, m*c) delay vectors of every channel, m delays each (channel j's delay taus[j]),
     first n_rows times."""
-    c = ch.shape[1]
-    out = np.empty((n_rows, m * c))
-    col = 0
-    for j in range(c):
-        for k in range(m):
-            out[:, col] = ch[k * taus[j] : k * taus[j] + n_rows, j]
-            col += 1
-    return out
+    return np.ascontiguousarray(embed_multivariate(ch, dims=m, taus=list(taus))[:n_rows])
 
 
 def _neighbors(points, theiler, metric):
-    tree = _kernels.kdtree_build(points, 16)
-    return _kernels.kdtree_nearest_theiler(points, *tree, theiler, metric, int(min(points.shape[0], 256)))
+    return nearest_theiler(points, theiler, metric)
 
 
 def _pairs(ch, m, taus, n_rows, theiler, metric):
@@ -82,7 +85,7 @@ def _prepare(x, tau, dims, theiler, extra):
     theiler = default_theiler(ch[:, 0]) if auto else check_int(theiler, "theiler", minimum=0)
     top = int(dims.max()) + extra
     n_rows = ch.shape[0] - top * tau_span(tau)
-    need = top * tau_span(tau) + 2 * (theiler + 1) + 20
+    need = fnn_min_length(max_dim=top, tau=tau, theiler=theiler)
     check_min_length(ch.shape[0], need, f"dims up to {dims.max()} with tau={tau}, theiler={theiler}",
                      "lower the largest dimension, tau or theiler")
     return ch, tau, taus, dims, theiler, auto, n_rows

@@ -31,21 +31,22 @@ import numpy as np
 
 from . import _kernels
 from ._validation import (as_rng, check_int, check_min_length, check_positive, check_tau,
-                          n_channels, tau_param, tau_span)
-from .divergence import (assemble_result, bounded_min_steps, check_fit_range, default_windows,
-                         saturation_level, short_record, stalled, still_rising)
+                          n_channels, tau_param)
+from .divergence import (MIN_REFERENCES, assemble_result, auto_steps_cap, bounded_min_steps,
+                         check_fit_range, curve_min_length, default_windows, saturation_level,
+                         short_record, stalled, still_rising)
+from .embed import embed_record
 from .calibration import record_noise, widen
 from .fit import MeanBlocks
-from .neighbors import metric_code
+from .neighbors import knn_theiler, metric_code
 from .results import LN2, EstimateWarning, LyapunovResult
-from .rosenstein import MAX_AUTO_STEPS, MIN_REFERENCES, _embed
 
 __all__ = ["lyap_kantz", "kantz_min_length"]
 
 
 def kantz_min_length(*, dim: int, tau: int, theiler: int, max_steps: int) -> int:
     """Shortest series `lyap_kantz` accepts (the same as Rosenstein's)."""
-    return (dim - 1) * tau_span(tau) + max_steps + 2 * (theiler + 1) + MIN_REFERENCES
+    return curve_min_length(dim=dim, tau=tau, theiler=theiler, max_steps=max_steps)
 
 
 def _curves(points, refs, idx, dist, steps, code, radii, n_blocks):
@@ -104,27 +105,24 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
     max_neighbors = check_int(max_neighbors, "max_neighbors", minimum=1)
     n_refs = check_int(n_refs, "n_refs", minimum=MIN_REFERENCES)
     rng = as_rng(random_state)
-    raw, points, first, _ = _embed(x, dim, tau)
+    raw, points, first, _ = embed_record(x, dim=dim, tau=tau)
     n = raw.shape[0]
     auto = []
     theiler, steps, min_steps = default_windows(first, n, theiler, max_steps, auto)
     fit_range, steps = check_fit_range(fit_range, steps, max_steps)
     what = (f"dim={dim}, tau={tau}, max_steps={steps}{' (automatic)' if 'max_steps' in auto else ''}, "
             f"theiler={theiler}")
-    check_min_length(n, kantz_min_length(dim=dim, tau=tau, theiler=theiler, max_steps=steps),
+    check_min_length(n, curve_min_length(dim=dim, tau=tau, theiler=theiler, max_steps=steps),
                      what, "use a longer record or lower dim, tau, max_steps or theiler")
     sat = saturation_level(points, theiler, code, rng)
     m = points.shape[0]
-    # the automatic search keeps at least half of the delay vectors as reference points
-    cap = min(m // 2, m - 2 * (theiler + 1) - MIN_REFERENCES)
+    cap = auto_steps_cap(m, theiler)
     radii_given = radii is not None
     while True:
         n_ref = m - steps
         cand = np.ascontiguousarray(points[:n_ref])
         refs = np.unique(np.linspace(0, n_ref - 1, min(n_refs, n_ref)).round().astype(np.int64))
-        tree = _kernels.kdtree_build(cand, 16)
-        idx, dist = _kernels.kdtree_knn_theiler(cand, refs, *tree, theiler, code, max_neighbors,
-                                                np.inf, int(min(refs.size, 256)))
+        idx, dist = knn_theiler(cand, refs, max_neighbors, theiler, code)
         if radii_given:
             r_arr = np.array(sorted(check_positive(float(r), "radii") for r in radii))
         else:
@@ -137,7 +135,7 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
         curves = [b.curve() for b in blocks]
         if "max_steps" not in auto or not any(still_rising(y, sat, min_steps) for y, _ in curves):
             break
-        new = min(2 * steps, cap, MAX_AUTO_STEPS)
+        new = min(2 * steps, cap)
         if new <= steps:
             break
         steps = new

@@ -54,7 +54,7 @@ from . import _kernels
 from ._kernels import noise_reduction as _k
 from ._validation import as_series, check_int, check_positive
 from .embed import delay_embed, min_length_for_embedding
-from .neighbors import nearest_neighbors
+from .neighbors import build_tree, nearest_neighbors
 from ._results_base import EstimateWarning, Result, _plain, _readonly
 
 __all__ = ["denoise", "noise_level", "noise_fraction", "DenoiseResult", "plot_denoise", "RADIUS_FACTOR",
@@ -268,7 +268,7 @@ def denoise(x, *, method: str = "ghkss", dim: int = 7, tau: int = 1, q: int = 3,
     n_chunks = 64
     for _ in range(iterations):
         pts = np.ascontiguousarray(delay_embed(y, dim=dim, tau=tau))
-        tree = _kernels.kdtree_build(pts, 16)
+        tree = build_tree(pts)
         before = y.copy()
         if method == "lazy":
             new, sizes = _k.lazy_pass(pts, *tree, theiler, _CHEB, radius, c, n_chunks)

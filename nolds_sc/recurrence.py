@@ -56,7 +56,7 @@ from . import _kernels
 from ._kernels import recurrence as _k
 from ._validation import as_points, as_rng, as_series, check_int, check_positive
 from .embed import delay_embed
-from .neighbors import metric_code
+from .neighbors import build_tree, metric_code
 from ._results_base import EstimateWarning, Result, _plain, _readonly
 
 __all__ = ["rqa", "radius_for_rate", "RQAResult", "plot_recurrence", "RQA_CONVENTIONS",
@@ -327,7 +327,7 @@ def rqa(x, *, radius: float | None = None, rate: float | None = None, dim: int =
         radius = math.sqrt(bound) if code == _kernels.EUCLIDEAN else bound
         if bound == 0.0:
             warn.append("the radius for this rate is 0 (many identical points); give a radius")
-    tree = _kernels.kdtree_build(pts, check_int(leaf_size, "leaf_size", minimum=1))
+    tree = build_tree(pts, check_int(leaf_size, "leaf_size", minimum=1))
     step = max(1, math.ceil(n / max_pixels))
     side = math.ceil(n / step)
     image = np.zeros((side, side))

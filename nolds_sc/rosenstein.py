@@ -25,45 +25,30 @@ import numpy as np
 
 from . import _kernels
 from .calibration import NOISE_WARN, record_noise
-from ._validation import (as_points, as_rng, as_series, check_int, check_min_length, check_positive,
+from ._validation import (as_rng, check_int, check_min_length, check_positive,
                           check_tau, n_channels, tau_param, tau_span)
-from .embed import delay_embed, embed_multivariate
-from .divergence import (assemble_result, bounded_min_steps, check_fit_range, default_windows,
+from .embed import embed_record
+from .divergence import (MAX_AUTO_STEPS, MIN_REFERENCES, assemble_result, auto_steps_cap,  # noqa: F401
+                         bounded_min_steps, check_fit_range, curve_min_length, default_windows,
                          saturation_level, short_record, stalled, still_rising)
 from .fit import MeanBlocks, MedianBlocks
-from .neighbors import metric_code
+from .neighbors import metric_code, nearest_theiler
 from .results import LyapunovResult
 from .theiler import decorrelation_time
 
 __all__ = ["lyap_rosenstein", "rosenstein_min_length", "refit_rosenstein", "smooth_trajectory",
            "MIN_REFERENCES", "SMOOTH_MIN"]
 
-#: Reference points needed beyond the 2 * (theiler + 1) that a Theiler window removes.
-MIN_REFERENCES = 20
 #: statistic="auto" takes the median from this many reference points per Theiler window on.
 MEDIAN_MIN_INDEPENDENT = 500
 #: subsample="auto" follows neighbours from their closest approach when the median cosine of
 #: successive steps of the delay vectors is at least this (finely sampled flows: 0.97-1.00).
 SMOOTH_MIN = 0.8
-#: Upper limit of the automatic max_steps search.
-MAX_AUTO_STEPS = 20_000
-_LEAF = 16
 
 
 def rosenstein_min_length(*, dim: int, tau: int, theiler: int, max_steps: int) -> int:
     """Shortest series `lyap_rosenstein` accepts: (dim-1)*tau + max_steps + 2*(theiler+1) + MIN_REFERENCES."""
-    return (dim - 1) * tau_span(tau) + max_steps + 2 * (theiler + 1) + MIN_REFERENCES
-
-
-def _embed(x, dim, tau):
-    """(raw data, delay vectors, first channel, scalar series): the last is the series the
-    delay vectors are made of (points[r, c] = xs[r + c * tau]), empty for several channels."""
-    arr = np.asarray(x) if not hasattr(x, "to_numpy") else x.to_numpy()
-    if arr.ndim == 2 and arr.shape[1] > 1:
-        pts = as_points(arr, name="x")
-        return pts, embed_multivariate(pts, dims=dim, taus=tau), pts[:, 0], np.empty(0)
-    xs = as_series(x)
-    return xs, np.ascontiguousarray(delay_embed(xs, dim=dim, tau=tau)), xs, np.ascontiguousarray(xs)
+    return curve_min_length(dim=dim, tau=tau, theiler=theiler, max_steps=max_steps)
 
 
 #: Bins of the ln d histograms behind the median curve, and their memory budget.
@@ -103,8 +88,7 @@ def _divergence(points, theiler, max_steps, metric, statistic, subsample, xs, ta
     m = points.shape[0]
     n_ref = m - max_steps
     ref = points[:n_ref]
-    tree = _kernels.kdtree_build(ref, _LEAF)
-    nn, dist = _kernels.kdtree_nearest_theiler(ref, *tree, theiler, metric, int(min(n_ref, 256)))
+    nn, dist = nearest_theiler(ref, theiler, metric)
     if subsample:
         base, frac, dist = _kernels.closest_approach(points, nn, theiler, max_steps, metric)
     else:
@@ -270,15 +254,15 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
     code = metric_code(metric)
     n_boot = check_int(n_boot, "n_boot", minimum=0)
     rng = as_rng(random_state)
-    raw, points, first, xs = _embed(x, dim, tau)
+    raw, points, first, xs = embed_record(x, dim=dim, tau=tau)
     n = raw.shape[0]
     auto = []
     theiler, steps, min_steps = default_windows(first, n, theiler, max_steps, auto)
+    fit_range, steps = check_fit_range(fit_range, steps, max_steps)
     what = (f"dim={dim}, tau={tau}, max_steps={steps}{' (automatic)' if 'max_steps' in auto else ''}, "
             f"theiler={theiler}{' (automatic)' if 'theiler' in auto else ''}")
-    check_min_length(n, rosenstein_min_length(dim=dim, tau=tau, theiler=theiler, max_steps=steps),
+    check_min_length(n, curve_min_length(dim=dim, tau=tau, theiler=theiler, max_steps=steps),
                      what, "use a longer record or lower dim, tau, max_steps or theiler")
-    fit_range, steps = check_fit_range(fit_range, steps, max_steps)
     noise, noise_msg = record_noise(raw, theiler)
     fallback = False
     if statistic == "auto":
@@ -318,16 +302,14 @@ def _curve_and_fit(*, statistic, points, raw, first, xs, dim, tau, theiler, step
                    noise, noise_msg, min_steps):
     """The divergence curve with one statistic (the automatic max_steps search included), its
     half-record curves, and the assembled result (before the stall and short-record rules)."""
-    m = points.shape[0]
-    # the automatic max_steps search keeps at least half of the delay vectors as references
-    cap = min(m // 2, m - 2 * (theiler + 1) - MIN_REFERENCES)
+    cap = auto_steps_cap(points.shape[0], theiler)
     while True:
         n_ref, blocks, nn = _divergence(points, theiler, steps, code, statistic, subsample,
                                         xs, tau_span(tau))
         y, cnt = blocks.curve()
         if "max_steps" not in auto or not still_rising(y, sat, min_steps):
             break
-        new = min(2 * steps, cap, MAX_AUTO_STEPS)
+        new = min(2 * steps, cap)
         if new <= steps:
             break
         steps = new

@@ -3,6 +3,7 @@
 lyap_spectrum     all m exponents from local linear maps and QR; intervals; time-reversal screen
 kaplan_yorke      Kaplan-Yorke (Lyapunov) dimension of a spectrum
 kaplan_yorke_estimate  the same from a spectrum with undetermined exponents: value, bound or none
+spectrum_min_length    the shortest series lyap_spectrum accepts for given parameters
 
 Algorithm (Eckmann, Kamphorst, Ruelle & Ciliberto 1986; Sano & Sawada 1985). Delay-embed in m
 dimensions. Along the trajectory, every `evolve` samples, fit the local linear map J_i with
@@ -45,11 +46,12 @@ from . import _kernels
 from ._validation import (check_int, check_min_length, check_positive, check_tau, n_channels,
                           tau_param, tau_span)
 from .calibration import record_noise, widen
+from .neighbors import knn_theiler
 from .results import LN2, EstimateWarning, SpectrumResult
-from .rosenstein import _embed
+from .embed import embed_record
 from .theiler import default_theiler
 
-__all__ = ["lyap_spectrum", "kaplan_yorke", "kaplan_yorke_estimate", "kaplan_yorke_text",
+__all__ = ["lyap_spectrum", "spectrum_min_length", "STEPS_PER_BLOCK", "kaplan_yorke", "kaplan_yorke_estimate", "kaplan_yorke_text",
            "RIDGE_FACTOR"]
 
 #: The regularisation test repeats the fit with the ridge multiplied by this factor.
@@ -111,10 +113,8 @@ def _spectrum(points, theiler, n_neighbors, evolve, ridge, n_blocks):
     m = points.shape[0]
     usable = m - evolve
     cand = np.ascontiguousarray(points[:usable])
-    tree = _kernels.kdtree_build(cand, 16)
     refs = np.arange(0, usable, evolve, dtype=np.int64)
-    idx, _ = _kernels.kdtree_knn_theiler(cand, refs, *tree, theiler, _kernels.EUCLIDEAN,
-                                         n_neighbors, np.inf, int(min(refs.size, 256)))
+    idx, _ = knn_theiler(cand, refs, n_neighbors, theiler, _kernels.EUCLIDEAN)
     J, used, resid = _kernels.local_jacobians(points, refs, idx, evolve, ridge)
     ok = used >= points.shape[1] + 1
     logs = _kernels.qr_chain(np.ascontiguousarray(J[ok]))
@@ -124,6 +124,18 @@ def _spectrum(points, theiler, n_neighbors, evolve, ridge, n_blocks):
     blocks = np.array([p.mean(axis=0) for p in parts if len(p)])
     half = 1.96 * blocks.std(axis=0, ddof=1) / math.sqrt(len(blocks))
     return mean, half, logs.shape[0], float(np.nanmedian(resid[ok]))
+
+
+#: Evolution steps per block of the spectrum's interval (a record holds n_blocks of them).
+STEPS_PER_BLOCK = 20
+
+
+def spectrum_min_length(*, dim: int, tau, evolve: int, theiler: int, n_neighbors: int,
+                        n_blocks: int = 20) -> int:
+    """Shortest series `lyap_spectrum` accepts: (dim-1)*tau + evolve + 2*(theiler+1) +
+    n_neighbors + STEPS_PER_BLOCK*evolve*n_blocks."""
+    return ((dim - 1) * tau_span(tau) + evolve + 2 * (theiler + 1) + n_neighbors
+            + STEPS_PER_BLOCK * evolve * n_blocks)
 
 
 def lyap_spectrum(x, *, dim: int, tau: int = 1, dt: float = 1.0, n_neighbors: int | None = None,
@@ -163,7 +175,7 @@ def lyap_spectrum(x, *, dim: int, tau: int = 1, dt: float = 1.0, n_neighbors: in
     dim = check_int(dim, "dim", minimum=1)
     tau = check_tau(tau, n_channels(x))
     dt = check_positive(dt, "dt")
-    raw, points, first, _ = _embed(x, dim, tau)
+    raw, points, first, _ = embed_record(x, dim=dim, tau=tau)
     n = raw.shape[0]
     k = points.shape[1]  # exponents: dim, or dim per channel times the channels
     auto = []
@@ -179,9 +191,10 @@ def lyap_spectrum(x, *, dim: int, tau: int = 1, dt: float = 1.0, n_neighbors: in
         evolve = tau_span(tau)
         auto.append("evolve")
     evolve = check_int(evolve, "evolve", minimum=1)
-    need = (dim - 1) * tau_span(tau) + evolve + 2 * (theiler + 1) + n_neighbors + 20 * evolve * n_blocks
+    need = spectrum_min_length(dim=dim, tau=tau, evolve=evolve, theiler=theiler,
+                               n_neighbors=n_neighbors, n_blocks=n_blocks)
     check_min_length(n, need, f"dim={dim}, tau={tau}, evolve={evolve}, theiler={theiler}, "
-                     f"{n_blocks} blocks of 20 steps", "use a longer record or lower dim or evolve")
+                     f"{n_blocks} blocks of {STEPS_PER_BLOCK} steps", "use a longer record or lower dim or evolve")
     scale = 1.0 / (evolve * dt)
     fwd, fwd_half, steps, residual = _spectrum(points, theiler, n_neighbors, evolve, ridge,
                                                n_blocks)
@@ -194,7 +207,7 @@ def lyap_spectrum(x, *, dim: int, tau: int = 1, dt: float = 1.0, n_neighbors: in
     rev = np.full(k, np.nan)
     unmatched = np.zeros(k, bool)
     if reverse:
-        _, rpoints, _, _ = _embed(np.ascontiguousarray(np.asarray(raw)[::-1]), dim, tau)
+        rpoints = embed_record(np.ascontiguousarray(np.asarray(raw)[::-1]), dim=dim, tau=tau).points
         bwd, bwd_half, _, _ = _spectrum(rpoints, theiler, n_neighbors, evolve, ridge, n_blocks)
         rev = bwd * scale
         rhalf = bwd_half * scale

@@ -27,6 +27,7 @@ import numpy as np
 from . import _kernels
 from ._validation import as_rng, as_series, check_int, check_min_length
 from .embed import delay_embed
+from .neighbors import knn_theiler
 from .results import SurrogateResult
 from .theiler import default_theiler
 
@@ -92,10 +93,8 @@ def prediction_error(x, *, dim: int, tau: int = 1, horizon: int | None = None,
                      f"dim={dim}, tau={tau}, horizon={horizon}, theiler={theiler}",
                      "use a longer record or lower dim, tau, horizon or theiler")
     pts = np.ascontiguousarray(delay_embed(x, dim=dim, tau=tau)[: x.size - span - horizon])
-    tree = _kernels.kdtree_build(pts, 16)
     queries = np.arange(pts.shape[0], dtype=np.int64)
-    idx, _ = _kernels.kdtree_knn_theiler(pts, queries, *tree, theiler, _kernels.EUCLIDEAN,
-                                         n_neighbors, np.inf, int(min(pts.shape[0], 256)))
+    idx, _ = knn_theiler(pts, queries, n_neighbors, theiler, _kernels.EUCLIDEAN)
     target = x[queries + span + horizon]
     ok = idx >= 0
     futures = np.where(ok, x[np.where(ok, idx, 0) + span + horizon], 0.0)

@@ -1,6 +1,7 @@
 """Largest Lyapunov exponent by the algorithm of Wolf, Swift, Swinney & Vastano (1985).
 
-lyap_wolf    fixed-evolution-time algorithm with replacement; running estimate; bits and nats
+lyap_wolf        fixed-evolution-time algorithm with replacement; running estimate; bits and nats
+wolf_min_length  the shortest series lyap_wolf accepts for given parameters
 
 Algorithm (Wolf et al. 1985, the "FET" program). Start at the first delay vector and its nearest
 neighbour at least `scale_min` away. Evolve both for `evolve` samples; add ln(L1 / L0), the
@@ -34,12 +35,22 @@ from ._validation import (check_int, check_min_length, check_positive, check_tau
                           tau_param, tau_span)
 from .calibration import record_noise, widen
 from .divergence import short_record
-from .neighbors import metric_code
+from .neighbors import build_tree, metric_code
 from .results import LN2, EstimateWarning, WolfResult
-from .rosenstein import _embed
+from .divergence import MIN_REFERENCES
+from .embed import embed_record
 from .theiler import default_theiler, mean_period
 
-__all__ = ["lyap_wolf", "MIN_MEMORY"]
+__all__ = ["lyap_wolf", "wolf_min_length", "MIN_MEMORY", "MIN_EVOLUTIONS"]
+
+#: Evolution steps (replacements) a record must hold at least.
+MIN_EVOLUTIONS = 20
+
+
+def wolf_min_length(*, dim: int, tau, evolve: int, theiler: int) -> int:
+    """Shortest series `lyap_wolf` accepts:
+    (dim-1)*tau + MIN_EVOLUTIONS*evolve + 2*(theiler+1) + divergence.MIN_REFERENCES."""
+    return (dim - 1) * tau_span(tau) + MIN_EVOLUTIONS * evolve + 2 * (theiler + 1) + MIN_REFERENCES
 
 #: Smallest log-log slope of final against initial separation accepted as exponential divergence.
 MIN_MEMORY = 0.5
@@ -85,7 +96,7 @@ def lyap_wolf(x, *, dim: int, tau: int = 1, dt: float = 1.0, evolve: int | None 
     tau = check_tau(tau, n_channels(x))
     dt = check_positive(dt, "dt")
     code = metric_code(metric)
-    raw, points, first, _ = _embed(x, dim, tau)
+    raw, points, first, _ = embed_record(x, dim=dim, tau=tau)
     n = raw.shape[0]
     auto = []
     if evolve is None:
@@ -111,12 +122,12 @@ def lyap_wolf(x, *, dim: int, tau: int = 1, dt: float = 1.0, evolve: int | None 
         raise ValueError(f"need 0 <= scale_min < scale_max, got {scale_min} and {scale_max}")
     max_angle = check_positive(max_angle, "max_angle")
     n_candidates = check_int(n_candidates, "n_candidates", minimum=1)
-    need = (dim - 1) * tau_span(tau) + 20 * evolve + 2 * (theiler + 1) + 20
+    need = wolf_min_length(dim=dim, tau=tau, evolve=evolve, theiler=theiler)
     check_min_length(n, need, f"dim={dim}, tau={tau}, evolve={evolve}, theiler={theiler} "
-                     "(20 evolution steps)", "use a longer record or lower evolve, dim or tau")
+                     f"({MIN_EVOLUTIONS} evolution steps)", "use a longer record or lower evolve, dim or tau")
     m = points.shape[0]
     n_usable = m - evolve
-    tree = _kernels.kdtree_build(np.ascontiguousarray(points[:n_usable]), 16)
+    tree = build_tree(np.ascontiguousarray(points[:n_usable]))
     log_ratio, flag, refs, d0 = _kernels.wolf_fet(points, n_usable, *tree, theiler, code, evolve,
                                                   scale_min, scale_max, max_angle, n_candidates)
     ok = np.isfinite(log_ratio)

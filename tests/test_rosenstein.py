@@ -124,10 +124,10 @@ def test_delay_series_path_equals_row_interpolation(metric):
     """The kernels interpolate a scalar series once per pair (delay vectors read from it) or,
     for several channels (empty xs), the rows at every step: the same numbers either way."""
     from nolds_sc import _kernels
-    from nolds_sc.rosenstein import _embed
+    from nolds_sc.embed import embed_record
 
     x = datasets.rossler(6000, random_state=2)[:, 0]
-    _, pts, _, xs = _embed(x, 4, 15)
+    _, pts, _, xs = embed_record(x, dim=4, tau=15)
     steps = 200
     n_ref = pts.shape[0] - steps
     tree = _kernels.kdtree_build(pts[:n_ref], 16)
@@ -148,10 +148,11 @@ def test_delay_series_path_equals_row_interpolation(metric):
 def test_half_curves_over_the_fit_range_only_are_the_same_numbers(statistic, subsample):
     """The half-record curves are computed only over the fit range k = a..b (the pair at step
     k is the pair shifted by a at step k - a): bit for bit the values of the whole curves."""
-    from nolds_sc.rosenstein import _embed, _half_curves
+    from nolds_sc.embed import embed_record
+    from nolds_sc.rosenstein import _half_curves
 
     x = datasets.lorenz(4000, dt=0.01, random_state=5)[:, 0]
-    _, pts, _, xs = _embed(x, 4, 10)
+    _, pts, _, xs = embed_record(x, dim=4, tau=10)
     a, b = 37, 160
     for channels in (xs, np.empty(0)):
         whole = _half_curves(pts, 40, b, 0, statistic, subsample, channels, 10)
