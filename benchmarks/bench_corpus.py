@@ -14,6 +14,9 @@ Run by hand (2 worker processes; the machine has 2 cores):
     python benchmarks/bench_corpus.py rerun --noise-below 0.01 --lengths 10000 40000
                                                   # after a change that acts only on records with a
                                                   # noise estimate below 1 % (Rosenstein's statistic)
+    python benchmarks/bench_corpus.py rerun --errors
+                                                  # after a change that acts only where an
+                                                  # estimator raised (a row "error")
 
 Records (benchmarks/corpus/systems.py, System.record): the first coordinate; 10^4, 4x10^4 and
 10^5 samples; flows at 25, 35, 50, 70 or 100 samples per mean period (assigned to the systems in
@@ -287,7 +290,14 @@ def cmd_rerun(args):
         methods.setdefault((r["n"], r["noise"]), set()).add(r["method"])
     if args.lengths:
         stored = {k: v for k, v in stored.items() if k[1] in args.lengths}
-    if args.noise_below is not None:
+    if args.errors:
+        # a change that acts only where an estimator raised before (the record's rows say
+        # "error"): every other record's rows stand
+        bad = {(r["system"], r["n"], r["spp"], r["noise"], r["seed"]) for r in rows
+               if r["divergence"] == "error"}
+        changed = [k for k in sorted(stored) if k in bad]
+        print(f"{len(changed)} of {len(stored)} records have a row that raised", flush=True)
+    elif args.noise_below is not None:
         # a change that acts only on records whose noise estimate is below a level (Rosenstein's
         # statistic="auto"): the estimate stored with the rows is the one the estimators compute
         est = {(r["system"], r["n"], r["spp"], r["noise"], r["seed"]): r["noise_est"] for r in rows}
@@ -377,6 +387,9 @@ def main(argv=None):
     f.add_argument("--noise-below", type=float, default=None,
                    help="re-run the records whose stored noise estimate is below this (or "
                    "missing) instead of those with a new embedding")
+    f.add_argument("--errors", action="store_true",
+                   help="re-run the records with a row that raised (divergence 'error') instead "
+                   "of those with a new embedding")
     args = ap.parse_args(argv)
     from benchmarks.corpus import page  # the tables and the page
 

@@ -5,12 +5,13 @@ still_rising       whether following the neighbours longer would show more of th
 classify_curve     what a curve without a scaling region shows (bounded, immediate, ...)
 half_slopes        slopes of the two half-record curves over a fit range
 assemble_result    fit range, fit, interval and warnings of a curve -> LyapunovResult
-short_record       a result whose record spans too few Lyapunov times -> "not determined"
+fit_windows        max_steps checked against the record; an automatic start too long for it is
+                   cut, and the result will be "not determined" (verdicts.too_short_for_windows)
 curve_min_length, auto_steps_cap   the shortest record for a curve; the automatic search's cap
-stalled            a result whose curve stops rising far below saturation after its straight
-                   part -> "not determined"
-not_determined     a result with its exponent NaN and the reason (short_record's, the CLI's
-                   contradicted cross-check)
+default_windows, check_fit_range   the automatic Theiler window and max_steps start; a user's range
+
+The rules that turn an estimate into "not determined" (short_record, stalled, not_determined,
+too_short_for_windows) are in `nolds_sc.verdicts`, importable from here too.
 
 The interval of `assemble_result` combines (in quadrature, per side) the block bootstrap over
 reference points and the spread of slopes when the ends of the fit window move by about 10 %;
@@ -42,6 +43,10 @@ from .results import (
     LyapunovResult,
     NoScalingRegionWarning,
 )
+# the verdicts, importable from here as before they had a module of their own
+from .verdicts import (MIN_LYAPUNOV_TIMES, STALL_FRACTION, STALL_MIN_GAP,  # noqa: F401
+                       lyapunov_times, not_determined, short_record, short_record_message,
+                       stall_message, stalled, too_short_for_windows)
 
 #: A curve whose second half still rises by this much (nats) is followed further.
 STILL_RISING_NATS = 0.1
@@ -51,129 +56,10 @@ MIN_REFERENCES = 20
 #: Upper limit of the automatic max_steps search.
 MAX_AUTO_STEPS = 20_000
 
-#: An exponent is reported only from a record that spans at least this many e-folding times
-#: of the estimate (exponent x record duration). On the validation corpus every noise-free
-#: Rosenstein estimate from a record of fewer than 30 such times was 0.4-0.7x the reference
-#: (or from a system whose reference did not converge), every one from 50 or more within
-#: 0.8-1.25x (docs/validation.md): a record that short holds too few close returns, and the
-#: neighbours found are not close enough for the divergence to be followed.
-MIN_LYAPUNOV_TIMES = 50
-
-#: After its straight part an exponentially diverging curve goes on rising to the saturation
-#: level. A curve that, with room to do so (at least STALL_MIN_GAP = 1 nat below saturation and
-#: enough steps for its slope to get there), rises by less than this fraction of that way is
-#: "stalled": what was fitted is the separation of a small
-#: component that saturates at its own amplitude (a small chaotic oscillation riding on a large
-#: regular motion, as the rod's bending on the crank kinematics of the slider-crank records), or
-#: a transient, not the divergence of the motion. On the validation corpus (Rosenstein and Kantz
-#: numbers from 10^4 and 4x10^4 noise-free samples and 4x10^4 with 5 % noise, those with room to
-#: judge, benchmarks/bench_stall.py) two were below 0.3: Kantz's 0.010 on ForcedBrusselator, a
-#: quasi-periodic flow (reference exponent 0), and Rosenstein's 0.022 on SprottK with 5 % noise
-#: (reference 0.037); the next smallest were 0.34 (Rosenstein, ForcedBrusselator), 0.38 (with
-#: noise) and 0.43 (noise-free, chaotic). On the shipped slider-crank records it is 0.12 and
-#: 0.21, with Rosenstein numbers a tenth and a third of the model's exponent (docs/validation.md,
-#: docs/reproduction.md).
-STALL_FRACTION = 0.3
-STALL_MIN_GAP = 1.0
-
 __all__ = ["saturation_level", "still_rising", "classify_curve", "half_slopes", "assemble_result",
            "default_windows", "check_fit_range", "curve_min_length", "auto_steps_cap",
-           "MIN_REFERENCES", "MAX_AUTO_STEPS", "bounded_min_steps", "short_record", "stalled", "stall_message",
-           "BOUNDED_MIN_PERIODS", "MIN_LYAPUNOV_TIMES", "STALL_FRACTION", "STALL_MIN_GAP"]
-
-
-def lyapunov_times(exponent: float, n_samples: int, dt: float) -> float:
-    """How many e-folding times of `exponent` (per time unit) a record of n_samples spans."""
-    return float(exponent) * int(n_samples) * float(dt)
-
-
-def short_record_message(exponent: float, lower: float, n_samples: int, dt: float) -> str | None:
-    """The reason a positive exponent (95 % interval above `lower`) is not trusted from this
-    record, or None. An estimate whose interval reaches zero is left alone: it already says
-    "consistent with no divergence" (a periodic record gives Wolf such an estimate)."""
-    import math
-
-    span = lyapunov_times(exponent, n_samples, dt)
-    if not (math.isfinite(span) and 0 < span < MIN_LYAPUNOV_TIMES and lower > 0):
-        return None
-    return (f"the record spans only {span:.0f} Lyapunov times (e-folding times of the estimate "
-            f"{exponent:.4g} per time unit); an exponent needs at least {MIN_LYAPUNOV_TIMES}: not "
-            f"determined; a record about {math.ceil(MIN_LYAPUNOV_TIMES / span)}x longer (same "
-            "sampling) would do")
-
-
-def short_record(result):
-    """`result` (a LyapunovResult or WolfResult) with its exponent NaN and the reason, when its
-    record spans fewer than MIN_LYAPUNOV_TIMES e-folding times of the estimate and its interval
-    excludes zero; else unchanged.
-    Applies to automatically fitted estimates of exponential divergence only (a "bounded" curve
-    has no e-folding time, a user's fit range is the user's)."""
-    if getattr(result, "divergence", "exponential") != "exponential":
-        return result
-    if getattr(getattr(result, "fit", None), "chosen", "auto") == "user":
-        return result
-    msg = short_record_message(result.exponent, result.ci95[0], result.n_samples, result.params["dt"])
-    if msg is None:
-        return result
-    _warnings.warn(msg, NoScalingRegionWarning, stacklevel=3)
-    return not_determined(result, msg, "short-record")
-
-
-def stall_message(result) -> str | None:
-    """Why an automatically fitted exponential curve is not trusted because it stalls after its
-    straight part (`STALL_FRACTION`), or None."""
-    fit, curve = getattr(result, "fit", None), getattr(result, "curve", None)
-    if fit is None or curve is None or fit.range is None or fit.chosen != "auto":
-        return None
-    y = np.asarray(curve.log_divergence, dtype=float)
-    sat, slope = float(curve.saturation_level), float(fit.slope)
-    b = int(fit.range[1])
-    if not (np.isfinite(sat) and np.isfinite(slope) and slope > 0 and b < y.size - 1
-            and np.isfinite(y[b])):
-        return None
-    gap = sat - y[b]
-    room = y.size - 1 - b
-    if gap < STALL_MIN_GAP or slope * room < gap:
-        return None  # near saturation already, or not followed far enough to tell
-    after = float(np.nanmax(y[b:]) - y[b])
-    if after >= STALL_FRACTION * gap:
-        return None
-    dt = float(result.params["dt"])
-    return (f"the divergence curve stalls after its straight part (k = {fit.range[0]}..{b}, slope "
-            f"{slope / dt:.4g} per time unit): it ends {gap:.1f} nats below the saturation level, and "
-            f"in the {room} steps after it, in which that slope would have reached saturation, it "
-            f"rises by only {after:.2f} nats; the fitted part is the separation of a small component "
-            "that saturates at its own amplitude (e.g. a small chaotic oscillation on a large regular "
-            "motion) or a transient, not the divergence of the whole motion: not determined. A "
-            "record of that component alone, or one whose neighbours are much closer (far longer), "
-            "may determine it; --fit forces a fit")
-
-
-def stalled(result):
-    """`result` with its exponent NaN and the reason (divergence "stalled") when its curve stalls
-    far below saturation after the automatically found straight part (`stall_message`); else
-    unchanged. Applies to "exponential" curves only."""
-    if getattr(result, "divergence", "exponential") != "exponential":
-        return result
-    msg = stall_message(result)
-    if msg is None:
-        return result
-    _warnings.warn(msg, NoScalingRegionWarning, stacklevel=3)
-    return not_determined(result, msg, "stalled")
-
-
-def not_determined(result, reason: str, divergence: str):
-    """`result` (a LyapunovResult or WolfResult) with its exponent and interval NaN, `reason`
-    first among its warnings and (where it has one) its divergence label set to `divergence`;
-    the curve, the fit and the parameters are kept for the diagnosis."""
-    import dataclasses
-
-    nan = float("nan")
-    changes = dict(exponent=nan, exponent_per_sample=nan, exponent_bits=nan, ci95=(nan, nan),
-                   warnings=(reason,) + tuple(result.warnings))
-    if hasattr(result, "divergence"):
-        changes["divergence"] = divergence
-    return dataclasses.replace(result, **changes)
+           "fit_windows", "MIN_AUTO_STEPS", "MIN_REFERENCES", "MAX_AUTO_STEPS", "bounded_min_steps",
+           "BOUNDED_MIN_PERIODS"]
 
 
 def curve_min_length(*, dim: int, tau, theiler: int, max_steps: int) -> int:
@@ -186,6 +72,46 @@ def auto_steps_cap(n_vectors: int, theiler: int) -> int:
     """Largest max_steps the automatic search doubles to on `n_vectors` delay vectors: it keeps
     at least half of them as reference points, and MAX_AUTO_STEPS at most."""
     return min(n_vectors // 2, n_vectors - 2 * (theiler + 1) - MIN_REFERENCES, MAX_AUTO_STEPS)
+
+
+#: The automatic max_steps is never cut below this many steps to fit a short record.
+MIN_AUTO_STEPS = 20
+
+
+def fit_windows(n: int, n_vectors: int, *, dim: int, tau, theiler: int, steps: int,
+                can_cut: bool, what: str, fix: str) -> tuple[int, str | None]:
+    """(steps, reason): the curve's max_steps checked against a record of n samples and
+    n_vectors delay vectors.
+
+    A record too short for a max_steps, a fit range or a Theiler window the caller gave raises
+    (`check_min_length`, naming the fix). A record too short for the automatic start of the
+    max_steps search (`can_cut`: max_steps automatic, no fit range), which is 5 Theiler
+    windows (`default_windows`), is not an error: it spans fewer than about 8 decorrelation
+    times, too few for independent reference points, and the answer is "not determined". The
+    steps are then cut to what the record allows (`auto_steps_cap`, at least MIN_AUTO_STEPS),
+    the curve is still computed for the diagnosis, and `reason` (otherwise None) says why and
+    what record would do; `too_short_for_windows` applies it to the result."""
+    import math
+
+    from ._validation import check_min_length
+
+    need = curve_min_length(dim=dim, tau=tau, theiler=theiler, max_steps=steps)
+    cap = auto_steps_cap(n_vectors, theiler)
+    if n >= need or not can_cut or cap < MIN_AUTO_STEPS:
+        check_min_length(n, need, what, fix)
+        return steps, None
+    n_ref = n_vectors - cap
+    reason = (f"not determined: the record ({n:,} samples) is too short for its Theiler window of "
+              f"{theiler:,} samples (the decorrelation time, chosen automatically or given; the record "
+              f"spans {n / (theiler + 1):.1f} of them): the automatic divergence curve follows "
+              f"neighbours for 5 windows ({steps:,} steps) and needs at least {need:,} samples. The "
+              f"curve shown was followed for only {cap:,} steps from {n_ref / (theiler + 1):.1f} "
+              "windows of reference points, too few independent neighbours for an exponent. The "
+              f"automatic curve needs a record at least {math.ceil(need / n * 10) / 10:.1f}x as long "
+              "(same sampling; a longer one gives more independent references and a firmer "
+              "estimate); or give a smaller theiler, if the autocorrelation overstates how long "
+              "the motion stays correlated")
+    return cap, reason
 
 
 def default_windows(first, n, theiler, max_steps, auto):

@@ -30,11 +30,12 @@ import warnings as _warnings
 import numpy as np
 
 from . import _kernels
-from ._validation import (as_rng, check_int, check_min_length, check_positive, check_tau,
+from ._validation import (as_rng, check_int, check_positive, check_tau,
                           n_channels, tau_param)
 from .divergence import (MIN_REFERENCES, assemble_result, auto_steps_cap, bounded_min_steps,
-                         check_fit_range, curve_min_length, default_windows, saturation_level,
-                         short_record, stalled, still_rising)
+                         check_fit_range, curve_min_length, default_windows, fit_windows,
+                         saturation_level, still_rising)
+from .verdicts import short_record, stalled, too_short_for_windows
 from .embed import embed_record
 from .calibration import record_noise, widen
 from .fit import MeanBlocks
@@ -77,7 +78,9 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
     theiler : int or None
         Theiler window (samples); None: `default_theiler`.
     max_steps : int or None
-        Steps k to follow; None doubles from 5 mean periods until the curves saturate.
+        Steps k to follow; None doubles from max(20, 5 * theiler, 5 mean periods) until the
+        curves saturate; a record too short for that start is "not determined" (as in
+        `lyap_rosenstein`), not an error.
     max_neighbors : int
         At most this many (nearest) neighbours per neighbourhood.
     n_refs : int
@@ -112,8 +115,9 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
     fit_range, steps = check_fit_range(fit_range, steps, max_steps)
     what = (f"dim={dim}, tau={tau}, max_steps={steps}{' (automatic)' if 'max_steps' in auto else ''}, "
             f"theiler={theiler}")
-    check_min_length(n, curve_min_length(dim=dim, tau=tau, theiler=theiler, max_steps=steps),
-                     what, "use a longer record or lower dim, tau, max_steps or theiler")
+    steps, too_short = fit_windows(n, points.shape[0], dim=dim, tau=tau, theiler=theiler,
+                                   steps=steps, can_cut="max_steps" in auto and fit_range is None,
+                                   what=what, fix="use a longer record or lower dim, tau, max_steps or theiler")
     sat = saturation_level(points, theiler, code, rng)
     m = points.shape[0]
     cap = auto_steps_cap(m, theiler)
@@ -165,7 +169,8 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
         warn.append("no radius gives a scaling region: " + (rep.warnings[0] if rep.warnings else
                                                             "no exponent can be estimated"))
         _warn_all(warn, rep.warnings, emitted[mid], tail)
-        return dataclasses.replace(rep, by_radius=table, warnings=tuple(warn) + rep.warnings + tail)
+        return too_short_for_windows(dataclasses.replace(
+            rep, by_radius=table, warnings=tuple(warn) + rep.warnings + tail), too_short)
     exps = np.array([per_radius[i][1].exponent for i in good])
     order = np.argsort(exps)
     # the median radius (the lower of the two middle ones for an even count): the exponent is
@@ -184,9 +189,9 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
         warn.append(f"the exponent depends on the radius ({exps.min():.4g} to {exps.max():.4g} per "
                     "time unit): the scaling is not clean; see by_radius")
     _warn_all(warn, rep.warnings, emitted[pick], tail)
-    return short_record(stalled(dataclasses.replace(
+    return too_short_for_windows(short_record(stalled(dataclasses.replace(
         rep, exponent=lam, exponent_per_sample=lam * dt, exponent_bits=lam / LN2, ci95=(lo, hi),
-        by_radius=table, params=params, warnings=tuple(warn) + rep.warnings + tail)))
+        by_radius=table, params=params, warnings=tuple(warn) + rep.warnings + tail))), too_short)
 
 
 def _fit_each_radius(radii, blocks, curves, sat, **kw):

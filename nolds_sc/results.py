@@ -147,11 +147,12 @@ class LyapunovResult(Result):
         (growth that is not exponential: red noise, quasi-periodic drift), ``"early"`` (the
         only straight part lies within the embedding window (dim-1)*tau, where the slope is not
         the exponent), ``"flat-short"`` (flat, but over fewer than 20 mean periods: neither an
-        exponent nor "bounded" can be claimed), ``"short-record"`` (exponential, but the record
-        spans fewer than `divergence.MIN_LYAPUNOV_TIMES` e-folding times of the estimate: not
-        determined), ``"stalled"`` (exponential, but after the straight part the curve stops rising far
+        exponent nor "bounded" can be claimed), ``"short-record"`` (not determined: exponential, but
+        the record spans fewer than `verdicts.MIN_LYAPUNOV_TIMES` e-folding times of the
+        estimate; or the record is too short for the automatic windows, fewer than about 8
+        Theiler windows, `divergence.fit_windows`), ``"stalled"`` (exponential, but after the straight part the curve stops rising far
         below saturation: the fit followed a small component, not the whole motion; not
-        determined, `divergence.STALL_FRACTION`), ``"contradicted"`` (the CLI's cross-check) or
+        determined, `verdicts.STALL_FRACTION`), ``"contradicted"`` (the CLI's cross-check) or
         ``"user-range"``.
     curve : DivergenceCurve
         The diagnostic curve the exponent was read from.

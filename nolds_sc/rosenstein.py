@@ -25,12 +25,13 @@ import numpy as np
 
 from . import _kernels
 from .calibration import NOISE_WARN, record_noise
-from ._validation import (as_rng, check_int, check_min_length, check_positive,
+from ._validation import (as_rng, check_int, check_positive,
                           check_tau, n_channels, tau_param, tau_span)
 from .embed import embed_record
 from .divergence import (MAX_AUTO_STEPS, MIN_REFERENCES, assemble_result, auto_steps_cap,  # noqa: F401
                          bounded_min_steps, check_fit_range, curve_min_length, default_windows,
-                         saturation_level, short_record, stalled, still_rising)
+                         fit_windows, saturation_level, still_rising)
+from .verdicts import short_record, stalled, too_short_for_windows
 from .fit import MeanBlocks, MedianBlocks
 from .neighbors import metric_code, nearest_theiler
 from .results import LyapunovResult
@@ -155,7 +156,9 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
     max_steps : int or None
         Number of steps k the neighbours are followed. None doubles from max(20, 5 * theiler,
         5 mean periods) until the curve saturates or stays flat (at most 20,000 steps or what the
-        data allow).
+        data allow). A record too short for that start (fewer than about 8 Theiler windows) is
+        not an error: the curve is followed as far as the record allows and the result is "not
+        determined" (``divergence="short-record"``) with the length that would do.
     fit_range : (int, int) or None
         Inclusive range of k to fit. None lets the scaling-region detector choose.
     metric : {"euclidean", "chebyshev"}
@@ -219,7 +222,8 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
     Raises
     ------
     ValueError
-        Series too short (below `rosenstein_min_length`), NaN/inf in the data, bad parameters.
+        Series too short (below `rosenstein_min_length`) for a max_steps, theiler or fit range
+        given, NaN/inf in the data, bad parameters.
 
     Notes
     -----
@@ -261,8 +265,9 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
     fit_range, steps = check_fit_range(fit_range, steps, max_steps)
     what = (f"dim={dim}, tau={tau}, max_steps={steps}{' (automatic)' if 'max_steps' in auto else ''}, "
             f"theiler={theiler}{' (automatic)' if 'theiler' in auto else ''}")
-    check_min_length(n, curve_min_length(dim=dim, tau=tau, theiler=theiler, max_steps=steps),
-                     what, "use a longer record or lower dim, tau, max_steps or theiler")
+    steps, too_short = fit_windows(n, points.shape[0], dim=dim, tau=tau, theiler=theiler,
+                                   steps=steps, can_cut="max_steps" in auto and fit_range is None,
+                                   what=what, fix="use a longer record or lower dim, tau, max_steps or theiler")
     noise, noise_msg = record_noise(raw, theiler)
     fallback = False
     if statistic == "auto":
@@ -294,7 +299,7 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
                 "(the upper tail of the pairs saturates early and bends it); the median curve, "
                 "robust to that, has a scaling region after it and gives the estimate",)
                 + tuple(again.warnings))
-    return short_record(stalled(result))
+    return too_short_for_windows(short_record(stalled(result)), too_short)
 
 
 def _curve_and_fit(*, statistic, points, raw, first, xs, dim, tau, theiler, steps, code, subsample,

@@ -34,7 +34,7 @@ from . import _kernels
 from ._validation import (check_int, check_min_length, check_positive, check_tau, n_channels,
                           tau_param, tau_span)
 from .calibration import record_noise, widen
-from .divergence import short_record
+from .verdicts import short_record
 from .neighbors import build_tree, metric_code
 from .results import LN2, EstimateWarning, WolfResult
 from .divergence import MIN_REFERENCES

@@ -210,8 +210,11 @@ POSITIONAL_OK = {
     # the core layer's internal machinery (used by the estimators, documented, not user API)
     **{f"divergence.{f}": "internal" for f in ("assemble_result", "auto_steps_cap",
                                                  "check_fit_range", "classify_curve",
-                                                 "default_windows", "half_slopes",
-                                                 "saturation_level", "still_rising")},
+                                                 "default_windows", "fit_windows",
+                                                 "half_slopes", "saturation_level",
+                                                 "still_rising")},
+    **{f"verdicts.{f}": "internal" for f in ("lyapunov_times", "not_determined",
+                                               "short_record_message", "too_short_for_windows")},
     **{f"neighbors.{f}": "internal" for f in ("build_tree", "nearest_theiler", "knn_theiler")},
     **{f"fit.{f}": "internal" for f in ("combine_interval", "window_sensitivity", "window_stats")},
     **{f"calibration.{f}": "internal" for f in ("record_noise", "systematic", "widen",

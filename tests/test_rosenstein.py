@@ -464,6 +464,38 @@ def test_lorenz_record_of_30_lyapunov_times_is_not_determined():
     assert long.divergence == "exponential" and math.isfinite(long.exponent)
 
 
+@pytest.mark.parametrize("estimator", ["rosenstein", "kantz"])
+def test_record_too_short_for_its_automatic_windows_is_not_determined(estimator):
+    # Lorenz at dt = 0.002: the mean period (about 0.7 time units) is ~300 samples and the
+    # automatic Theiler window ~600; 4,000 samples span fewer than 7 such windows, while the
+    # automatic curve starts at 5 windows of steps plus 2 windows of references. Before, this
+    # raised "series too short"; now the curve is cut to what the record holds, shown, and the
+    # answer is "not determined" with the length that would do.
+    from nolds_sc import lyap_kantz
+    from nolds_sc.divergence import curve_min_length
+
+    fn = lyap_rosenstein if estimator == "rosenstein" else lyap_kantz
+    x = datasets.lorenz(4000, dt=0.002, random_state=0)[:, 0]
+    with pytest.warns(NoScalingRegionWarning, match="too short for its Theiler window"):
+        res = fn(x, dim=3, tau=40, dt=0.002)
+    assert math.isnan(res.exponent) and all(math.isnan(v) for v in res.ci95)
+    assert res.divergence == "short-record"
+    assert res.warnings[0].startswith("not determined: the record (4,000 samples)")
+    theiler, steps = res.params["theiler"], res.params["max_steps"]
+    assert "max_steps" in res.params["auto"] and "theiler" in res.params["auto"]
+    need = curve_min_length(dim=3, tau=40, theiler=theiler, max_steps=5 * theiler)
+    assert need > 4000 and f"needs at least {need:,} samples" in res.warnings[0]
+    # the curve shown is the longest the record holds with half of the vectors as references
+    m = 4000 - 2 * 40
+    assert steps == min(m // 2, m - 2 * (theiler + 1) - 20) and len(res.curve.log_divergence) == steps + 1
+    # a max_steps the user gives is still checked as given
+    with pytest.raises(ValueError, match="needs at least"):
+        fn(x, dim=3, tau=40, dt=0.002, max_steps=5 * theiler)
+    # a Theiler window the record can hold gives the usual analysis (no such warning)
+    ok = fn(x, dim=3, tau=40, dt=0.002, theiler=100)
+    assert not any("too short for its Theiler window" in w for w in ok.warnings)
+
+
 def _curve_result(y, sat):
     """A LyapunovResult fitted automatically to the curve y (no bootstrap), for the rule tests."""
     from nolds_sc.divergence import assemble_result

@@ -35,8 +35,8 @@ def _lyap_text(res, ts, emb, extra=(), surr_line=None) -> str:
         lines.append(f"             {_fmt(res.exponent_per_sample)} nats per sample, "
                      f"{_fmt(res.exponent_bits)} bits per time unit")
     elif res.divergence == "short-record":
-        lines.append("  exponent   not determined: the record is too short for the exponent its curve "
-                     "shows; see the warnings")
+        lines.append("  exponent   not determined: the record is too short (for the exponent its "
+                     "curve shows, or for its Theiler window); see the warnings")
     elif res.divergence == "stalled":
         lines.append("  exponent   not determined: the curve stalls far below saturation after its straight "
                      "part; see the warnings")
@@ -117,7 +117,7 @@ def _cmd_lyap(args) -> int:
             if cross else f"{args.method.capitalize()}"))
         if cross:  # the same Rosenstein estimate, with Kantz and the spectrum beside it
             from ..consensus import contradiction, lyap_consensus
-            from ..divergence import not_determined
+            from ..verdicts import not_determined
 
             check = lyap_consensus(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt,
                                    theiler=emb.theiler, members=CROSS_CHECK_MEMBERS,

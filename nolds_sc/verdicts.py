@@ -1,0 +1,151 @@
+"""When a divergence estimate is "not determined": the rules that replace a number by NaN and
+the reason, shared by Rosenstein, Kantz and Wolf.
+
+short_record           the record spans too few Lyapunov times of the estimate (MIN_LYAPUNOV_TIMES)
+stalled                the curve stops rising far below saturation after its straight part
+too_short_for_windows  the record is too short for its automatic windows (divergence.fit_windows)
+not_determined         a result with its exponent NaN and the reason first among its warnings
+                       (the three rules above, the CLI's contradicted cross-check)
+
+Each rule keeps the curve, the fit and the parameters for the diagnosis, warns once (with the
+estimator's caller as the warning's location) and records the reason in the result.
+"""
+from __future__ import annotations
+
+import warnings as _warnings
+
+import numpy as np
+
+from .results import NoScalingRegionWarning
+
+__all__ = ["short_record", "short_record_message", "stalled", "stall_message",
+           "too_short_for_windows", "not_determined", "lyapunov_times", "MIN_LYAPUNOV_TIMES",
+           "STALL_FRACTION", "STALL_MIN_GAP"]
+
+#: An exponent is reported only from a record that spans at least this many e-folding times
+#: of the estimate (exponent x record duration). On the validation corpus every noise-free
+#: Rosenstein estimate from a record of fewer than 30 such times was 0.4-0.7x the reference
+#: (or from a system whose reference did not converge), every one from 50 or more within
+#: 0.8-1.25x (docs/validation.md): a record that short holds too few close returns, and the
+#: neighbours found are not close enough for the divergence to be followed.
+MIN_LYAPUNOV_TIMES = 50
+
+#: After its straight part an exponentially diverging curve goes on rising to the saturation
+#: level. A curve that, with room to do so (at least STALL_MIN_GAP = 1 nat below saturation and
+#: enough steps for its slope to get there), rises by less than this fraction of that way is
+#: "stalled": what was fitted is the separation of a small
+#: component that saturates at its own amplitude (a small chaotic oscillation riding on a large
+#: regular motion, as the rod's bending on the crank kinematics of the slider-crank records), or
+#: a transient, not the divergence of the motion. On the validation corpus (Rosenstein and Kantz
+#: numbers from 10^4 and 4x10^4 noise-free samples and 4x10^4 with 5 % noise, those with room to
+#: judge, benchmarks/bench_stall.py) two were below 0.3: Kantz's 0.010 on ForcedBrusselator, a
+#: quasi-periodic flow (reference exponent 0), and Rosenstein's 0.022 on SprottK with 5 % noise
+#: (reference 0.037); the next smallest were 0.34 (Rosenstein, ForcedBrusselator), 0.38 (with
+#: noise) and 0.43 (noise-free, chaotic). On the shipped slider-crank records it is 0.12 and
+#: 0.21, with Rosenstein numbers a tenth and a third of the model's exponent (docs/validation.md,
+#: docs/reproduction.md).
+STALL_FRACTION = 0.3
+STALL_MIN_GAP = 1.0
+
+
+def lyapunov_times(exponent: float, n_samples: int, dt: float) -> float:
+    """How many e-folding times of `exponent` (per time unit) a record of n_samples spans."""
+    return float(exponent) * int(n_samples) * float(dt)
+
+
+def short_record_message(exponent: float, lower: float, n_samples: int, dt: float) -> str | None:
+    """The reason a positive exponent (95 % interval above `lower`) is not trusted from this
+    record, or None. An estimate whose interval reaches zero is left alone: it already says
+    "consistent with no divergence" (a periodic record gives Wolf such an estimate)."""
+    import math
+
+    span = lyapunov_times(exponent, n_samples, dt)
+    if not (math.isfinite(span) and 0 < span < MIN_LYAPUNOV_TIMES and lower > 0):
+        return None
+    return (f"the record spans only {span:.0f} Lyapunov times (e-folding times of the estimate "
+            f"{exponent:.4g} per time unit); an exponent needs at least {MIN_LYAPUNOV_TIMES}: not "
+            f"determined; a record about {math.ceil(MIN_LYAPUNOV_TIMES / span)}x longer (same "
+            "sampling) would do")
+
+
+def short_record(result):
+    """`result` (a LyapunovResult or WolfResult) with its exponent NaN and the reason, when its
+    record spans fewer than MIN_LYAPUNOV_TIMES e-folding times of the estimate and its interval
+    excludes zero; else unchanged.
+    Applies to automatically fitted estimates of exponential divergence only (a "bounded" curve
+    has no e-folding time, a user's fit range is the user's)."""
+    if getattr(result, "divergence", "exponential") != "exponential":
+        return result
+    if getattr(getattr(result, "fit", None), "chosen", "auto") == "user":
+        return result
+    msg = short_record_message(result.exponent, result.ci95[0], result.n_samples, result.params["dt"])
+    if msg is None:
+        return result
+    _warnings.warn(msg, NoScalingRegionWarning, stacklevel=3)
+    return not_determined(result, msg, "short-record")
+
+
+def stall_message(result) -> str | None:
+    """Why an automatically fitted exponential curve is not trusted because it stalls after its
+    straight part (`STALL_FRACTION`), or None."""
+    fit, curve = getattr(result, "fit", None), getattr(result, "curve", None)
+    if fit is None or curve is None or fit.range is None or fit.chosen != "auto":
+        return None
+    y = np.asarray(curve.log_divergence, dtype=float)
+    sat, slope = float(curve.saturation_level), float(fit.slope)
+    b = int(fit.range[1])
+    if not (np.isfinite(sat) and np.isfinite(slope) and slope > 0 and b < y.size - 1
+            and np.isfinite(y[b])):
+        return None
+    gap = sat - y[b]
+    room = y.size - 1 - b
+    if gap < STALL_MIN_GAP or slope * room < gap:
+        return None  # near saturation already, or not followed far enough to tell
+    after = float(np.nanmax(y[b:]) - y[b])
+    if after >= STALL_FRACTION * gap:
+        return None
+    dt = float(result.params["dt"])
+    return (f"the divergence curve stalls after its straight part (k = {fit.range[0]}..{b}, slope "
+            f"{slope / dt:.4g} per time unit): it ends {gap:.1f} nats below the saturation level, and "
+            f"in the {room} steps after it, in which that slope would have reached saturation, it "
+            f"rises by only {after:.2f} nats; the fitted part is the separation of a small component "
+            "that saturates at its own amplitude (e.g. a small chaotic oscillation on a large regular "
+            "motion) or a transient, not the divergence of the whole motion: not determined. A "
+            "record of that component alone, or one whose neighbours are much closer (far longer), "
+            "may determine it; --fit forces a fit")
+
+
+def stalled(result):
+    """`result` with its exponent NaN and the reason (divergence "stalled") when its curve stalls
+    far below saturation after the automatically found straight part (`stall_message`); else
+    unchanged. Applies to "exponential" curves only."""
+    if getattr(result, "divergence", "exponential") != "exponential":
+        return result
+    msg = stall_message(result)
+    if msg is None:
+        return result
+    _warnings.warn(msg, NoScalingRegionWarning, stacklevel=3)
+    return not_determined(result, msg, "stalled")
+
+
+def not_determined(result, reason: str, divergence: str):
+    """`result` (a LyapunovResult or WolfResult) with its exponent and interval NaN, `reason`
+    first among its warnings and (where it has one) its divergence label set to `divergence`;
+    the curve, the fit and the parameters are kept for the diagnosis."""
+    import dataclasses
+
+    nan = float("nan")
+    changes = dict(exponent=nan, exponent_per_sample=nan, exponent_bits=nan, ci95=(nan, nan),
+                   warnings=(reason,) + tuple(result.warnings))
+    if hasattr(result, "divergence"):
+        changes["divergence"] = divergence
+    return dataclasses.replace(result, **changes)
+
+
+def too_short_for_windows(result, reason: str | None):
+    """`result` not determined ("short-record") with `reason` from `fit_windows`, warned once;
+    unchanged when reason is None."""
+    if reason is None:
+        return result
+    _warnings.warn(reason, NoScalingRegionWarning, stacklevel=3)
+    return not_determined(result, reason, "short-record")
