@@ -11,6 +11,7 @@ lyap_kantz         largest Lyapunov exponent, Kantz 1994 (nolds_sc.kantz)
 lyap_wolf          largest Lyapunov exponent, Wolf et al. 1985 (nolds_sc.wolf)
 lyap_spectrum      all exponents from local linear maps, spurious ones flagged (nolds_sc.spectrum_lyap)
 lyap_consensus     Rosenstein, Kantz and the spectrum cross-checked: a number only where they agree
+divergence_curve, fit_divergence   the curve alone, and the exponent read from a curve (nolds_sc.divergence)
 mutual_information, autocorrelation, select_delay     choosing the delay (nolds_sc.delay)
 false_nearest_neighbors, cao, select_dimension        choosing the dimension (nolds_sc.fnn)
 choose_embedding   delay, dimension and Theiler window at once (nolds_sc.selection)
@@ -53,6 +54,8 @@ _LAZY = {
     'lyap_wolf': 'wolf',
     'lyap_rosenstein': 'rosenstein',
     'refit_rosenstein': 'rosenstein',
+    'divergence_curve': 'divergence',
+    'fit_divergence': 'divergence',
     'rosenstein_min_length': 'rosenstein',
     'kantz_min_length': 'kantz',
     'wolf_min_length': 'wolf',
@@ -118,6 +121,8 @@ __all__ = [
     "lyap_consensus",
     "kaplan_yorke",
     "refit_rosenstein",
+    "divergence_curve",
+    "fit_divergence",
     "autocorrelation",
     "mutual_information",
     "select_delay",

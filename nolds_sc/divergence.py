@@ -1,5 +1,8 @@
 """Divergence curves shared by the exponent estimators (Rosenstein, Kantz).
 
+divergence_curve   the curve of a record alone (as lyap_rosenstein / lyap_kantz compute it)
+fit_divergence     an exponent read from a curve or refitted from a result: the decision alone
+
 saturation_level   mean ln distance of random pairs: where a divergence curve flattens
 still_rising       whether following the neighbours longer would show more of the curve
 classify_curve     what a curve without a scaling region shows (bounded, immediate, ...)
@@ -56,7 +59,7 @@ MIN_REFERENCES = 20
 #: Upper limit of the automatic max_steps search.
 MAX_AUTO_STEPS = 20_000
 
-__all__ = ["saturation_level", "still_rising", "classify_curve", "half_slopes", "assemble_result",
+__all__ = ["divergence_curve", "fit_divergence", "saturation_level", "still_rising", "classify_curve", "half_slopes", "assemble_result",
            "default_windows", "check_fit_range", "curve_min_length", "auto_steps_cap",
            "fit_windows", "MIN_AUTO_STEPS", "MIN_REFERENCES", "MAX_AUTO_STEPS", "bounded_min_steps",
            "BOUNDED_MIN_PERIODS"]
@@ -387,3 +390,108 @@ def assemble_result(y, cnt, sat, *, dt, fit_range, n_boot, rng, detector, params
         fit=fit, params=params, n_points=int(n_points), n_samples=int(n_samples),
         half_exponents=(half[0] / dt, half[1] / dt), warnings=tuple(warn),
     )
+
+
+def divergence_curve(x, *, dim: int, tau=1, dt: float = 1.0, method: str = "rosenstein",
+                     **options) -> DivergenceCurve:
+    """The divergence curve of a record alone, without the decision read from it.
+
+    The curve `lyap_rosenstein` (``method="rosenstein"``) or `lyap_kantz` (``"kantz"``: the
+    curve of its median radius) computes with the same arguments (`options`: theiler,
+    max_steps, metric, statistic, subsample, radii, ...; the automatic max_steps search
+    included); no bootstrap and no half-record curves are computed. `fit_divergence` reads an
+    exponent from it (ChaosTools' split of `lyapunov_from_data` and `linear_region`).
+
+    Returns
+    -------
+    DivergenceCurve
+        steps k, time k * dt, ln-divergence, pair counts, saturation level, statistic.
+    """
+    import warnings
+
+    if method == "rosenstein":
+        from .rosenstein import lyap_rosenstein as est
+
+        options.setdefault("check_halves", False)
+    elif method == "kantz":
+        from .kantz import lyap_kantz as est
+    else:
+        raise ValueError(f"unknown method {method!r}; use 'rosenstein' or 'kantz'")
+    with warnings.catch_warnings():  # the warnings are about the fit, which is not returned
+        warnings.simplefilter("ignore", EstimateWarning)
+        res = est(x, dim=dim, tau=tau, dt=dt, n_boot=0, **options)
+    return res.curve
+
+
+def fit_divergence(curve, *, fit_range: tuple[int, int] | None = None, dt: float | None = None,
+                   dim: int = 1, tau=1, n_samples: int | None = None, method: str = "rosenstein",
+                   detector: dict | None = None) -> LyapunovResult:
+    """An exponent read from a divergence curve: the decision, apart from the curve.
+
+    Parameters
+    ----------
+    curve : DivergenceCurve or LyapunovResult
+        A curve (`divergence_curve`, or any ``result.curve``), or a Rosenstein or Kantz result,
+        whose curve, parameters and method label are used (the reported radius's curve for
+        Kantz; `by_radius` is kept).
+    fit_range : (int, int) or None
+        Inclusive range of k to fit; None runs the scaling-region detector (the one the
+        estimators use, with `detector` overrides) after the embedding window, and the
+        "not determined" rules of `nolds_sc.verdicts` (stall; too few Lyapunov times, when the
+        record length is known from a result).
+    dt : float or None
+        Sampling interval; None reads it from the curve (time / steps) or the result.
+    dim, tau : int
+        For a bare curve: the embedding of its delay vectors, whose window (dim - 1) * tau is
+        where a straight part is not the exponent (a result supplies its own).
+    n_samples : int or None
+        For a bare curve: the length of the record it came from, which the calibrated
+        systematic term and the Lyapunov-times rule depend on; None takes the curve's largest
+        pair count (the reference points, fewer than the samples: a wider term, a stricter
+        rule).
+    method : {"rosenstein", "kantz"}
+        The label of the result for a bare curve.
+
+    Returns
+    -------
+    LyapunovResult
+        As the estimators return it. The per-block data of the curve are not kept in a curve or
+        a result, so the interval reflects the sensitivity to the fit window only (plus, for an
+        automatic Rosenstein fit, the calibrated systematic term), not the bootstrap over
+        reference points.
+    """
+    import dataclasses
+
+    from ._validation import check_int, check_positive, check_tau
+
+    by_radius = ()
+    if isinstance(curve, LyapunovResult):
+        res = curve
+        c, params, n_points, n_samples = res.curve, dict(res.params), res.n_points, res.n_samples
+        method, by_radius = res.method, res.by_radius
+        noise = float(params.get("noise_fraction", float("nan")))
+    elif isinstance(curve, DivergenceCurve):
+        c, n_points, noise = curve, int(np.max(curve.counts, initial=0)), float("nan")
+        n_samples = n_points if n_samples is None else check_int(n_samples, "n_samples", minimum=1)
+        steps, time = np.asarray(c.steps), np.asarray(c.time)
+        d = dt if dt is not None else (float(time[1] / steps[1]) if steps.size > 1 and steps[1] else 1.0)
+        params = dict(dim=check_int(dim, "dim", minimum=1), tau=check_tau(tau, int(np.size(tau))), dt=d,
+                      statistic=c.statistic, max_steps=int(steps[-1]) if steps.size else 0)
+    else:
+        raise TypeError(f"curve must be a DivergenceCurve or a LyapunovResult, not {type(curve).__name__}")
+    if method not in ("rosenstein", "kantz"):
+        raise ValueError(f"unknown method {method!r}; use 'rosenstein' or 'kantz'")
+    if dt is not None:
+        params["dt"] = check_positive(dt, "dt")
+    y = np.array(c.log_divergence, dtype=float)
+    if fit_range is not None:
+        a, b = (check_int(v, "fit_range", minimum=0) for v in fit_range)
+        if not a < b < y.size:
+            raise ValueError(f"fit_range must satisfy 0 <= k0 < k1 <= {y.size - 1}, got {fit_range!r}")
+        fit_range = (a, b)
+    new = assemble_result(
+        y, np.array(c.counts), c.saturation_level, dt=float(params["dt"]), fit_range=fit_range,
+        n_boot=0, rng=np.random.default_rng(0), detector=detector, params=params,
+        n_points=n_points, n_samples=n_samples, notes=[], blocks=None, method=method, noise=noise)
+    new = dataclasses.replace(new, by_radius=by_radius)
+    return new if fit_range is not None else short_record(stalled(new))

@@ -389,18 +389,11 @@ def _half_curves(points, theiler, steps, code, statistic, subsample, xs, tau, dr
 def refit_rosenstein(result: LyapunovResult, *, fit_range: tuple[int, int]) -> LyapunovResult:
     """Return a new result with the exponent refitted over `fit_range` of the same curve.
 
-    Works on a Kantz result too (its reported radius's curve; the method label is kept). The
+    The older name of ``divergence.fit_divergence(result, fit_range=...)``, which it calls:
+    works on a Kantz result too (its reported radius's curve; the method label is kept). The
     per-block sums are not kept in a result, so the new interval reflects only the sensitivity
     to the fit window.
     """
-    y = np.array(result.curve.log_divergence)
-    a, b = (check_int(v, "fit_range", minimum=0) for v in fit_range)
-    if not a < b < y.size:
-        raise ValueError(f"fit_range must satisfy 0 <= k0 < k1 <= {y.size - 1}, got {fit_range!r}")
-    new = assemble_result(
-        y, np.array(result.curve.counts), result.curve.saturation_level, dt=result.params["dt"],
-        fit_range=(a, b), n_boot=0, rng=np.random.default_rng(0), detector=None,
-        params=result.params, n_points=result.n_points, n_samples=result.n_samples, notes=[],
-        blocks=None, method=result.method,
-    )
-    return dataclasses.replace(new, by_radius=result.by_radius)
+    from .divergence import fit_divergence
+
+    return fit_divergence(result, fit_range=fit_range)
