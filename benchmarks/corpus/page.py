@@ -182,10 +182,9 @@ noise-free record, noise estimate 0): {systematic}; on a 4x10^4-sample record wi
 """
 
 MOVED_TEXT = """Before: `benchmarks/corpus/results_before.csv`, the stored run before the latest change
-to the estimators (now: Rosenstein's automatic statistic of 2026-12-20, the mean of ln d on
-records whose noise estimate is below 1 %; `bench_corpus.py rerun --noise-below 0.01` re-ran
-those 145 records of 10^4 and 4x10^4 samples, and the 10^5-sample Rosenstein rows were run
-again); after: `results.csv`. Both with the systematic terms now shipped, so an
+to the estimators (now: records too short for their automatic windows, 2026-12-21, "not
+determined" instead of an error; `bench_corpus.py rerun --errors` re-ran the 7 records with a row
+that raised); after: `results.csv`. Both with the systematic terms now shipped, so an
 interval that moved here moved through its estimate or through the term's new values.
 """
 
