@@ -8,7 +8,9 @@ write_csv(record, path)               plain CSV, first column t_s (the contract 
 lyapunov(params, ...)                 the model's own largest Lyapunov exponent (spec 5.5)
 lyapunov_spectrum(params, k, ...)     its leading k exponents and Kaplan-Yorke dimension
 
-``sim`` never imports ``nolds_sc``; the CSV schema written by ``sim.write_csv`` is the contract.
+``sim`` imports no analysis of ``nolds_sc``; the CSV schema written by ``sim.write_csv`` is the
+contract. Its only import from there is the standard-library-only module both packages share,
+``nolds_sc.executor`` (the sweeps' executor).
 """
 from .io import CSV_COLUMNS, write_csv
 from .lyapunov import lyapunov

@@ -268,8 +268,8 @@ def _cmd_sweep(ns) -> int:
 
 
 def _version() -> str:
-    """The installed distribution's version: sim ships in nolds-sc (pyproject.toml) but does
-    not import nolds_sc."""
+    """The installed distribution's version: sim ships in nolds-sc (pyproject.toml) but imports
+    only nolds_sc's executor, not its version."""
     from importlib import metadata
 
     try:

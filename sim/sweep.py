@@ -10,7 +10,8 @@ sweep(points, out, settings, ...)    run all points on local processes or a Dask
 write_table(rows, path)              CSV (or Parquet, if pyarrow is installed), written whole
 plot_sweep(rows, path)               ground truth against omega0 (or another parameter)
                                      (these two and read_table live in sim.table; the
-                                     executor and the ending of its workers in sim.executor)
+                                     executor and the ending of its workers in
+                                     nolds_sc.executor, re-exported by sim.executor)
 
 A point is a dict of SimParams fields (``omega0_rad_s``, ``kt_rule``, ...) plus ``material`` (the
 preset, default aluminum); short names ``omega0`` and ``M0`` are accepted. Each point's ground
@@ -29,11 +30,10 @@ end, whole; the journal is then removed.
 
 Data-based estimates (``analyze``) go through the CSV contract: the point's record is written
 with ``sim.write_csv`` and analysed by the ``nolds-sc lyap --json`` command in a subprocess
-(``sim`` never imports ``nolds_sc``).
+(``sim`` imports no analysis of ``nolds_sc``, only its executor).
 """
 from __future__ import annotations
 
-import concurrent.futures as cf
 import dataclasses
 import hashlib
 import itertools
@@ -41,7 +41,6 @@ import json
 import math
 import os
 import shutil
-import signal
 import subprocess
 import sys
 import tempfile
@@ -51,7 +50,7 @@ import traceback
 from dataclasses import dataclass
 from typing import Callable, Iterable, Mapping, Sequence
 
-from .executor import Terminated, _end_workers, _raise_terminated, open_executor  # noqa: F401
+from .executor import Terminated, as_completed, executing, open_executor  # noqa: F401
 from .params import SimParams
 from .table import plot_sweep, read_table, write_table  # noqa: F401 (part of this module's API)
 
@@ -328,7 +327,7 @@ def _load_done(out: str) -> dict[str, dict]:
 
 
 def sweep(points: Iterable[Mapping], out: str, settings: SweepSettings = SweepSettings(), *,
-          workers: int | None = None, scheduler: str | None = None,
+          workers: int | None = None, scheduler: str | None = None, client=None,
           progress: Callable[[int, int, dict], None] | None = None,
           time_limit_s: float | None = None) -> list[dict]:
     """Run every point (resuming from ``out``), write the table to ``out`` and return its rows.
@@ -341,9 +340,12 @@ def sweep(points: Iterable[Mapping], out: str, settings: SweepSettings = SweepSe
         Table path, ``.csv`` or ``.parquet``; its journal is ``out + ".journal.jsonl"``.
     settings : SweepSettings
     workers : int, optional
-        Local processes (default: all cores; 1 runs inline). Ignored with ``scheduler``.
+        Local processes (default: all cores; 1 runs inline). Ignored with ``scheduler`` or
+        ``client``.
     scheduler : str, optional
         Address of a dask.distributed scheduler: run the points on its workers.
+    client : dask.distributed.Client, optional
+        A client of the caller's own: run the points on its cluster (it is left open).
     progress : callable, optional
         ``progress(done, total, row)`` after each point (reused points count as done at once).
     time_limit_s : float, optional
@@ -387,56 +389,40 @@ def sweep(points: Iterable[Mapping], out: str, settings: SweepSettings = SweepSe
         for r in rows.values():
             progress(len(rows), total, r)
     if todo:
-        executor, close = open_executor(workers, scheduler)
-        pool = isinstance(executor, cf.ProcessPoolExecutor)
-        old_term = None
-        if pool and threading.current_thread() is threading.main_thread():
-            # the default SIGTERM would end this process and leave the workers computing
-            old_term = signal.signal(signal.SIGTERM, _raise_terminated)
-        try:
-            with open(_journal_path(out), "a", encoding="utf-8") as journal:
-                futures = {}
-                for k, p in todo:
-                    if k not in futures.values():
-                        futures[executor.submit(run_point, p, settings)] = k
-                t_start = time.perf_counter()
-                timer = None
-                if time_limit_s is not None:
-                    def _stop_new():
-                        for f in futures:
-                            f.cancel()  # only points not yet started can be cancelled
-                    timer = threading.Timer(time_limit_s, _stop_new)
-                    timer.daemon = True
-                    timer.start()
-                for fut in cf.as_completed(futures):
-                    k = futures[fut]
-                    if fut.cancelled():
-                        rows[k] = bare_row(k, "not run",
-                                           f"time limit of {time_limit_s:g} s reached after "
-                                           f"{time.perf_counter() - t_start:.0f} s")
-                        continue
-                    try:
-                        row = fut.result()
-                    except Exception as exc:  # the worker itself died
-                        row = bare_row(k, "error", f"{type(exc).__name__}: {exc}")
-                    rows[k] = row
-                    journal.write(json.dumps(row, default=_json_default) + "\n")
-                    journal.flush()
-                    if progress is not None:
-                        progress(len(rows), total, row)
-                if timer is not None:
-                    timer.cancel()
-        except BaseException:  # Ctrl-C, SIGTERM or a failure here: end the workers at once
-            if pool:
-                _end_workers(executor)
-            else:
-                close()
-            raise
-        else:
-            close()
-        finally:
-            if old_term is not None:
-                signal.signal(signal.SIGTERM, old_term)
+        # Ctrl-C, SIGTERM or a failure in here ends the workers at once (nolds_sc.executor)
+        with executing(workers, scheduler, client) as executor, \
+                open(_journal_path(out), "a", encoding="utf-8") as journal:
+            futures = {}
+            for k, p in todo:
+                if k not in futures.values():
+                    futures[executor.submit(run_point, p, settings)] = k
+            t_start = time.perf_counter()
+            timer = None
+            if time_limit_s is not None:
+                def _stop_new():
+                    for f in futures:
+                        f.cancel()  # only points not yet started can be cancelled
+                timer = threading.Timer(time_limit_s, _stop_new)
+                timer.daemon = True
+                timer.start()
+            for fut in as_completed(futures):
+                k = futures[fut]
+                if fut.cancelled():
+                    rows[k] = bare_row(k, "not run",
+                                       f"time limit of {time_limit_s:g} s reached after "
+                                       f"{time.perf_counter() - t_start:.0f} s")
+                    continue
+                try:
+                    row = fut.result()
+                except Exception as exc:  # the worker itself died
+                    row = bare_row(k, "error", f"{type(exc).__name__}: {exc}")
+                rows[k] = row
+                journal.write(json.dumps(row, default=_json_default) + "\n")
+                journal.flush()
+                if progress is not None:
+                    progress(len(rows), total, row)
+            if timer is not None:
+                timer.cancel()
     ordered = [rows[k] for k in dict.fromkeys(keys)]
     write_table(ordered, out)
     try:

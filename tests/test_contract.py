@@ -179,10 +179,8 @@ def test_no_two_public_classes_share_a_name():
                 if inspect.isclass(obj) and obj.__module__ == info.name and not name.startswith("_"):
                     seen.setdefault(name, set()).add(info.name)
     shared = {n: m for n, m in seen.items() if len(m) > 1}
-    # still open: sim.executor holds its own copy of nolds_sc.engine's executor (sim may not import
-    # nolds_sc; issue #17 item 5 asks for one dependency-free module both import)
-    known = {"Terminated": {"nolds_sc.engine", "sim.executor"}}
-    assert shared == known, shared
+    # sim.executor and nolds_sc.engine re-export nolds_sc.executor's one `Terminated` (#17 item 5)
+    assert shared == {}, shared
 
 
 #: Public functions that take more than one argument positionally, each with its reason. Any
@@ -222,6 +220,8 @@ POSITIONAL_OK = {
     "consensus.contradiction": "internal",
     "embed.embedding_length": "internal", "embed.min_length_for_embedding": "internal",
     "engine.map_ordered": "fn, items", "engine.open_executor": "internal",
+    "executor.map_ordered": "fn, items", "executor.open_executor": "internal",
+    "executor.executing": "internal",
 }
 
 

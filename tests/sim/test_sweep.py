@@ -149,6 +149,25 @@ def test_time_limit_leaves_the_rest_for_the_next_run(tmp_path):
             assert b["wall_s"] == pytest.approx(a["wall_s"])  # reused
 
 
+def test_time_limit_holds_with_one_worker(tmp_path, monkeypatch):
+    """One worker runs the points inline; they used to run inside submit, all of them before
+    the time limit's timer started, so --time-limit stopped nothing with --workers 1."""
+    import time
+
+    real = sw.run_point
+
+    def slow(point, settings):
+        time.sleep(0.3)  # the 0.01 s limit passes while the first point runs
+        return real(point, settings)
+
+    monkeypatch.setattr(sw, "run_point", slow)
+    out = str(tmp_path / "one.csv")
+    pts = sw.expand_grid({"material": ["aluminum"], "omega0": [26.0, 30.0, 34.0]})
+    rows = sw.sweep(pts, out, FAST, workers=1, time_limit_s=0.01)
+    assert [r["status"] for r in rows] == ["ok", "not run", "not run"]
+    assert [r["status"] for r in sw.read_table(out)] == ["ok", "not run", "not run"]
+
+
 def test_analyse_reads_the_nolds_sc_json_envelope():
     """`sweep --analyze` runs `nolds-sc lyap --json` on each point's record and reads its
     envelope (docs/cli.md); here on the shipped Lorenz record (x, dt = 0.01), whose exponent is
