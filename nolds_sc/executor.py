@@ -12,7 +12,7 @@ map_ordered(fn, items, ...)                fn(item) for every item; results in i
 Terminated                                 SIGTERM arrived while worker processes ran
 
 Standard library only (dask.distributed only when a scheduler address is given): the one
-module of ``nolds_sc`` that ``sim`` imports. ``nolds_sc.engine``
+module of ``nolds_sc`` that ``sim`` imports (with ``nolds_sc.atomic``). ``nolds_sc.engine``
 (the analysis side) and ``sim.executor`` (the simulator's sweeps) re-export it.
 
 Engines: ``workers`` local processes (default: all cores; 1 runs inline in this process,

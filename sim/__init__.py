@@ -9,8 +9,8 @@ lyapunov(params, ...)                 the model's own largest Lyapunov exponent 
 lyapunov_spectrum(params, k, ...)     its leading k exponents and Kaplan-Yorke dimension
 
 ``sim`` imports no analysis of ``nolds_sc``; the CSV schema written by ``sim.write_csv`` is the
-contract. Its only import from there is the standard-library-only module both packages share,
-``nolds_sc.executor`` (the sweeps' executor).
+contract. Its only imports from there are the two standard-library-only modules both packages
+share: ``nolds_sc.executor`` (the sweeps' executor) and ``nolds_sc.atomic`` (the file writer).
 """
 from .io import CSV_COLUMNS, write_csv
 from .lyapunov import lyapunov

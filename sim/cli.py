@@ -269,7 +269,7 @@ def _cmd_sweep(ns) -> int:
 
 def _version() -> str:
     """The installed distribution's version: sim ships in nolds-sc (pyproject.toml) but imports
-    only nolds_sc's executor, not its version."""
+    only nolds_sc's executor and file writer, not its version."""
     from importlib import metadata
 
     try:

@@ -12,10 +12,9 @@ mass centre of the recorded link (link 5 unless ``record.link`` says otherwise).
 """
 from __future__ import annotations
 
-import os
-import tempfile
-
 import numpy as np
+
+from nolds_sc.atomic import atomic_write, current_umask  # noqa: F401 (sim's writer is nolds_sc's)
 
 from .results import ImpactLog, SimRecord
 
@@ -69,38 +68,6 @@ def write_csv(record: SimRecord, path, *, columns=CSV_COLUMNS, digits: int = 7,
     body = f"%.{decimals}f" if decimals is not None else f"%.{digits}g"
     fmt = [f"%.{dec}f"] + [body] * (len(cols) - 1)
     _atomic_savetxt(path, cols, data, fmt)
-
-
-def current_umask() -> int:
-    """The process umask (read without changing it for longer than the call)."""
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
-
-
-def atomic_write(path, write, suffix: str = "", binary: bool = False) -> None:
-    """Write a file whole or not at all: `write(fh)` fills a temporary file beside `path` (text,
-    or bytes with `binary`), which then replaces it (normal permissions); on any error the
-    temporary file is removed."""
-    path = os.fspath(path)
-    directory = os.path.dirname(os.path.abspath(path))
-    try:
-        fd, tmp = tempfile.mkstemp(prefix=".tmp_", suffix=suffix, dir=directory)
-    except OSError as exc:
-        raise OSError(exc.errno, exc.strerror, path) from None
-    try:
-        os.chmod(tmp, 0o666 & ~current_umask())
-        with (os.fdopen(fd, "wb") if binary else os.fdopen(fd, "w", newline="\n")) as fh:
-            write(fh)
-        os.replace(tmp, path)
-    except BaseException as exc:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        if isinstance(exc, OSError):  # name the target, not the temporary file
-            raise OSError(exc.errno, exc.strerror, path) from None
-        raise
 
 
 def _atomic_savetxt(path, cols, data, fmt) -> None:

@@ -30,7 +30,7 @@ end, whole; the journal is then removed.
 
 Data-based estimates (``analyze``) go through the CSV contract: the point's record is written
 with ``sim.write_csv`` and analysed by the ``nolds-sc lyap --json`` command in a subprocess
-(``sim`` imports no analysis of ``nolds_sc``, only its executor).
+(``sim`` imports no analysis of ``nolds_sc``, only its executor and file writer).
 """
 from __future__ import annotations
 

@@ -11,7 +11,7 @@ import io
 import math
 from typing import Sequence
 
-from .io import atomic_write
+from nolds_sc.atomic import atomic_write, write_all
 
 __all__ = ["write_table", "read_table", "plot_sweep"]
 
@@ -28,7 +28,7 @@ def write_table(rows: Sequence[dict], path: str) -> None:
 
         buf = io.BytesIO()
         pd.DataFrame(rows, columns=cols).to_parquet(buf, index=False)
-        _atomic_bytes(path, buf.getvalue())
+        write_all({path: buf.getvalue()})
         return
     import csv
 
@@ -109,9 +109,4 @@ def plot_sweep(rows: Sequence[dict], path: str, *, x: str = "omega0_rad_s",
     ax.legend(fontsize=8)
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=120)
-    _atomic_bytes(path, buf.getvalue())
-
-
-def _atomic_bytes(path: str, data: bytes) -> None:
-    """`data` written to `path` whole or not at all (sim.io.atomic_write)."""
-    atomic_write(path, lambda fh: fh.write(data), binary=True)
+    write_all({path: buf.getvalue()})

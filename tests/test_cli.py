@@ -458,11 +458,16 @@ def test_outputs_follow_the_umask(tmp_path, capsys):
         assert oct(os.stat(again).st_mode & 0o777) == oct(0o640)
     finally:
         os.umask(old)
-    from sim.table import _atomic_bytes
+    # sim's tables and figures (and its records, sim.io) go through the same writer
+    from sim.io import atomic_write
+    from sim.table import write_all
 
     old = os.umask(0o022)
     try:
-        _atomic_bytes(str(tmp_path / "fig.png"), b"x")
+        write_all({str(tmp_path / "fig.png"): b"x"})
         assert oct(os.stat(tmp_path / "fig.png").st_mode & 0o777) == oct(0o644)
+        os.umask(0o027)
+        atomic_write(tmp_path / "rec.csv", lambda fh: fh.write("t_s\n"))
+        assert oct(os.stat(tmp_path / "rec.csv").st_mode & 0o777) == oct(0o640)
     finally:
         os.umask(old)

@@ -222,6 +222,8 @@ POSITIONAL_OK = {
     "engine.map_ordered": "fn, items", "engine.open_executor": "internal",
     "executor.map_ordered": "fn, items", "executor.open_executor": "internal",
     "executor.executing": "internal",
+    # the file writer's (path, write callback), as open(path, mode)
+    "atomic.atomic_write": "path, write",
 }
 
 

@@ -1,7 +1,7 @@
-"""The one executor (nolds_sc.executor) that the analysis side and the simulator share (issue
-#17 item 5): the inline executor runs a task only when it is asked for, a caller's Dask client
-is used and left open, there is one `Terminated`, and ``sim`` imports nothing else of
-nolds_sc."""
+"""The one executor (nolds_sc.executor) and the one file writer (nolds_sc.atomic) that the
+analysis side and the simulator share (issue #17 item 5): the inline executor runs a task only
+when it is asked for, a caller's Dask client is used and left open, there is one `Terminated`,
+a write is whole or absent, and ``sim`` imports nothing of nolds_sc but these two modules."""
 import concurrent.futures as cf
 import os
 import subprocess
@@ -11,7 +11,7 @@ import types
 
 import pytest
 
-from nolds_sc import executor
+from nolds_sc import atomic, executor
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -141,19 +141,60 @@ def test_one_terminated_class_under_every_old_name():
     assert nolds_sc.engine.open_executor is sim.executor.open_executor is executor.open_executor
 
 
-def test_the_shared_module_imports_neither_numpy_nor_numba():
-    out = _python("import sys, nolds_sc.executor; "
+def test_the_shared_modules_import_neither_numpy_nor_numba():
+    out = _python("import sys, nolds_sc.executor, nolds_sc.atomic; "
                   "print(sorted(m for m in ('numpy', 'numba') if m in sys.modules))")
     assert out.strip() == "[]"
 
 
 def test_sim_imports_only_the_shared_modules_of_nolds_sc():
     """sim and nolds_sc keep apart (the CSV is their contract); the one exception is the
-    dependency-free executor (#17 item 5): importing sim.sweep, or running
+    dependency-free executor and writer (#17 item 5): importing sim.sweep, or running
     ``sc-sim --help``, loads no estimator and none of nolds_sc's numba kernels."""
     out = _python("import sys, sim, sim.sweep, sim.table, sim.io\n"
                   "from sim.cli import main\n"
                   "try:\n    main(['--help'])\nexcept SystemExit:\n    pass\n"
                   "print('MODULES', sorted(m for m in sys.modules if m.startswith('nolds_sc')))")
     line = out.splitlines()[-1]
-    assert line == "MODULES ['nolds_sc', 'nolds_sc.executor']", line
+    assert line == "MODULES ['nolds_sc', 'nolds_sc.atomic', 'nolds_sc.executor']", line
+
+
+# ---- the writer
+
+def test_atomic_write_is_whole_or_absent(tmp_path):
+    target = tmp_path / "out.csv"
+    target.write_text("old\n")
+
+    def half(fh):
+        fh.write("new, partial")
+        raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        atomic.atomic_write(target, half)
+    assert target.read_text() == "old\n" and os.listdir(tmp_path) == ["out.csv"]
+    atomic.atomic_write(target, lambda fh: fh.write("new\n"))
+    assert target.read_text() == "new\n" and os.listdir(tmp_path) == ["out.csv"]
+    with pytest.raises(OSError) as info:
+        atomic.atomic_write(tmp_path / "missing" / "x.csv", lambda fh: fh.write("x"))
+    assert info.value.filename == str(tmp_path / "missing" / "x.csv")
+
+
+def test_write_all_stages_everything_before_renaming(tmp_path, monkeypatch):
+    (tmp_path / "a.png").write_bytes(b"old")
+    (tmp_path / "adir").mkdir()
+    with pytest.raises(OSError) as info:  # the second cannot be renamed onto a directory
+        atomic.write_all({tmp_path / "b.csv": b"b", tmp_path / "adir": b"x"}, prefix=".p-")
+    assert info.value.filename == str(tmp_path / "adir") and ".p-" not in str(info.value)
+    assert sorted(os.listdir(tmp_path)) == ["a.png", "adir", "b.csv"]  # b.csv was renamed
+    real = atomic._stage
+
+    def fail_second(path, write, **kw):
+        if path.endswith("c.csv"):
+            raise OSError(28, "No space left on device", path)
+        return real(path, write, **kw)
+
+    monkeypatch.setattr(atomic, "_stage", fail_second)
+    with pytest.raises(OSError, match="No space"):
+        atomic.write_all({tmp_path / "a.png": b"new", tmp_path / "c.csv": b"c"})
+    assert (tmp_path / "a.png").read_bytes() == b"old"  # staged, never renamed, removed
+    assert sorted(os.listdir(tmp_path)) == ["a.png", "adir", "b.csv"]

@@ -10,7 +10,7 @@
 The ground truth against omega0 comes from one `sc-sim sweep` command (see the page); this script
 reads its table, docs/reproduction/ground_truth_sweep.csv. Outputs go next to this file.
 It imports both `sim` and `nolds_sc`'s analyses, which the packages themselves never do (sim
-imports only nolds_sc's executor): it plays the experimenter who simulates a
+imports only nolds_sc's executor and file writer): it plays the experimenter who simulates a
 record and then analyses it as data.
 """
 from __future__ import annotations

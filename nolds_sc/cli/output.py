@@ -8,6 +8,7 @@ import math
 import os
 import tempfile
 
+from ..atomic import write_all
 from .common import CLIError, _column_param
 from .interrupts import check_interrupt as _check_interrupt
 
@@ -41,37 +42,20 @@ def _render(res, **kwargs) -> bytes:
 
 
 def _write_all(outputs: dict[str, bytes]) -> None:
-    """Write every output to a temporary file beside it, then rename them all.
+    """Write every output to a temporary file beside it, then rename them all (nolds_sc.atomic).
 
     A failure names the output (never the temporary file) and leaves nothing behind."""
     _check_interrupt()
-    staged = []
-    path = None
-    mask = os.umask(0)
-    os.umask(mask)
+    for path in outputs:
+        directory = os.path.dirname(os.path.abspath(path))
+        if not os.path.isdir(directory):
+            raise CLIError(f"cannot write {path}: directory {directory} does not exist")
+        if os.path.isdir(path):
+            raise CLIError(f"cannot write {path}: it is a directory; give a file name")
     try:
-        for path, content in outputs.items():
-            directory = os.path.dirname(os.path.abspath(path))
-            if not os.path.isdir(directory):
-                raise CLIError(f"cannot write {path}: directory {directory} does not exist")
-            if os.path.isdir(path):
-                raise CLIError(f"cannot write {path}: it is a directory; give a file name")
-            fd, tmp = tempfile.mkstemp(prefix=".nolds-sc-", dir=directory)
-            staged.append((tmp, path))
-            os.chmod(tmp, 0o666 & ~mask)  # mkstemp makes 0600: follow the umask as any tool does
-            with os.fdopen(fd, "wb") as fh:
-                fh.write(content)
-        for tmp, path in staged:
-            os.replace(tmp, path)
-        staged = []
+        write_all(outputs, prefix=".nolds-sc-")
     except OSError as exc:
-        raise CLIError(f"cannot write {path}: {exc.strerror or exc}") from None
-    finally:
-        for tmp, _ in staged:
-            try:
-                os.unlink(tmp)
-            except OSError:
-                pass
+        raise CLIError(f"cannot write {exc.filename}: {exc.strerror or exc}") from None
 
 
 #: What `-o` names, per command (commands not listed check their own -o).
