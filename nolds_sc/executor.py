@@ -10,6 +10,10 @@ executing(workers, scheduler, client)      the same as a context manager that en
 as_completed(futures)                      futures as they finish (runs inline ones in turn)
 map_ordered(fn, items, ...)                fn(item) for every item; results in input order
 Terminated                                 SIGTERM arrived while worker processes ran
+watch_interrupts, restore_interrupts       a command's SIGINT handler and unraisable hook, so
+                                           that a Ctrl-C a callback swallowed is not lost
+seen_interrupt, check_interrupt            whether one came (raise KeyboardInterrupt if so)
+from_interrupt(exc)                        whether an exception was caused by a Ctrl-C
 
 Standard library only (dask.distributed only when a scheduler address is given): the one
 module of ``nolds_sc`` that ``sim`` imports (with ``nolds_sc.atomic``). ``nolds_sc.engine``
@@ -38,11 +42,14 @@ import contextlib
 import multiprocessing
 import os
 import signal
+import sys
 import threading
 import time
 from typing import Callable, Iterable, Sequence
 
-__all__ = ["open_executor", "executing", "as_completed", "map_ordered", "Terminated"]
+__all__ = ["open_executor", "executing", "as_completed", "map_ordered", "Terminated",
+           "watch_interrupts", "restore_interrupts", "seen_interrupt", "check_interrupt",
+           "from_interrupt"]
 
 
 class Terminated(KeyboardInterrupt):
@@ -283,3 +290,82 @@ def _end_workers(executor, grace_s: float = 3.0) -> None:
         if not tree:
             break
     executor.shutdown(wait=False, cancel_futures=True)
+
+
+# ---------------------------------------------------------------- a command's own Ctrl-C
+# Both command lines (nolds-sc, sc-sim) install these for one `main` call. With numba's cache
+# cold, a SIGINT can land in llvmlite's ctypes callback while a kernel compiles; the callback
+# swallows the KeyboardInterrupt ("Exception ignored on calling ctypes callback") and numba then
+# fails with an unrelated error ("RuntimeError: no compiled object yet"). The hook remembers it,
+# so that the command still ends as interrupted (exit 130), not with that error.
+
+#: Whether SIGINT arrived during the current `main` call (set by `_on_sigint`).
+_STATE = {"seen": False}
+
+
+def check_interrupt() -> None:
+    """Raise KeyboardInterrupt when a Ctrl-C was swallowed by a callback since `main` began
+    (called before outputs are written and between stages)."""
+    if _STATE["seen"]:
+        raise KeyboardInterrupt
+
+
+def _on_sigint(signum, frame):
+    _STATE["seen"] = True
+    raise KeyboardInterrupt
+
+
+def watch_interrupts():
+    """Install `_on_sigint` for SIGINT (Python's own behaviour, plus a record that it came), and
+    an unraisable-exception hook for a KeyboardInterrupt that a callback swallowed ("Exception
+    ignored on calling ctypes callback", while numba compiles): no traceback, and the interrupt
+    is remembered instead of being lost. Returns what to restore: (previous SIGINT handler or
+    None where it cannot be set, previous hook)."""
+    import signal
+
+    _STATE["seen"] = False
+    hook = sys.unraisablehook
+
+    def unraisable(info):
+        if info.exc_type is not None and issubclass(info.exc_type, KeyboardInterrupt):
+            # swallowed inside a callback (delivering it again there crashed LLVM in tests):
+            # remember it; the command stops at its next check (`check_interrupt`) and writes
+            # nothing
+            _STATE["seen"] = True
+            return
+        hook(info)
+
+    sys.unraisablehook = unraisable
+    try:
+        return signal.signal(signal.SIGINT, _on_sigint), hook
+    except ValueError:  # not the main thread
+        return None, hook
+
+
+def restore_interrupts(previous) -> None:
+    import signal
+
+    handler, hook = previous
+    sys.unraisablehook = hook
+    if handler is not None:
+        try:
+            signal.signal(signal.SIGINT, handler)
+        except ValueError:
+            pass
+
+
+def seen_interrupt() -> bool:
+    """Whether SIGINT arrived since `watch_interrupts`."""
+    return _STATE["seen"]
+
+
+def from_interrupt(exc: BaseException) -> bool:
+    """Whether `exc` was caused by a KeyboardInterrupt (numba's "CPUDispatcher(...) returned a
+    result with an exception set")."""
+    seen = set()
+    while exc is not None and id(exc) not in seen:
+        if isinstance(exc, KeyboardInterrupt):
+            return True
+        seen.add(id(exc))
+        exc = exc.__cause__ or exc.__context__
+    return False

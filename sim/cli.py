@@ -384,12 +384,20 @@ def main(argv=None) -> int:
         ns = ap.parse_args(argv)
     except SystemExit as exc:  # --help (0) or a usage error (2, message already printed)
         return int(exc.code or 0)
+    from nolds_sc.executor import (from_interrupt, restore_interrupts, seen_interrupt,
+                                   watch_interrupts)
+
+    previous = watch_interrupts()  # a Ctrl-C that a callback swallows is remembered
     try:
         return ns.func(ns)
     except (ValueError, _Error) as exc:
+        if seen_interrupt():
+            return _interrupted(ns, KeyboardInterrupt())
         sys.stderr.write(f"sc-sim: error: {exc}\n")
         return 2
-    except RuntimeError as exc:  # the integrator gave up
+    except RuntimeError as exc:  # the integrator gave up (or numba, after a swallowed Ctrl-C)
+        if seen_interrupt():
+            return _interrupted(ns, KeyboardInterrupt())
         sys.stderr.write(f"sc-sim: error: {exc}; try other parameters, a looser --rtol/--atol "
                          "or a shorter run\n")
         return 2
@@ -400,21 +408,15 @@ def main(argv=None) -> int:
     except KeyboardInterrupt as exc:
         return _interrupted(ns, exc)
     except SystemError as exc:  # Ctrl-C inside a numba kernel surfaces as a SystemError
-        if _from_interrupt(exc):
+        if from_interrupt(exc) or seen_interrupt():
             return _interrupted(ns, exc)
         raise
-
-
-def _from_interrupt(exc: BaseException) -> bool:
-    """Whether `exc` was caused by a KeyboardInterrupt (numba: "... returned a result with an
-    exception set")."""
-    seen = set()
-    while exc is not None and id(exc) not in seen:
-        if isinstance(exc, KeyboardInterrupt):
-            return True
-        seen.add(id(exc))
-        exc = exc.__cause__ or exc.__context__
-    return False
+    except Exception:
+        if seen_interrupt():  # a swallowed Ctrl-C, then an unrelated failure (cold compile)
+            return _interrupted(ns, KeyboardInterrupt())
+        raise
+    finally:
+        restore_interrupts(previous)
 
 
 def _interrupted(ns, exc) -> int:

@@ -228,7 +228,7 @@ def test_atomic_write_names_the_target_not_the_temporary_file(tmp_path):
 
 
 def test_interrupt_inside_a_kernel_is_recognised():
-    from sim.cli import _from_interrupt
+    from nolds_sc.executor import from_interrupt as _from_interrupt  # what sc-sim uses
 
     try:  # what CPython raises when a C function returns with a pending KeyboardInterrupt
         try:

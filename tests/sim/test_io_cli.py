@@ -105,3 +105,37 @@ def test_cli_lyap_json(capsys):
         assert key in d
     assert d["exponent_bits"] == pytest.approx(d["exponent"] / math.log(2))
     assert d["params"]["omega0_rad_s"] == 30.0
+
+
+def test_ctrl_c_swallowed_by_a_callback_is_still_an_interrupt(monkeypatch, tmp_path, capsys):
+    # issue #18: with numba's cache cold, SIGINT can land in llvmlite's ctypes callback, which
+    # swallows the KeyboardInterrupt; numba then fails with "RuntimeError: no compiled object
+    # yet", which sc-sim took for the integrator giving up ("sc-sim: error: ..., exit 2"). The
+    # shared hook (nolds_sc.executor.watch_interrupts) remembers it: exit 130, nothing written.
+    import signal
+    import time
+
+    import sim.cli as cli
+
+    def command(ns):
+        try:
+            os.kill(os.getpid(), signal.SIGINT)
+            time.sleep(1.0)
+        except KeyboardInterrupt:
+            pass  # what the ctypes callback does with it
+        raise RuntimeError("no compiled object yet for <Library 'integrate'>")
+
+    out = tmp_path / "r.csv"
+    monkeypatch.setattr(cli, "_cmd_run", command)
+    assert main(["run", "-o", str(out), "--t-end", "0.1"]) == 130
+    err = capsys.readouterr().err
+    assert "sc-sim: interrupted" in err and "error" not in err
+    assert not out.exists()
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # handler restored
+
+    def failing(ns):  # the integrator giving up, no Ctrl-C: still the usage error
+        raise RuntimeError("step size underflow")
+
+    monkeypatch.setattr(cli, "_cmd_run", failing)
+    assert main(["run", "-o", str(out), "--t-end", "0.1"]) == 2
+    assert "sc-sim: error: step size underflow" in capsys.readouterr().err
