@@ -459,6 +459,18 @@ def fit_divergence(curve, *, fit_range: tuple[int, int] | None = None, dt: float
         a result, so the interval reflects the sensitivity to the fit window only (plus, for an
         automatic Rosenstein fit, the calibrated systematic term), not the bootstrap over
         reference points.
+
+    Examples
+    --------
+    >>> from nolds_sc import datasets, divergence_curve, fit_divergence, lyap_rosenstein
+    >>> x = datasets.henon(10_000, random_state=7)[:, 0]
+    >>> curve = divergence_curve(x, dim=2)
+    >>> res = fit_divergence(curve, dim=2, n_samples=x.size)
+    >>> res.exponent == lyap_rosenstein(x, dim=2).exponent  # the same decision
+    True
+    >>> whole = fit_divergence(res, fit_range=(0, curve.steps[-1]))  # into saturation
+    >>> whole.exponent < res.exponent
+    True
     """
     import dataclasses
 

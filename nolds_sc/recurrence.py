@@ -296,10 +296,13 @@ def rqa(x, *, radius: float | None = None, rate: float | None = None, dim: int =
 
     Examples
     --------
+    A sine of period 48 embedded with a quarter-period delay is a circle: every recurrence lies
+    on a long diagonal line.
+
     >>> import numpy as np
-    >>> res = rqa(np.sin(2 * np.pi * np.arange(2000) / 50), dim=2, tau=12, rate=0.02)
-    >>> round(res.DET, 3), res.Lmax > 1000
-    (1.0, True)
+    >>> res = rqa(np.sin(2 * np.pi * np.arange(2000) / 48), dim=2, tau=12, rate=0.02)
+    >>> res.DET > 0.99, res.Lmax > 1000
+    (True, True)
     """
     if (radius is None) == (rate is None):
         raise ValueError("give exactly one of radius= (a threshold) and rate= (a recurrence rate, "

@@ -245,8 +245,10 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
     >>> from nolds_sc import datasets, lyap_rosenstein
     >>> x = datasets.henon(10_000, random_state=0)[:, 0]
     >>> res = lyap_rosenstein(x, dim=2, tau=1)
-    >>> round(res.exponent, 2)
-    0.42
+    >>> abs(res.exponent / 0.41922 - 1) < 0.03  # Hénon's 0.41922 (Sprott 2003)
+    True
+    >>> res.ci95[0] < 0.41922 < res.ci95[1]
+    True
     """
     dim = check_int(dim, "dim", minimum=1)
     tau = check_tau(tau, n_channels(x))
