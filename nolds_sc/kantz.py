@@ -32,9 +32,9 @@ import numpy as np
 from . import _kernels
 from ._validation import (as_rng, check_int, check_positive, check_tau,
                           n_channels, tau_param)
-from .divergence import (MIN_REFERENCES, assemble_result, auto_steps_cap, bounded_min_steps,
-                         check_fit_range, curve_min_length, default_windows, fit_windows,
-                         saturation_level, still_rising)
+from .curve_windows import (MIN_REFERENCES, auto_steps_cap, check_fit_range, curve_min_length,
+                            default_windows, fit_windows)
+from .divergence import assemble_result, bounded_min_steps, saturation_level, still_rising
 from .verdicts import short_record, stalled, too_short_for_windows
 from .embed import embed_record
 from .calibration import record_noise, widen

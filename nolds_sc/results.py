@@ -150,7 +150,7 @@ class LyapunovResult(Result):
         exponent nor "bounded" can be claimed), ``"short-record"`` (not determined: exponential, but
         the record spans fewer than `verdicts.MIN_LYAPUNOV_TIMES` e-folding times of the
         estimate; or the record is too short for the automatic windows, fewer than about 8
-        Theiler windows, `divergence.fit_windows`), ``"stalled"`` (exponential, but after the straight part the curve stops rising far
+        Theiler windows, `curve_windows.fit_windows`), ``"stalled"`` (exponential, but after the straight part the curve stops rising far
         below saturation: the fit followed a small component, not the whole motion; not
         determined, `verdicts.STALL_FRACTION`), ``"contradicted"`` (the CLI's cross-check) or
         ``"user-range"``.

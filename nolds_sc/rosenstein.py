@@ -28,9 +28,9 @@ from .calibration import NOISE_WARN, record_noise
 from ._validation import (as_rng, check_int, check_positive,
                           check_tau, n_channels, tau_param, tau_span)
 from .embed import embed_record
-from .divergence import (MAX_AUTO_STEPS, MIN_REFERENCES, assemble_result, auto_steps_cap,  # noqa: F401
-                         bounded_min_steps, check_fit_range, curve_min_length, default_windows,
-                         fit_windows, saturation_level, still_rising)
+from .curve_windows import (MAX_AUTO_STEPS, MIN_REFERENCES, auto_steps_cap,  # noqa: F401
+                            check_fit_range, curve_min_length, default_windows, fit_windows)
+from .divergence import assemble_result, bounded_min_steps, saturation_level, still_rising
 from .verdicts import short_record, stalled, too_short_for_windows
 from .fit import MeanBlocks, MedianBlocks
 from .neighbors import metric_code, nearest_theiler

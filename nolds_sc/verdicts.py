@@ -3,7 +3,7 @@ the reason, shared by Rosenstein, Kantz and Wolf.
 
 short_record           the record spans too few Lyapunov times of the estimate (MIN_LYAPUNOV_TIMES)
 stalled                the curve stops rising far below saturation after its straight part
-too_short_for_windows  the record is too short for its automatic windows (divergence.fit_windows)
+too_short_for_windows  the record is too short for its automatic windows (curve_windows.fit_windows)
 not_determined         a result with its exponent NaN and the reason first among its warnings
                        (the three rules above, the CLI's contradicted cross-check)
 

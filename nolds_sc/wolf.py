@@ -37,7 +37,7 @@ from .calibration import record_noise, widen
 from .verdicts import short_record
 from .neighbors import build_tree, metric_code
 from .results import LN2, EstimateWarning, WolfResult
-from .divergence import MIN_REFERENCES
+from .curve_windows import MIN_REFERENCES
 from .embed import embed_record
 from .theiler import default_theiler, mean_period
 

@@ -206,11 +206,11 @@ POSITIONAL_OK = {
     # the label of a result
     "plots.section_coordinates": "result, labels", "spectrum_lyap.kaplan_yorke_text": "value, kind",
     # the core layer's internal machinery (used by the estimators, documented, not user API)
-    **{f"divergence.{f}": "internal" for f in ("assemble_result", "auto_steps_cap",
-                                                 "check_fit_range", "classify_curve",
-                                                 "default_windows", "fit_windows",
+    **{f"divergence.{f}": "internal" for f in ("assemble_result", "classify_curve",
                                                  "half_slopes", "saturation_level",
                                                  "still_rising")},
+    **{f"curve_windows.{f}": "internal" for f in ("auto_steps_cap", "check_fit_range",
+                                                    "default_windows", "fit_windows")},
     **{f"verdicts.{f}": "internal" for f in ("lyapunov_times", "not_determined",
                                                "short_record_message", "too_short_for_windows")},
     **{f"neighbors.{f}": "internal" for f in ("build_tree", "nearest_theiler", "knn_theiler")},

@@ -472,7 +472,7 @@ def test_record_too_short_for_its_automatic_windows_is_not_determined(estimator)
     # raised "series too short"; now the curve is cut to what the record holds, shown, and the
     # answer is "not determined" with the length that would do.
     from nolds_sc import lyap_kantz
-    from nolds_sc.divergence import curve_min_length
+    from nolds_sc.curve_windows import curve_min_length
 
     fn = lyap_rosenstein if estimator == "rosenstein" else lyap_kantz
     x = datasets.lorenz(4000, dt=0.002, random_state=0)[:, 0]

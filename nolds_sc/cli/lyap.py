@@ -206,7 +206,7 @@ def _check_fit(args, n, emb=None):
         return
     a, b = args.fit
     if emb is None:
-        from ..divergence import MIN_REFERENCES
+        from ..curve_windows import MIN_REFERENCES
 
         if b > n - 2 - MIN_REFERENCES:
             raise CLIError(f"--fit {a}:{b} ends at step {b:,}, but the record has only {n:,} "
