@@ -116,6 +116,70 @@ def lyapunov(params: SimParams, *, revolutions: int = 2000, transient_revolution
         last half of the renormalisations), ``stderr`` (batch means over 10 blocks), the
         running-estimate curve and the settings (``stderr`` is nan below 20 renormalisations).
     """
+    discard = _check_arguments(params, revolutions, transient_revolutions, delta0, discard,
+                               target_spread, min_revolutions, margin)
+    t_wall = time.perf_counter()
+    n = params.n_segments
+    w0 = params.omega0_rad_s
+    T = params.drop_period_s
+    horizon = 10 * T
+    crank = params.schedule == "crank"
+    ref = Trajectory(params, rtol=rtol, atol=atol)
+    ref.advance(transient_revolutions * T)
+    start_after_impact(ref, horizon, margin * T)
+    pert = ref.copy()
+    rng = np.random.default_rng(seed)
+    u = rng.standard_normal(2 * n + (1 if crank else 0))
+    u *= delta0 / np.linalg.norm(u)
+    _set_from_z(pert, _z(ref, n, w0) + u[:2 * n], n, w0)
+    if crank:
+        _shift_newest_sphere(pert, ref, u[2 * n] / w0)
+    t0 = ref.t
+    th0 = ref.y[0]
+    times, logs = [], []
+    skipped = 0
+    for k in range(revolutions):
+        mismatch = _synchronise(ref, pert, horizon, margin * T)
+        zr = _z(ref, n, w0)
+        dz, mismatch = _separation(ref, pert, zr, n, w0, crank, mismatch)
+        d = float(np.linalg.norm(dz))
+        if mismatch or not np.isfinite(d) or d == 0.0:
+            # the pair lost its one-to-one impact correspondence: restart it along a fresh
+            # direction without counting this interval
+            skipped += 1
+            pert = ref.copy()
+            u = rng.standard_normal(2 * n)
+            u *= delta0 / np.linalg.norm(u)
+            _set_from_z(pert, zr + u, n, w0)
+            continue
+        if k >= discard:
+            times.append(ref.t)
+            logs.append(math.log(d / delta0))
+        else:
+            t0 = ref.t
+            th0 = ref.y[0]
+        _renormalise(ref, pert, zr, dz, delta0 / d, n, w0, crank)
+        if progress is not None and k % 10 == 0:
+            progress(k / revolutions)
+        if target_spread is not None and k + 1 >= min_revolutions and (k + 1) % 100 == 0:
+            lam_k, spread_k = _spread(times, logs, t0)
+            if spread_k <= target_spread * abs(lam_k):
+                break
+    if progress is not None:
+        progress(1.0)
+    settings = dict(revolutions=revolutions, transient_revolutions=transient_revolutions,
+                    delta0=delta0, margin=margin, discard=discard, rtol=rtol, atol=atol,
+                    seed=seed, target_spread=target_spread, min_revolutions=min_revolutions,
+                    coordinates="z = (theta1..theta_n, thetadot1..thetadot_n / omega0)"
+                    + (" + omega0 * sphere release times" if crank else ""))
+    t_rev = 2 * math.pi * (ref.t - t0) / (ref.y[0] - th0)
+    return _result(params, times, logs, t0, t_rev, skipped, delta0, target_spread, settings,
+                   t_wall)
+
+
+def _check_arguments(params, revolutions, transient_revolutions, delta0, discard, target_spread,
+                     min_revolutions, margin) -> int:
+    """Refuse what `lyapunov` cannot do; returns `discard` (its default filled in)."""
     if params.allow_reimpact:
         raise ValueError("lyapunov needs allow_reimpact=False (the sphere states would have to "
                          "be part of the perturbation)")
@@ -135,105 +199,87 @@ def lyapunov(params: SimParams, *, revolutions: int = 2000, transient_revolution
         raise ValueError(f"min_revolutions = {min_revolutions!r}; need an integer >= 20")
     if not (0 < margin < 0.5):
         raise ValueError(f"margin = {margin!r}; need 0 < margin < 0.5 (fraction of a revolution)")
-    t_wall = time.perf_counter()
-    n = params.n_segments
-    w0 = params.omega0_rad_s
-    T = params.drop_period_s
-    horizon = 10 * T
-    crank = params.schedule == "crank"
-    ref = Trajectory(params, rtol=rtol, atol=atol)
-    ref.advance(transient_revolutions * T)
-    # start just after an impact, at an impact-free instant
+    return discard
+
+
+def start_after_impact(ref: Trajectory, horizon: float, margin_s: float) -> None:
+    """Advance `ref` to `margin_s` after its next impact, at an impact-free instant (the start
+    of every renormalisation scheme here; `sim.spectrum` too)."""
     while True:
         row = _next_impact(ref, horizon)
-        st, _, _ = ref.advance(row[kn.L_T] + margin * T, stop_at_impact=True)
+        st, _, _ = ref.advance(row[kn.L_T] + margin_s, stop_at_impact=True)
         if st == "done":
-            break
-    pert = ref.copy()
-    rng = np.random.default_rng(seed)
-    u = rng.standard_normal(2 * n + (1 if crank else 0))
-    u *= delta0 / np.linalg.norm(u)
-    _set_from_z(pert, _z(ref, n, w0) + u[:2 * n], n, w0)
-    if crank:
-        _shift_newest_sphere(pert, ref, u[2 * n] / w0)
-    t0 = ref.t
-    th0 = ref.y[0]
-    times, logs = [], []
-    skipped = 0
-    for k in range(revolutions):
-        ra = _next_impact(ref, horizon)
-        pa = _next_impact(pert, horizon)
-        last_r, last_p = ra[kn.L_T], pa[kn.L_T]
-        cr = cp = 1
-        mismatch = int(ra[kn.L_SID]) != int(pa[kn.L_SID])
-        for _ in range(50):
-            t_m = max(last_r, last_p) + margin * T
-            if ref.t < t_m:
-                st, imp, _ = ref.advance(t_m, stop_at_impact=True)
-                if st == "impact":
-                    cr += 1
-                    last_r = imp[-1, kn.L_T]
-            if pert.t < t_m:
-                st, imp, _ = pert.advance(t_m, stop_at_impact=True)
-                if st == "impact":
-                    cp += 1
-                    last_p = imp[-1, kn.L_T]
-            if cr > cp:
-                row = _next_impact(pert, horizon)
-                cp += 1
-                last_p = row[kn.L_T]
-                continue
-            if cp > cr:
-                row = _next_impact(ref, horizon)
+            return
+
+
+def _synchronise(ref: Trajectory, pert: Trajectory, horizon: float, margin_s: float) -> bool:
+    """Advance both past their next impact, then to the common time `margin_s` after the later
+    of their last impacts, with as many impacts each; returns whether the first impacts were of
+    different spheres (the pair lost its one-to-one correspondence)."""
+    ra = _next_impact(ref, horizon)
+    pa = _next_impact(pert, horizon)
+    last_r, last_p = ra[kn.L_T], pa[kn.L_T]
+    cr = cp = 1
+    mismatch = int(ra[kn.L_SID]) != int(pa[kn.L_SID])
+    for _ in range(50):
+        t_m = max(last_r, last_p) + margin_s
+        if ref.t < t_m:
+            st, imp, _ = ref.advance(t_m, stop_at_impact=True)
+            if st == "impact":
                 cr += 1
-                last_r = row[kn.L_T]
-                continue
-            if ref.t == t_m and pert.t == t_m:
-                break
-        else:
-            raise RuntimeError("could not synchronise the two trajectories between impacts")
-        zr, zp = _z(ref, n, w0), _z(pert, n, w0)
-        dz = zp - zr
-        if crank:
-            sr, sp = _sphere_times(ref), _sphere_times(pert)
-            common = sorted(set(sr) & set(sp))
-            if set(sr) != set(sp):
-                mismatch = True
-            dts = np.array([(sp[i] - sr[i]) * w0 for i in common])
-            dz = np.concatenate([dz, dts])
-        d = float(np.linalg.norm(dz))
-        if mismatch or not np.isfinite(d) or d == 0.0:
-            # the pair lost its one-to-one impact correspondence: restart it along a fresh
-            # direction without counting this interval
-            skipped += 1
-            pert = ref.copy()
-            u = rng.standard_normal(2 * n)
-            u *= delta0 / np.linalg.norm(u)
-            _set_from_z(pert, zr + u, n, w0)
+                last_r = imp[-1, kn.L_T]
+        if pert.t < t_m:
+            st, imp, _ = pert.advance(t_m, stop_at_impact=True)
+            if st == "impact":
+                cp += 1
+                last_p = imp[-1, kn.L_T]
+        if cr > cp:
+            row = _next_impact(pert, horizon)
+            cp += 1
+            last_p = row[kn.L_T]
             continue
-        if k >= discard:
-            times.append(ref.t)
-            logs.append(math.log(d / delta0))
-        else:
-            t0 = ref.t
-            th0 = ref.y[0]
-        pert.y[2 * n + 2:] = ref.y[2 * n + 2:]
-        _set_from_z(pert, zr + dz[:2 * n] * (delta0 / d), n, w0)
-        if crank:
-            sr = _sphere_times(ref)
-            for j in range(pert.sph.shape[0]):
-                if pert.sph[j, kn.SP_STATUS] != 0.0:
-                    sid = int(pert.sph[j, kn.SP_ID])
-                    off = pert.sph[j, kn.SP_T0] - sr[sid]
-                    pert.sph[j, kn.SP_T0] = sr[sid] + off * (delta0 / d)
-        if progress is not None and k % 10 == 0:
-            progress(k / revolutions)
-        if target_spread is not None and k + 1 >= min_revolutions and (k + 1) % 100 == 0:
-            lam_k, spread_k = _spread(times, logs, t0)
-            if spread_k <= target_spread * abs(lam_k):
-                break
-    if progress is not None:
-        progress(1.0)
+        if cp > cr:
+            row = _next_impact(ref, horizon)
+            cr += 1
+            last_r = row[kn.L_T]
+            continue
+        if ref.t == t_m and pert.t == t_m:
+            return mismatch
+    raise RuntimeError("could not synchronise the two trajectories between impacts")
+
+
+def _separation(ref, pert, zr, n, w0, crank, mismatch):
+    """(dz, mismatch): the pair's separation in z (with the spheres' release times in the crank
+    schedule; a sphere in flight in only one of them is a mismatch)."""
+    dz = _z(pert, n, w0) - zr
+    if crank:
+        sr, sp = _sphere_times(ref), _sphere_times(pert)
+        common = sorted(set(sr) & set(sp))
+        if set(sr) != set(sp):
+            mismatch = True
+        dts = np.array([(sp[i] - sr[i]) * w0 for i in common])
+        dz = np.concatenate([dz, dts])
+    return dz, mismatch
+
+
+def _renormalise(ref, pert, zr, dz, scale, n, w0, crank) -> None:
+    """Pull `pert` back towards `ref` along dz, scaled by `scale` (= delta0 / d): the spheres'
+    states copied from `ref` and, in the crank schedule, their release-time offsets scaled the
+    same way."""
+    pert.y[2 * n + 2:] = ref.y[2 * n + 2:]
+    _set_from_z(pert, zr + dz[:2 * n] * scale, n, w0)
+    if crank:
+        sr = _sphere_times(ref)
+        for j in range(pert.sph.shape[0]):
+            if pert.sph[j, kn.SP_STATUS] != 0.0:
+                sid = int(pert.sph[j, kn.SP_ID])
+                off = pert.sph[j, kn.SP_T0] - sr[sid]
+                pert.sph[j, kn.SP_T0] = sr[sid] + off * scale
+
+
+def _result(params, times, logs, t0, t_rev, skipped, delta0, target_spread, settings,
+            t_wall) -> GroundTruthResult:
+    """The estimate, its spread and batch-means standard error, from the renormalisations."""
     t_arr = np.asarray(times)
     l_arr = np.asarray(logs)
     if t_arr.size < 4:
@@ -250,7 +296,6 @@ def lyapunov(params: SimParams, *, revolutions: int = 2000, transient_revolution
         blocks = np.array([l_arr[a:b].sum() / (t_prev[b] - t_prev[a]) for a, b in
                            zip(edges[:-1], edges[1:])])
         stderr = float(np.std(blocks, ddof=1) / np.sqrt(blocks.size))
-    t_rev = 2 * math.pi * (ref.t - t0) / (ref.y[0] - th0)
     for a in (t_arr, l_arr, running):
         a.setflags(write=False)
     return GroundTruthResult(
@@ -258,12 +303,7 @@ def lyapunov(params: SimParams, *, revolutions: int = 2000, transient_revolution
         spread=spread, spread_std=float(np.std(half)), stderr=stderr,
         converged=bool(spread <= (target_spread or 0.05) * abs(lam)), t_s=t_arr, log_stretch=l_arr,
         running=running, mean_revolution_s=float(t_rev), n_renormalisations=int(t_arr.size),
-        skipped=skipped, delta0=delta0, params=params,
-        settings=dict(revolutions=revolutions, transient_revolutions=transient_revolutions,
-                      delta0=delta0, margin=margin, discard=discard, rtol=rtol, atol=atol,
-                      seed=seed, target_spread=target_spread, min_revolutions=min_revolutions,
-                      coordinates="z = (theta1..theta_n, thetadot1..thetadot_n / omega0)"
-                      + (" + omega0 * sphere release times" if crank else "")),
+        skipped=skipped, delta0=delta0, params=params, settings=settings,
         wall_s=time.perf_counter() - t_wall)
 
 

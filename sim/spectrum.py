@@ -51,7 +51,7 @@ import numpy as np
 from . import _kernels as kn
 from .contraction import _Recorder, flow_divergence, ln_det_impact, ln_det_reduced_mass  # noqa: F401
 from .integrator import Trajectory
-from .lyapunov import _next_impact, _set_from_z, _z
+from .lyapunov import _set_from_z, _z, start_after_impact
 from .params import SimParams
 from .results import LyapunovSpectrumResult
 
@@ -175,6 +175,92 @@ def lyapunov_spectrum(params: SimParams, k: int = 4, *, revolutions: int = 1000,
     Müller P. C. (1995), Calculation of Lyapunov exponents for dynamic systems with
     discontinuities, Chaos, Solitons & Fractals 5, 1671-1681 (saltation matrices).
     """
+    k, discard = _check_arguments(params, k, revolutions, transient_revolutions, substeps, delta0,
+                                  discard, margin, samples_per_revolution)
+    n = params.n_segments
+    dim = 2 * n
+    t_wall = time.perf_counter()
+    w0 = params.omega0_rad_s
+    T = params.drop_period_s
+    horizon = 10 * T
+    dt_sub = T / substeps
+    ref = Trajectory(params, rtol=rtol, atol=atol)
+    ref.advance(transient_revolutions * T)
+    start_after_impact(ref, horizon, margin * T)
+    rec = _Recorder(ref.model, T / samples_per_revolution)
+    rec.start(ref)
+    rng = np.random.default_rng(seed)
+    U = rng.standard_normal((k, dim))
+    zr = _z(ref, n, w0)
+    V, r = _mgs(U.T)
+    perts = []
+    for i in range(k):
+        p_i = ref.copy()
+        _set_from_z(p_i, zr + V[:, i] * (delta0 / r[i]), n, w0)
+        perts.append(p_i)
+    ens = _Ensemble(ref, perts, rec, horizon)
+    t0 = ref.t
+    th0 = ref.y[0]
+    sums = np.zeros(k)
+    t_imp: list[float] = []
+    cum: list[np.ndarray] = []
+    n_sub = 0
+    skipped = 0
+    done = 0
+    while done < revolutions:
+        at_impact, first = ens.advance(dt_sub if substeps > 1 else None, margin * T)
+        zr = _z(ref, n, w0)
+        Dz = np.empty((dim, k))
+        for i in range(k):
+            Dz[:, i] = _z(perts[i], n, w0) - zr
+        bad = []
+        if at_impact:
+            sid0 = int(first[0][kn.L_SID])
+            bad = [i for i in range(k) if int(first[i + 1][kn.L_SID]) != sid0]
+        V, r = _mgs(Dz)
+        if bad or not np.all(np.isfinite(r)) or np.any(r == 0.0):
+            # a perturbed trajectory lost its one-to-one impact correspondence: restart it
+            # from the reference along a fresh direction, rebuild the frame, count nothing
+            skipped += 1
+            bad = bad or [i for i in range(k) if not (np.isfinite(r[i]) and r[i] > 0)]
+            for i in bad:
+                ens.restart(i)
+                Dz[:, i] = rng.standard_normal(dim)
+            V, r = _mgs(Dz)
+            ens.renormalise(zr, V, r, delta0, n, w0)
+            if at_impact:
+                done += 1
+            continue
+        if done >= discard:
+            sums += np.array([math.log(x / delta0) for x in r])
+            if at_impact:
+                t_imp.append(ref.t)
+                cum.append(sums.copy())
+            else:
+                n_sub += 1
+        elif at_impact:
+            t0 = ref.t
+            th0 = ref.y[0]
+        ens.renormalise(zr, V, r, delta0, n, w0)
+        if at_impact:
+            done += 1
+            if progress is not None and done % 10 == 0:
+                progress(done / revolutions)
+    if progress is not None:
+        progress(1.0)
+    settings = dict(k=k, revolutions=revolutions, transient_revolutions=transient_revolutions,
+                    substeps=substeps, delta0=delta0, margin=margin, discard=discard,
+                    rtol=rtol, atol=atol, seed=seed,
+                    samples_per_revolution=samples_per_revolution,
+                    coordinates="z = (theta1..theta_n, thetadot1..thetadot_n / omega0)",
+                    orthonormalisation="modified Gram-Schmidt")
+    t_rev = 2 * math.pi * (ref.t - t0) / (ref.y[0] - th0)
+    return _result(params, k, t_imp, cum, t0, t_rev, rec, n_sub, skipped, delta0, settings, t_wall)
+
+
+def _check_arguments(params, k, revolutions, transient_revolutions, substeps, delta0, discard,
+                     margin, samples_per_revolution):
+    """Refuse what `lyapunov_spectrum` cannot do; returns (k, discard) (its default filled in)."""
     if params.allow_reimpact:
         raise ValueError("lyapunov_spectrum needs allow_reimpact=False (the sphere states would "
                          "have to be part of the perturbation)")
@@ -183,8 +269,7 @@ def lyapunov_spectrum(params: SimParams, k: int = 4, *, revolutions: int = 1000,
                          "schedule only (with crank-triggered drops the release times of the "
                          "spheres in flight join the state); use sim.lyapunov for the largest "
                          "exponent of schedule='crank'")
-    n = params.n_segments
-    dim = 2 * n
+    dim = 2 * params.n_segments
     if not (isinstance(k, (int, np.integer)) and 1 <= k <= dim):
         raise ValueError(f"k = {k!r}; need an integer in [1, {dim}] (2 n independent "
                          "coordinates)")
@@ -207,68 +292,49 @@ def lyapunov_spectrum(params: SimParams, k: int = 4, *, revolutions: int = 1000,
     if not (isinstance(samples_per_revolution, int) and samples_per_revolution >= 10):
         raise ValueError(f"samples_per_revolution = {samples_per_revolution!r}; need an integer "
                          ">= 10")
-    t_wall = time.perf_counter()
-    w0 = params.omega0_rad_s
-    T = params.drop_period_s
-    horizon = 10 * T
-    dt_sub = T / substeps
-    ref = Trajectory(params, rtol=rtol, atol=atol)
-    ref.advance(transient_revolutions * T)
-    while True:
-        row = _next_impact(ref, horizon)
-        st, _, _ = ref.advance(row[kn.L_T] + margin * T, stop_at_impact=True)
-        if st == "done":
-            break
-    rec = _Recorder(ref.model, T / samples_per_revolution)
-    rec.start(ref)
-    rng = np.random.default_rng(seed)
-    U = rng.standard_normal((k, dim))
-    zr = _z(ref, n, w0)
-    V, r = _mgs(U.T)
-    perts = []
-    for i in range(k):
-        p_i = ref.copy()
-        _set_from_z(p_i, zr + V[:, i] * (delta0 / r[i]), n, w0)
-        perts.append(p_i)
-    trajs = [ref] + perts
+    return k, discard
 
-    def adv(i, t_end, stop):
+
+class _Ensemble:
+    """The reference trajectory (recorded for the contraction rate) and its k perturbed copies,
+    advanced together to the next renormalisation."""
+
+    def __init__(self, ref, perts, rec, horizon):
+        self.ref, self.perts, self.rec, self.horizon = ref, perts, rec, horizon
+        self.trajs = [ref] + perts
+
+    def adv(self, i, t_end, stop):
         if i == 0:
-            return rec.advance(ref, t_end, stop)
-        st_, imp_, _ = trajs[i].advance(t_end, stop_at_impact=stop)
+            return self.rec.advance(self.ref, t_end, stop)
+        st_, imp_, _ = self.trajs[i].advance(t_end, stop_at_impact=stop)
         return st_, imp_
 
-    def next_imp(i):
-        st_, imp_ = adv(i, trajs[i].t + horizon, True)
+    def next_imp(self, i):
+        st_, imp_ = self.adv(i, self.trajs[i].t + self.horizon, True)
         if st_ != "impact":
-            raise RuntimeError(f"no impact within {horizon:.3g} s after t = {trajs[i].t:.6g} s; "
-                               "the estimate needs one impact per revolution")
+            raise RuntimeError(f"no impact within {self.horizon:.3g} s after t = "
+                               f"{self.trajs[i].t:.6g} s; the estimate needs one impact per "
+                               "revolution")
         return imp_[-1]
 
-    t0 = ref.t
-    th0 = ref.y[0]
-    sums = np.zeros(k)
-    t_imp: list[float] = []
-    cum: list[np.ndarray] = []
-    n_sub = 0
-    skipped = 0
-    m = k + 1
-    done = 0
-    while done < revolutions:
-        # ---- between impacts: renormalise at equal times until one trajectory impacts ----
+    def advance(self, dt_sub, margin_s):
+        """To the next renormalisation: `dt_sub` later (None: no sub-steps), or, when one of
+        them impacts before, past the same number of impacts each and to the common time
+        `margin_s` after the last of them. Returns (at_impact, the first impact row of each)."""
+        m = len(self.trajs)
         counts = [0] * m
         last = [0.0] * m
         first = [None] * m
-        t_target = ref.t + dt_sub if substeps > 1 else math.inf
+        t_target = self.ref.t + dt_sub if dt_sub is not None else math.inf
         for i in range(m):
-            if substeps > 1:
-                st, imp = adv(i, t_target, True)
+            if dt_sub is not None:
+                st, imp = self.adv(i, t_target, True)
                 if st == "impact":
                     counts[i] = 1
                     last[i] = imp[-1, kn.L_T]
                     first[i] = imp[-1]
             else:
-                row = next_imp(i)
+                row = self.next_imp(i)
                 counts[i] = 1
                 last[i] = row[kn.L_T]
                 first[i] = row
@@ -276,74 +342,51 @@ def lyapunov_spectrum(params: SimParams, k: int = 4, *, revolutions: int = 1000,
         if at_impact:
             for i in range(m):
                 if counts[i] == 0:
-                    row = next_imp(i)
+                    row = self.next_imp(i)
                     counts[i] = 1
                     last[i] = row[kn.L_T]
                     first[i] = row
-            for _ in range(50):
-                t_m = max(last) + margin * T
+            self._synchronise(counts, last, margin_s)
+        return at_impact, first
+
+    def _synchronise(self, counts, last, margin_s):
+        m = len(self.trajs)
+        for _ in range(50):
+            t_m = max(last) + margin_s
+            for i in range(m):
+                if self.trajs[i].t < t_m:
+                    st, imp = self.adv(i, t_m, True)
+                    if st == "impact":
+                        counts[i] += 1
+                        last[i] = imp[-1, kn.L_T]
+            cmax = max(counts)
+            if any(c < cmax for c in counts):
                 for i in range(m):
-                    if trajs[i].t < t_m:
-                        st, imp = adv(i, t_m, True)
-                        if st == "impact":
-                            counts[i] += 1
-                            last[i] = imp[-1, kn.L_T]
-                cmax = max(counts)
-                if any(c < cmax for c in counts):
-                    for i in range(m):
-                        if counts[i] < cmax:
-                            row = next_imp(i)
-                            counts[i] += 1
-                            last[i] = row[kn.L_T]
-                    continue
-                if all(tr.t == t_m for tr in trajs):
-                    break
-            else:
-                raise RuntimeError("could not synchronise the trajectories between impacts")
-        zr = _z(ref, n, w0)
-        Dz = np.empty((dim, k))
-        for i in range(k):
-            Dz[:, i] = _z(perts[i], n, w0) - zr
-        bad = []
-        if at_impact:
-            sid0 = int(first[0][kn.L_SID])
-            bad = [i for i in range(k) if int(first[i + 1][kn.L_SID]) != sid0]
-        V, r = _mgs(Dz)
-        if bad or not np.all(np.isfinite(r)) or np.any(r == 0.0):
-            # a perturbed trajectory lost its one-to-one impact correspondence: restart it
-            # from the reference along a fresh direction, rebuild the frame, count nothing
-            skipped += 1
-            bad = bad or [i for i in range(k) if not (np.isfinite(r[i]) and r[i] > 0)]
-            for i in bad:
-                perts[i] = ref.copy()
-                trajs[i + 1] = perts[i]
-                Dz[:, i] = rng.standard_normal(dim)
-            V, r = _mgs(Dz)
-            for i in range(k):
-                perts[i].y[2 * n + 2:] = ref.y[2 * n + 2:]
-                _set_from_z(perts[i], zr + V[:, i] * (delta0 / r[i]), n, w0)
-            if at_impact:
-                done += 1
-            continue
-        if done >= discard:
-            sums += np.array([math.log(x / delta0) for x in r])
-            if at_impact:
-                t_imp.append(ref.t)
-                cum.append(sums.copy())
-            else:
-                n_sub += 1
-        elif at_impact:
-            t0 = ref.t
-            th0 = ref.y[0]
-        for i in range(k):
-            perts[i].y[2 * n + 2:] = ref.y[2 * n + 2:]
-            _set_from_z(perts[i], zr + V[:, i] * (delta0 / r[i]), n, w0)
-        if at_impact:
-            done += 1
-            if progress is not None and done % 10 == 0:
-                progress(done / revolutions)
-    if progress is not None:
-        progress(1.0)
+                    if counts[i] < cmax:
+                        row = self.next_imp(i)
+                        counts[i] += 1
+                        last[i] = row[kn.L_T]
+                continue
+            if all(tr.t == t_m for tr in self.trajs):
+                return
+        raise RuntimeError("could not synchronise the trajectories between impacts")
+
+    def restart(self, i):
+        """Perturbed trajectory i restarts from a copy of the reference."""
+        self.perts[i] = self.ref.copy()
+        self.trajs[i + 1] = self.perts[i]
+
+    def renormalise(self, zr, V, r, delta0, n, w0):
+        """Each perturbed trajectory at delta0 from the reference along its frame vector."""
+        for i in range(len(self.perts)):
+            self.perts[i].y[2 * n + 2:] = self.ref.y[2 * n + 2:]
+            _set_from_z(self.perts[i], zr + V[:, i] * (delta0 / r[i]), n, w0)
+
+
+def _result(params, k, t_imp, cum, t0, t_rev, rec, n_sub, skipped, delta0, settings, t_wall):
+    """The exponents, their spread and standard errors, the Kaplan-Yorke dimension and the
+    contraction rates, from the impact renormalisations."""
+    dim = 2 * params.n_segments
     t_arr = np.asarray(t_imp)
     c_arr = np.asarray(cum).reshape(-1, k)
     if t_arr.size < 4:
@@ -372,7 +415,6 @@ def lyapunov_spectrum(params: SimParams, k: int = 4, *, revolutions: int = 1000,
     span = t_end - t0
     if params.mu_friction != 0.0:
         flow = jumps = boundary = math.nan  # det S = r^2 holds for frictionless impacts only
-    t_rev = 2 * math.pi * (ref.t - t0) / (ref.y[0] - th0)
     warnings = []
     if not ky_complete:
         warnings.append(f"the sum of the {k} exponents is still >= 0: the Kaplan-Yorke "
@@ -395,10 +437,5 @@ def lyapunov_spectrum(params: SimParams, k: int = 4, *, revolutions: int = 1000,
         t_s=t_arr, running=running, mean_revolution_s=float(t_rev),
         n_renormalisations=int(t_arr.size), n_substep_renormalisations=int(n_sub),
         skipped=skipped, delta0=delta0, span_s=float(span), params=params,
-        settings=dict(k=k, revolutions=revolutions, transient_revolutions=transient_revolutions,
-                      substeps=substeps, delta0=delta0, margin=margin, discard=discard,
-                      rtol=rtol, atol=atol, seed=seed,
-                      samples_per_revolution=samples_per_revolution,
-                      coordinates="z = (theta1..theta_n, thetadot1..thetadot_n / omega0)",
-                      orthonormalisation="modified Gram-Schmidt"),
+        settings=settings,
         warnings=tuple(warnings), wall_s=time.perf_counter() - t_wall)
