@@ -1,5 +1,6 @@
 """The events of a step: the DOP853 dense output, the sphere gap and the crank angle between
-the step's ends, one Illinois root finder for both, and a new sphere in the table.
+the step's ends, one Illinois root finder for both, and a new sphere in the table; and the
+Runge-Kutta stage loop (`rk_stages`) that the step and the dense output share.
 """
 from numba import njit
 
@@ -22,16 +23,23 @@ def _dense(F, yold, x, out, n):
         out[i] = acc + yold[i]
 
 
-@njit(cache=True)
-def _make_dense(K, F, y, ynew, hh, ytmp, A, Iv, w, sig, aC, fp, ws, ny, nt):
-    """Extra stages and interpolation coefficients F of the accepted step (3 RHS calls)."""
-    for st in range(_NS + 1, 16):
+@njit(cache=True, inline="always")
+def rk_stages(K, y, hh, ytmp, first, stop, A, Iv, w, sig, aC, fp, ws, ny, nt):
+    """The Runge-Kutta stages first..stop-1 of a step of size hh from y: K[st] = rhs(y + hh
+    sum_{j<st} a[st, j] K[j]) (the step's own stages 1.._NS-1, the dense output's _NS+1..15)."""
+    for st in range(first, stop):
         for i in range(ny):
             acc = 0.0
             for jj in range(st):
                 acc += _RA[st, jj] * K[jj, i]
             ytmp[i] = y[i] + hh * acc
         rhs(ytmp, A, Iv, w, sig, aC, fp, K[st], ws, nt)
+
+
+@njit(cache=True)
+def _make_dense(K, F, y, ynew, hh, ytmp, A, Iv, w, sig, aC, fp, ws, ny, nt):
+    """Extra stages and interpolation coefficients F of the accepted step (3 RHS calls)."""
+    rk_stages(K, y, hh, ytmp, _NS + 1, 16, A, Iv, w, sig, aC, fp, ws, ny, nt)
     for i in range(ny):
         dy = ynew[i] - y[i]
         F[0, i] = dy
