@@ -40,7 +40,8 @@ def as_series(x, *, name: str = "x") -> np.ndarray:
     """Return `x` as a 1-D, finite, float64, C-contiguous array.
 
     Lists, integer and float32 arrays and pandas Series are accepted. A 2-D array with a single
-    column is flattened; anything else 2-D is rejected (use the multivariate functions).
+    column is flattened; anything else 2-D is rejected (use the multivariate functions). `name`
+    is the parameter name the error messages use (default ``"x"``).
     """
     if isinstance(x, (str, bytes)):
         raise TypeError(f"{name} must be a numeric array, got a string")
@@ -67,7 +68,9 @@ def as_series(x, *, name: str = "x") -> np.ndarray:
 
 
 def as_points(x, *, name: str = "points") -> np.ndarray:
-    """Return `x` as a 2-D (n_points, n_dims), finite, float64, C-contiguous array."""
+    """Return `x` as a 2-D (n_points, n_dims), finite, float64, C-contiguous array (a 1-D `x`
+    becomes one column); `name` is the parameter name the error messages use (default
+    ``"points"``)."""
     arr = np.asarray(x)
     if arr.dtype == object or not np.issubdtype(arr.dtype, np.number):
         raise TypeError(f"{name} must be numeric, got dtype {arr.dtype}")
@@ -83,7 +86,11 @@ def as_points(x, *, name: str = "points") -> np.ndarray:
 
 
 def check_int(value, name: str, *, minimum: int | None = None, maximum: int | None = None) -> int:
-    """Return `value` as int, or raise TypeError/ValueError naming the parameter."""
+    """Return `value` as int, or raise TypeError/ValueError naming the parameter `name`.
+
+    A float with an integral value is accepted, a bool is not. `minimum` and `maximum` are
+    inclusive bounds (None: no bound).
+    """
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
         if isinstance(value, numbers.Real) and float(value).is_integer():
             value = int(value)
@@ -129,7 +136,7 @@ def tau_span(tau) -> int:
 
 
 def check_positive(value, name: str) -> float:
-    """Return `value` as a positive finite float, or raise naming the parameter."""
+    """Return `value` as a positive finite float, or raise naming the parameter `name`."""
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
         raise TypeError(f"{name} must be a positive number, got {value!r}")
     value = float(value)
@@ -150,7 +157,8 @@ def check_min_length(n: int, minimum: int, what: str, fix: str) -> None:
 
 
 def as_rng(random_state) -> np.random.Generator:
-    """Return a numpy Generator from None, an int seed or a Generator."""
+    """Return a numpy Generator from `random_state`: None (fresh entropy), an int seed, or a
+    Generator (returned as is)."""
     if isinstance(random_state, np.random.Generator):
         return random_state
     if random_state is None or isinstance(random_state, numbers.Integral):

@@ -68,7 +68,9 @@ def _stage(path: str, write: Callable, *, binary: bool, suffix: str, prefix: str
 def atomic_write(path, write: Callable, *, suffix: str = "", binary: bool = False,
                  prefix: str = ".tmp_") -> None:
     """Write `path` whole or not at all: `write(fh)` fills a temporary file beside it (text,
-    UTF-8 with ``\\n`` line ends, or bytes with `binary`), which then replaces `path`."""
+    UTF-8 with ``\\n`` line ends, or bytes with `binary`), which then replaces `path`. The
+    temporary file's name is `prefix` (default ``".tmp_"``), a random part and `suffix`
+    (default none)."""
     path = os.fspath(path)
     tmp = _stage(path, write, binary=binary, suffix=suffix, prefix=prefix, mask=current_umask())
     try:
@@ -81,9 +83,10 @@ def atomic_write(path, write: Callable, *, suffix: str = "", binary: bool = Fals
 
 
 def write_all(outputs: Mapping, *, prefix: str = ".tmp_") -> None:
-    """Write every ``{path: bytes}`` whole: all are staged beside their paths first, then
-    renamed into place, so a failure while writing leaves none of them changed (one in the
-    renaming leaves those before it written)."""
+    """Write every ``{path: bytes}`` of `outputs` whole: all are staged beside their paths
+    first, then renamed into place, so a failure while writing leaves none of them changed (one
+    in the renaming leaves those before it written). `prefix` (default ``".tmp_"``) begins the
+    temporary files' names."""
     mask = current_umask()
     staged: list[tuple[str, str]] = []
     try:

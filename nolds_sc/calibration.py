@@ -112,7 +112,8 @@ def widen_by(estimate: float, lo: float, hi: float, rel: float) -> tuple[float, 
 def record_noise(raw, theiler: int) -> tuple[float, str | None]:
     """(eps, warning or None): the `noise_fraction` of a record (the largest over the channels of
     a multichannel one) with the Theiler window of the estimate, and the warning that reports it
-    when it reaches NOISE_WARN."""
+    when it reaches NOISE_WARN. `raw` is the record as given (1-D, or (n, c) with one column per
+    channel), `theiler` the estimate's Theiler window in samples, passed to `noise_fraction`."""
     import numpy as np
 
     from .noise_reduction import noise_fraction

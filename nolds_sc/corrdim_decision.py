@@ -25,7 +25,8 @@ def takens_theiler(radii, csum):
 
     Between grid points C is taken as a power law through its two values (Theiler 1988); below
     the first nonzero value, as a power law with the slope of the first interval above it.
-    `csum` may be 2-D (one curve per row, as in the bootstrap). NaN where C is 0.
+    `radii` are the grid radii r_k (positive, ascending), `csum` the correlation sums C(r_k) on
+    them; `csum` may be 2-D (one curve per row, as in the bootstrap). NaN where C is 0.
     """
     lr = np.log(np.asarray(radii, float))
     c = np.asarray(csum, float)

@@ -96,9 +96,11 @@ def _rk4_flow(kind, n, dt, substeps, s0, p0, p1, p2, discard):
 
 
 def henon(n: int, *, a: float = 1.4, b: float = 0.3, discard: int = 1000, random_state=None):
-    """Hénon map orbit, shape (n, 2), columns x and y.
+    """Hénon map orbit x' = 1 - a x^2 + y, y' = b x, shape (n, 2), columns x and y.
 
-    The initial condition is drawn near the origin from `random_state`, inside the basin.
+    `a` and `b` are the map's parameters (the classical 1.4 and 0.3 by default); the first
+    `discard` iterations (1000) are dropped. The initial condition is drawn uniformly in
+    [-0.1, 0.1]^2 from `random_state` (None, int or numpy Generator), inside the basin.
     """
     n = check_int(n, "n", minimum=1)
     rng = as_rng(random_state)
@@ -110,7 +112,9 @@ def logistic(n: int, *, r: float = 4.0, discard: int = 1000, random_state=None):
     """Logistic map orbit x[i+1] = r x[i] (1 - x[i]), shape (n,).
 
     For r = 4 the exponent is ln 2 exactly (the map is conjugate to the tent map). In floating
-    point the orbit stays chaotic for far longer than any n used here.
+    point the orbit stays chaotic for far longer than any n used here. The first `discard`
+    iterations (1000) are dropped; x[0] before them is drawn uniformly in [0.05, 0.95] from
+    `random_state` (None, int or numpy Generator).
     """
     n = check_int(n, "n", minimum=1)
     rng = as_rng(random_state)
@@ -132,9 +136,11 @@ def lorenz(n: int, *, dt: float = 0.01, sigma: float = 10.0, rho: float = 28.0,
            random_state=None):
     """Lorenz flow sampled every `dt` time units, shape (n, 3), columns x, y, z.
 
+    `sigma`, `rho` and `beta` are the equations' parameters (10, 28, 8/3 by default).
     Integrated with classical RK4 at step dt/substeps (1e-3 by default; the local error is far
     below the attractor's own divergence over a sample). The first `discard_time` time units are
-    dropped.
+    dropped. The initial state is drawn from `random_state` (None, int or numpy Generator),
+    uniformly within 5 of (1, 1, 20) in each coordinate.
     """
     rng = as_rng(random_state)
     return _flow(0, n, dt, (sigma, rho, beta), discard_time, substeps, rng, (1.0, 1.0, 20.0), 5.0)
@@ -142,13 +148,23 @@ def lorenz(n: int, *, dt: float = 0.01, sigma: float = 10.0, rho: float = 28.0,
 
 def rossler(n: int, *, dt: float = 0.1, a: float = 0.2, b: float = 0.2, c: float = 5.7,
             discard_time: float = 500.0, substeps: int = 20, random_state=None):
-    """Rössler flow sampled every `dt` time units, shape (n, 3), columns x, y, z (RK4)."""
+    """Rössler flow sampled every `dt` time units, shape (n, 3), columns x, y, z (RK4).
+
+    `a`, `b` and `c` are the equations' parameters (0.2, 0.2, 5.7 by default); the classical
+    RK4 step is dt/`substeps` (0.005 by default); the first `discard_time` time units are
+    dropped. The initial state is drawn from `random_state` (None, int or numpy Generator),
+    uniformly within 1 of (1, 1, 0) in each coordinate.
+    """
     rng = as_rng(random_state)
     return _flow(1, n, dt, (a, b, c), discard_time, substeps, rng, (1.0, 1.0, 0.0), 1.0)
 
 
 def ar1(n: int, *, phi: float = 0.9, sigma: float = 1.0, random_state=None):
-    """AR(1) red noise x[t] = phi x[t-1] + sigma e[t], started from its stationary law."""
+    """AR(1) red noise x[t] = phi x[t-1] + sigma e[t], started from its stationary law.
+
+    `n` samples, shape (n,); `phi` must lie in (-1, 1); the standard normal innovations e come
+    from `random_state` (None, int or numpy Generator).
+    """
     n = check_int(n, "n", minimum=1)
     if not -1.0 < phi < 1.0:
         raise ValueError(f"phi must lie in (-1, 1) for a stationary AR(1), got {phi}")
@@ -190,8 +206,10 @@ def duffing(n: int, *, dt: float = 0.05, delta: float = 0.3, gamma: float = 0.5,
             random_state=None):
     """Forced Duffing oscillator x'' + delta x' - x + x^3 = gamma cos(omega t), shape (n, 3).
 
-    Columns: x, x' and the time t (the forcing phase is omega t mod 2 pi). The first
-    `discard_periods` forcing periods are integrated and dropped.
+    Columns: x, x' and the time t (the forcing phase is omega t mod 2 pi), sampled every `dt`
+    time units; classical RK4 at step dt/`substeps`. The first `discard_periods` forcing periods
+    are integrated and dropped (t counts from the start of that transient). The initial x and
+    x' are drawn uniformly in [-0.5, 0.5] from `random_state` (None, int or numpy Generator).
     With delta = 0.3 and omega = 1.2 the response is period-1 at gamma = 0.2 and chaotic at
     gamma = 0.5 (Guckenheimer & Holmes, *Nonlinear Oscillations*, 1983, sect. 2.2; both are
     checked in the tests).
@@ -214,6 +232,8 @@ def fgn(n: int, *, hurst: float = 0.5, sigma: float = 1.0, random_state=None) ->
     gamma(k) = sigma^2 / 2 (|k+1|^2H - 2|k|^2H + |k-1|^2H) is embedded in a circulant matrix of
     size 2n, whose eigenvalues are non-negative for fGn with 0 < H < 1 (Dietrich & Newsam
     1997). Its cumulative sum is fractional Brownian motion. DFA of fGn gives alpha = H.
+    `sigma` is the standard deviation; the Gaussian draws come from `random_state` (None, int or
+    numpy Generator).
 
     References: R. B. Davies, D. S. Harte, Tests for Hurst effect, Biometrika 74 (1987) 95-101.
     """

@@ -23,7 +23,8 @@ __all__ = ["delay_embed", "embed_multivariate", "embedding_length", "min_length_
 
 
 def embedding_length(n: int, dim: int, tau: int) -> int:
-    """Number of delay vectors of a series of `n` samples (0 if too short)."""
+    """Number of delay vectors of dimension `dim` and delay `tau` (samples) of a series of `n`
+    samples (0 if too short)."""
     return max(0, n - (dim - 1) * tau)
 
 
@@ -128,7 +129,7 @@ class Embedded(NamedTuple):
 
 
 def embed_record(x, *, dim: int, tau) -> Embedded:
-    """Check a record (array, Series or DataFrame; one column or several) and delay-embed it:
+    """Check a record `x` (array, Series or DataFrame; one column or several) and delay-embed it:
     one channel with `dim` and `tau`, several with `dim` delays each and `tau` an int or one
     delay per channel."""
     arr = x.to_numpy() if hasattr(x, "to_numpy") else np.asarray(x)

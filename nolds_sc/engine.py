@@ -30,7 +30,8 @@ __all__ = ["expand_paths", "open_executor", "map_ordered", "Terminated"]
 
 
 def expand_paths(patterns: Iterable[str]) -> list[str]:
-    """Existing names as given; other names with ``* ? [`` expanded by glob (sorted).
+    """The file names of `patterns`: existing names as given; other names with ``* ? [``
+    expanded by glob (sorted); a name given or matched twice is kept once, where it first came.
 
     Raises ValueError for a pattern that matches nothing (a plain missing name is kept, so the
     reader reports it as a missing file).

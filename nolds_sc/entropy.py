@@ -416,7 +416,9 @@ def permutation_entropy(x, *, dim: int = 3, tau: int = 1, normalize: bool = Fals
 def plot_entropy(result: EntropyResult, ax=None):
     """Evidence of an entropy: per-template match counts (sample, approximate) at lengths dim
     and dim + 1, or the frequencies of the ordinal patterns (permutation) against the uniform
-    level 1/dim!. Returns the Axes."""
+    level 1/dim!. `result` is what `sample_entropy`, `approximate_entropy` or
+    `permutation_entropy` returned; `ax` the matplotlib Axes to draw on (None makes a new
+    7 x 4.5 inch figure). Returns the Axes."""
     if ax is None:
         import matplotlib.pyplot as plt
 

@@ -176,7 +176,8 @@ def executing(workers: int | None = None, scheduler: str | None = None, client=N
     While a local process pool runs in the main thread, SIGTERM raises `Terminated` (the
     default would end this process and leave the workers computing). An exception in the block
     (Ctrl-C, SIGTERM, a failure) ends the pool's workers and their children at once instead of
-    waiting for the items they are computing; other executors are closed."""
+    waiting for the items they are computing; other executors are closed. `workers`,
+    `scheduler` and `client` choose the engine as in `open_executor`."""
     executor, close = open_executor(workers, scheduler, client)
     pool = isinstance(executor, cf.ProcessPoolExecutor)
     old_term = None
@@ -204,7 +205,8 @@ def map_ordered(fn: Callable, items: Sequence, *, workers: int | None = None,
 
     An exception raised by ``fn`` (or a worker that dies) is returned in its place, not raised,
     so one bad item does not stop the rest. ``progress(done, total, result)`` is called as each
-    item finishes.
+    item finishes. `workers`, `scheduler` and `client` choose the engine as in `open_executor`,
+    except that with none of them given, `workers` is min(len(items), all cores).
     """
     items = list(items)
     if not items:
@@ -343,6 +345,9 @@ def watch_interrupts():
 
 
 def restore_interrupts(previous) -> None:
+    """Undo `watch_interrupts`: `previous` is what it returned, (SIGINT handler or None,
+    unraisable hook). The hook is put back, and the handler when there is one (not outside the
+    main thread, where it cannot be set)."""
     import signal
 
     handler, hook = previous

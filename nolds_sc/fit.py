@@ -245,7 +245,9 @@ def combine_interval(slope: float, boot, window) -> tuple[float, float]:
     """95 % interval around `slope` (same units as the inputs).
 
     The half-width on each side is the quadrature sum of the bootstrap half-width (2.5 / 97.5 %
-    percentiles) and the window half-width (the range of the sensitivity slopes).
+    percentiles) and the window half-width (the range of the sensitivity slopes). `boot` are
+    the bootstrap slopes (fewer than 10 add no bootstrap term), `window` the slopes of
+    `window_sensitivity` (none add no window term). (NaN, NaN) when `slope` is not finite.
     """
     boot = np.asarray(boot, float)
     window = np.asarray(window, float)

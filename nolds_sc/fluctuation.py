@@ -422,7 +422,11 @@ def dfa(x, *, order: int = 1, scales=None, fit_range=None, overlap: bool = True)
 
 
 def plot_fluctuation(result, ax=None):
-    """The fluctuation function against ln n with the fitted range and line. Returns the Axes."""
+    """The fluctuation function against ln n with the fitted range and line. Returns the Axes.
+
+    `result` is a `HurstResult` (`hurst_rs`) or a `DFAResult` (`dfa`); `ax` the matplotlib Axes
+    to draw on (None makes a new 7 x 4.5 inch figure).
+    """
     if ax is None:
         import matplotlib.pyplot as plt
 

@@ -165,6 +165,21 @@ def cao(x, *, tau: int = 1, dims=range(1, 11), theiler: int | None = None) -> Ca
     d-dimensional nearest neighbour; E1(d) = E(d+1)/E(d). E*(d) is the mean distance of the
     (d+1)-th coordinates of the same pairs; E2(d) = E*(d+1)/E*(d).
 
+    Parameters
+    ----------
+    x : array_like, shape (n,) or (n, c)
+    tau : int or sequence of int
+        Delay in samples (one per channel, or one for all).
+    dims : iterable of int
+        Dimensions d to test (each needs the embedding in d + 1 too).
+    theiler : int or None
+        Theiler window in samples for the nearest-neighbour search (None: `default_theiler`).
+
+    Returns
+    -------
+    CaoResult
+        E1 and E2 per dimension.
+
     References
     ----------
     L. Cao, "Practical method for determining the minimum embedding dimension of a scalar time
@@ -185,7 +200,9 @@ def cao(x, *, tau: int = 1, dims=range(1, 11), theiler: int | None = None) -> Ca
 
 
 def select_dimension(result, *, threshold: float | None = None) -> DimensionChoice:
-    """Choose the embedding dimension from an FNNResult or a CaoResult (see the module notes)."""
+    """Choose the embedding dimension from `result`, an FNNResult or a CaoResult (see the module
+    notes). `threshold` is the rule's: the largest combined false fraction accepted for FNN
+    (None: FNN_THRESHOLD = 0.01), the smallest E1 accepted for Cao (None: 0.9)."""
     warn = []
     if isinstance(result, FNNResult):
         thr = FNN_THRESHOLD if threshold is None else float(threshold)

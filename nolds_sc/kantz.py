@@ -46,7 +46,9 @@ __all__ = ["lyap_kantz", "kantz_min_length"]
 
 
 def kantz_min_length(*, dim: int, tau: int, theiler: int, max_steps: int) -> int:
-    """Shortest series `lyap_kantz` accepts (the same as Rosenstein's)."""
+    """Shortest series `lyap_kantz` accepts (the same as Rosenstein's): (dim-1)*tau + max_steps
+    + 2*(theiler+1) + MIN_REFERENCES samples for embedding dimension `dim`, delay `tau`, Theiler
+    window `theiler` and `max_steps` steps (all in samples)."""
     return curve_min_length(dim=dim, tau=tau, theiler=theiler, max_steps=max_steps)
 
 

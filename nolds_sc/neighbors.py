@@ -93,7 +93,8 @@ class KDTree(NamedTuple):
 
 
 def build_tree(points: np.ndarray, leaf_size: int = LEAF_SIZE) -> KDTree:
-    """The kd-tree of `points` (C-contiguous float64, rows in time order)."""
+    """The kd-tree of `points` (C-contiguous float64, rows in time order), with at most
+    `leaf_size` points per leaf (LEAF_SIZE by default; affects speed only)."""
     return KDTree(*_kernels.kdtree_build(points, leaf_size))
 
 
@@ -113,7 +114,7 @@ def knn_theiler(points: np.ndarray, queries: np.ndarray, k: int, theiler: int, c
                 radius: float = np.inf, tree: KDTree | None = None):
     """(idx, dist), each (len(queries), k): the k nearest neighbours within `radius` of the rows
     `queries` of `points`, |i - j| > theiler excluded, sorted by distance (-1 and inf where
-    missing); `tree` built on `points` (built here if None)."""
+    missing); `code` from `metric_code`; `tree` built on `points` (built here if None)."""
     tree = build_tree(points) if tree is None else tree
     return _kernels.kdtree_knn_theiler(points, queries, *tree, theiler, code, k, radius,
                                        _chunks(queries.shape[0]))

@@ -305,7 +305,10 @@ def denoise(x, *, method: str = "ghkss", dim: int = 7, tau: int = 1, q: int = 3,
 def plot_denoise(result, ax=None, *, tau: int | None = None, max_points: int = 20000):
     """Delay plot (x_t, x_{t+tau}) of the record (grey) and of the cleaned series (black).
 
-    Returns the Axes; at most `max_points` points of each are drawn (evenly thinned).
+    `result` is what `denoise` returned (the record is its cleaned series less its
+    correction); `ax` the matplotlib Axes to draw on (None makes a new 6 x 5 inch figure); `tau`
+    the plot's delay in samples (None: the delay of the denoising). Returns the Axes; at most
+    `max_points` points of each are drawn (evenly thinned).
     """
     if ax is None:
         import matplotlib.pyplot as plt

@@ -15,7 +15,9 @@ def plot_corrdim(result, ax=None, *, kind: str = "slopes"):
 
     One line per dimension (darker for higher m); the fitted range of each is drawn thicker;
     with slopes, the estimate and its 95 % interval are a horizontal line and band. Reads the
-    result only; matplotlib is imported here.
+    result only; matplotlib is imported here. `result` is a CorrelationDimensionResult
+    (`correlation_dimension`); `ax` the matplotlib Axes to draw on (None makes a new 7 x 4.5
+    inch figure).
     """
     if ax is None:
         import matplotlib.pyplot as plt

@@ -175,7 +175,8 @@ def stroboscopic_section(t, points, *, period: float | None = None, phase=None,
 
 
 def return_map(values, *, lag: int = 1):
-    """First-return map of a sequence (e.g. one coordinate of a section): (v[:-lag], v[lag:])."""
+    """First-return map of a sequence `values` v (1-D, e.g. one coordinate of a section):
+    (v[:-lag], v[lag:]), `lag` between 1 and len(v) - 1."""
     v = as_series(values, name="values")
     if not 1 <= lag < v.size:
         raise ValueError(f"lag must be between 1 and {v.size - 1}, got {lag}")

@@ -208,7 +208,10 @@ def radius_for_rate(x, *, rate, dim: int = 1, tau: int = 1, theiler: int = 0,
     """Radius (units of x) at which a share `rate` of the admissible pairs recur.
 
     The ceil(rate P)-th smallest distance of the P pairs i < j with j - i > theiler (exact up
-    to `EXACT_PAIRS` pairs; above, of `n_pairs` seeded random admissible pairs).
+    to `EXACT_PAIRS` pairs; above, of `n_pairs` seeded random admissible pairs). As in `rqa`:
+    `x` is a series delay-embedded with `dim` and `tau` (samples), or points already embedded
+    (dim = 1); `metric` is "euclidean" or "chebyshev"; `random_state` (None, int or numpy
+    Generator) seeds the random pairs.
     """
     pts = _embed(x, dim, tau)
     rate = _check_rate(rate)
@@ -390,7 +393,9 @@ def rqa(x, *, radius: float | None = None, rate: float | None = None, dim: int =
 def plot_recurrence(result, ax=None, *, cmap: str = "Greys"):
     """The recurrence plot of an `RQAResult` (downsampled records: recurrence density per block).
 
-    Returns the Axes. Reads the result only.
+    `result` is what `rqa` returned; `ax` the matplotlib Axes to draw on (None makes a new
+    5.5 x 5 inch figure); `cmap` the name of the matplotlib colormap of the picture. Returns
+    the Axes. Reads the result only.
     """
     if ax is None:
         import matplotlib.pyplot as plt

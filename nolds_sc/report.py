@@ -143,7 +143,10 @@ def build_report(ts, *, phase=None, period=None, surrogates: int = 19, progress=
 
     `files` maps file names to bytes (PNG figures, summary.json, index.html); `summary` is the
     dict written as summary.json. `phase` (an angle series) or `period` choose a stroboscopic
-    section; otherwise a plane section of the delay embedding is used.
+    section; otherwise a plane section of the delay embedding is used. `surrogates` is the
+    number of surrogates of the surrogate test (on the first SURROGATE_MAX_SAMPLES samples; 0
+    skips the test). `progress` is called with the name of each stage as it begins
+    ("embedding", "rosenstein", ...; by default nothing is done).
     """
     import matplotlib.pyplot as plt  # whatever the caller's backend: figures are closed here
 

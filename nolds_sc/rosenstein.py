@@ -70,9 +70,10 @@ def _log_range(points, nn_dist, metric):
 
 
 def smooth_trajectory(points, *, max_rows=20_001) -> float:
-    """Median cosine of the angle between successive steps X[i+1] - X[i] and X[i+2] - X[i+1]
-    (over the first `max_rows` rows): near 1 for a finely sampled flow, at or below 0 for maps
-    and noise."""
+    """Median cosine of the angle between successive steps X[i+1] - X[i] and X[i+2] - X[i+1] of
+    the rows X of `points` (the delay vectors, in time order; over the first `max_rows` rows):
+    near 1 for a finely sampled flow, at or below 0 for maps and noise (0 when no two
+    successive steps have a length)."""
     d = np.diff(points[:max_rows], axis=0)
     num = (d[1:] * d[:-1]).sum(axis=1)
     den = np.sqrt((d[1:] ** 2).sum(axis=1) * (d[:-1] ** 2).sum(axis=1))

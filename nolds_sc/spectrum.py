@@ -130,7 +130,9 @@ def power_spectrum(x, *, dt: float = 1.0, method: str = "welch", nperseg: int | 
 def harmonics(spectrum: PowerSpectrum, *, fundamental: float, n: int = 10) -> list[dict]:
     """Power at k * fundamental, k = 1..n: the largest PSD value within one bin of each.
 
-    Returns a list of ``{"k", "frequency", "power"}`` (frequency of the bin found).
+    `spectrum` is a PowerSpectrum (`power_spectrum`), `fundamental` in its frequency unit; the
+    harmonics above the highest frequency of the spectrum are left out. Returns a list of
+    ``{"k", "frequency", "power"}`` (frequency of the bin found).
     """
     fundamental = check_positive(fundamental, "fundamental")
     f = np.asarray(spectrum.frequency)

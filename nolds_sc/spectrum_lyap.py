@@ -77,7 +77,10 @@ def kaplan_yorke(exponents) -> float:
 
 
 def kaplan_yorke_text(value: float, kind: str) -> str:
-    """How a Kaplan-Yorke estimate reads: "2.06", ">= 2 (a lower bound: ...)" or "not determined"."""
+    """How a Kaplan-Yorke estimate reads: "2.06", ">= 2 (a lower bound: ...)" or "not determined".
+
+    `value` and `kind` are what `kaplan_yorke_estimate` returns (kind "value", "lower bound" or
+    "not determined"; a value that is not finite also reads "not determined")."""
     if kind == "not determined" or not np.isfinite(value):
         return "not determined (lambda_1 is not determined by the data)"
     if kind == "lower bound":

@@ -53,7 +53,8 @@ def iaaft(x, *, random_state=None, max_iter: int = 1000) -> np.ndarray:
 
     Alternates between imposing the data's Fourier amplitudes (keeping the phases) and the data's
     sorted values (keeping the ranks) until the ranks stop changing or `max_iter` iterations.
-    The result has exactly the values of `x`, reordered.
+    The result has exactly the values of `x`, reordered. `random_state` (None, int or numpy
+    Generator) draws the random permutation of `x` the iteration starts from.
     """
     from scipy import fft
 
@@ -81,7 +82,9 @@ def prediction_error(x, *, dim: int, tau: int = 1, horizon: int | None = None,
     `n_neighbors` nearest delay vectors (local-constant predictor, Farmer & Sidorowich 1987).
 
     1 means no better than predicting the mean; deterministic data give values well below 1.
-    Neighbours within the Theiler window (default `default_theiler`) are excluded.
+    The delay vectors have dimension `dim` and delay `tau` (samples); `horizon` defaults to
+    `tau`. Neighbours within the Theiler window `theiler` (samples; None: `default_theiler`)
+    are excluded.
     """
     x = as_series(x)
     dim = check_int(dim, "dim", minimum=1)

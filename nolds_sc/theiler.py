@@ -29,7 +29,8 @@ def _spectrum(x: np.ndarray) -> np.ndarray:
 
 
 def mean_period(x) -> float:
-    """Power-weighted mean period 1 / <f> in samples (inf for a constant series).
+    """Power-weighted mean period 1 / <f> of the series `x`, in samples (inf for a constant
+    series).
 
     <f> = sum f P(f) / sum P(f) over the periodogram without the zero frequency; this is the
     "mean period" of Rosenstein et al. (1993), also used by nolds.

@@ -109,7 +109,8 @@ class Chaos01Result(Result):
 
 
 def oversampling(x) -> tuple[int, str]:
-    """Subsampling factor for the 0-1 test and how it was found -> (factor, reason).
+    """Subsampling factor for the 0-1 test of the series `x` (1-D, not constant) and how it was
+    found -> (factor, reason).
 
     1 when the autocorrelation falls below 1/e within 2 samples (map-like record); else the
     first minimum of the average mutual information (16 bins), or the 1/e autocorrelation time
@@ -231,7 +232,8 @@ def chaos01(x, *, n_freq: int = 100, n_cut: int | None = None, subsample="check"
 
 def plot_chaos01(result: Chaos01Result, ax=None):
     """K_c against c (with K as a line); the modified displacement of the median c in an
-    inset. Returns the Axes."""
+    inset. `result` is what `chaos01` returned; `ax` the matplotlib Axes to draw on (None makes
+    a new 7 x 4.5 inch figure). Returns the Axes."""
     if ax is None:
         import matplotlib.pyplot as plt
 

@@ -34,6 +34,8 @@ def _dims(text: str):
 
 
 def register(sub) -> None:
+    """Add the ``corrdim`` subcommand to `sub`, the CLI's subparsers (the object
+    ``argparse.ArgumentParser.add_subparsers`` returns in `nolds_sc.cli.parser.build_parser`)."""
     p = sub.add_parser(
         "corrdim", help="correlation dimension (Grassberger & Procaccia 1983, Takens-Theiler)",
         description="Correlation sums C(r) of one column of FILE over a range of embedding "
