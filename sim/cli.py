@@ -378,7 +378,8 @@ def _build() -> argparse.ArgumentParser:
 
 
 def main(argv=None) -> int:
-    """Entry point of ``sc-sim``; returns the exit code."""
+    """Entry point of ``sc-sim``; returns the exit code. `argv` is the argument list (None:
+    ``sys.argv[1:]``, as argparse reads it)."""
     ap = _build()
     try:
         ns = ap.parse_args(argv)

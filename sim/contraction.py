@@ -72,7 +72,8 @@ def flow_divergence(model: Model, q: np.ndarray) -> np.ndarray:
 
 
 def ln_det_reduced_mass(model: Model, q: np.ndarray) -> np.ndarray:
-    """ln det M_red(q) (M_red in kg m^2 units) for rows q."""
+    """ln det M_red(q) (M_red in kg m^2 units) for rows q (rad; shape (N,) or (m, N)) of the
+    `model` (:func:`sim.model.build_model`); one value per row."""
     Mr, _ = _reduced(model, q)
     return np.linalg.slogdet(Mr)[1]
 

@@ -22,7 +22,10 @@ __all__ = ["Trajectory", "initial_state"]
 
 
 def initial_state(p: SimParams) -> np.ndarray:
-    """State (q, qdot, W_motor = 0, W_damp = 0) at t = 0 (model-spec section 3.6)."""
+    """State (q, qdot, W_motor = 0, W_damp = 0) at t = 0 (model-spec section 3.6) of the
+    SimParams `p`: the rigid slider-crank (`rigid_state`) at crank speed ``p.omega0_rad_s``,
+    at the crank angle from which that speed reaches ``p.impact_theta1_rad`` at
+    ``p.t_first_impact_s``."""
     th1 = p.impact_theta1_rad - p.omega0_rad_s * p.t_first_impact_s
     y = np.concatenate([rigid_state(p, th1, p.omega0_rad_s), [0.0, 0.0]])
     return y

@@ -79,7 +79,8 @@ def _atomic_savetxt(path, cols, data, fmt) -> None:
 
 
 def write_impacts_csv(log: ImpactLog, path) -> None:
-    """Write an :class:`~sim.results.ImpactLog` as CSV (columns named with their units)."""
+    """Write the :class:`~sim.results.ImpactLog` `log` as CSV (columns named with their units)
+    to the file `path`, whole or not at all (`atomic_write`)."""
     cols = list(log.__dataclass_fields__)
     if len(log):
         data = np.column_stack([getattr(log, c) for c in cols])

@@ -46,7 +46,8 @@ class Model:
 
 def point_coeffs(p: SimParams, kind: str, link: int | None = None,
                  d: float | None = None) -> np.ndarray:
-    """Coefficients a_P (m) of point P: r_P = sum_k a_Pk e_k(q_k).
+    """Coefficients a_P (m) of point P: r_P = sum_k a_Pk e_k(q_k), for the geometry of the
+    SimParams `p`.
 
     kind: "crank_cm", "cm" (CM of rod link ``link``, paper numbering 2..n+1),
     "node" (node A_link), "slider", "point" (distance ``d`` from A_link on link ``link``).
@@ -106,14 +107,16 @@ def build_model(p: SimParams) -> Model:
 
 
 def mass_matrix(m: Model, q: np.ndarray) -> np.ndarray:
-    """M(q) = A o C(q) + diag(I_v) (kg m^2), spec section 1.3."""
+    """M(q) = A o C(q) + diag(I_v) (kg m^2), spec section 1.3, of the model `m` (`build_model`)
+    at the configuration `q` (rad, shape (N,))."""
     s, c = np.sin(q), np.cos(q)
     C = np.outer(s, s) + np.outer(m.sig * c, m.sig * c)
     return m.A * C + np.diag(m.Iv)
 
 
 def energy(m: Model, y: np.ndarray) -> np.ndarray:
-    """Mechanical energy E = T + V_g + V_s (J) of state rows y = (q, qdot, ...)."""
+    """Mechanical energy E = T + V_g + V_s (J) of state rows y = (q, qdot, ...) of the model `m`
+    (`build_model`); one value per row."""
     y = np.atleast_2d(y)
     N = m.N
     out = np.empty(y.shape[0])
@@ -128,7 +131,8 @@ def energy(m: Model, y: np.ndarray) -> np.ndarray:
 
 
 def constraint(m: Model, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Slider residuals (phi in m, G qdot in m/s) of state rows y."""
+    """Slider residuals (phi in m, G qdot in m/s) of state rows y = (q, qdot, ...) of the model
+    `m` (`build_model`)."""
     y = np.atleast_2d(y)
     N = m.N
     q, qd = y[:, :N], y[:, N:2 * N]
@@ -138,7 +142,8 @@ def constraint(m: Model, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def link_cm(p: SimParams, q: np.ndarray, link: int) -> tuple[np.ndarray, np.ndarray]:
-    """(x, y) in m of the mass centre of rod link ``link`` (paper numbering) for rows q."""
+    """(x, y) in m of the mass centre of rod link ``link`` (paper numbering) for rows q (rad) of
+    the geometry of the SimParams `p`."""
     q = np.atleast_2d(q)
     a = point_coeffs(p, "cm", link)
     sig = -np.ones(q.shape[1])
@@ -149,7 +154,9 @@ def link_cm(p: SimParams, q: np.ndarray, link: int) -> tuple[np.ndarray, np.ndar
 
 
 def rigid_state(p: SimParams, theta1: float, omega1: float) -> np.ndarray:
-    """State (q, qdot) of the undeformed rigid slider-crank (spec section 3.6 initial condition)."""
+    """State (q, qdot) of the undeformed rigid slider-crank (spec section 3.6 initial condition)
+    of the SimParams `p`, at crank angle `theta1` (rad) and crank speed `omega1` (rad/s): every
+    rod angle is the rigid rod's, with the rigid rod's angular velocity."""
     n = p.n_segments
     thr = p.rigid_rod_angle(theta1)
     wr = p.L1_m * math.cos(theta1) * omega1 / (p.L2_m * math.cos(thr))
@@ -161,7 +168,8 @@ def rigid_state(p: SimParams, theta1: float, omega1: float) -> np.ndarray:
 
 
 def bending_modes(p: SimParams, *, kt: float | None = None, shapes: bool = False):
-    """Bending frequencies (rad/s) of the rod with the crank locked at theta1 = pi/2.
+    """Bending frequencies (rad/s) of the rod of the SimParams `p` with the crank locked at
+    theta1 = pi/2; `kt` is the joint stiffness (N m/rad; None: ``p.kt_N_m_rad``).
 
     Linearised about the straight chain (all rod angles equal) with g = 0; the crank
     coordinate is dropped and the slider constraint enforced on its null space
@@ -202,7 +210,8 @@ def _raw_model(p: SimParams) -> Model:
 
 
 def sphere_inverse_mass(p: SimParams) -> np.ndarray:
-    """2x2 inverse mass (1/kg) the sphere presents at its impacting particle (spec 2.4).
+    """2x2 inverse mass (1/kg) the sphere of the SimParams `p` presents at its impacting
+    particle (spec 2.4).
 
     ``rigid`` (S1): I / M. ``lumped`` (S2): the P_q block of the constraint-projected
     inverse mass of q particles joined by rigid rods (the springs carry no impulse).

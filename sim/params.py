@@ -204,14 +204,17 @@ class SimParams:
 
 
 def aluminum(omega0_rad_s: float = 30.0, **changes) -> SimParams:
-    """Aluminium preset of model-spec section 4 (E = 70 GPa, rho = 2700 kg/m^3); `changes`
-    override any field, E_Pa and rho_kg_m3 included."""
+    """Aluminium preset of model-spec section 4 (E = 70 GPa, rho = 2700 kg/m^3) at crank speed
+    `omega0_rad_s` (rad/s, default 30); `changes` override any field, E_Pa and rho_kg_m3
+    included."""
     return SimParams(**{"material": "aluminum", "E_Pa": 70e9, "rho_kg_m3": 2700.0,
                         "omega0_rad_s": omega0_rad_s, **changes})
 
 
 def steel(omega0_rad_s: float = 30.0, **changes) -> SimParams:
-    """Steel preset of model-spec section 4 (E = 200 GPa, rho = 7850 kg/m^3)."""
+    """Steel preset of model-spec section 4 (E = 200 GPa, rho = 7850 kg/m^3) at crank speed
+    `omega0_rad_s` (rad/s, default 30); `changes` override any field, E_Pa and rho_kg_m3
+    included."""
     return SimParams(**{"material": "steel", "E_Pa": 200e9, "rho_kg_m3": 7850.0,
                         "omega0_rad_s": omega0_rad_s, **changes})
 
@@ -220,7 +223,8 @@ PRESETS = {"aluminum": aluminum, "steel": steel}
 
 
 def preset(name: str, omega0_rad_s: float = 30.0, **changes) -> SimParams:
-    """Preset by name: ``"aluminum"`` (alias ``"aluminium"``) or ``"steel"``."""
+    """Preset by name: ``"aluminum"`` (alias ``"aluminium"``) or ``"steel"``, called with
+    `omega0_rad_s` (the crank speed, rad/s) and `changes` (fields to override)."""
     key = {"aluminium": "aluminum"}.get(name, name)
     if key not in PRESETS:
         raise ValueError(f"unknown material {name!r}; use one of {sorted(PRESETS)}")

@@ -241,7 +241,10 @@ def _analyse(csv_path: str, column: str, method: str, surrogates: int) -> dict:
 def run_point(point: Mapping, settings: SweepSettings) -> dict:
     """Compute one point: a dict of its parameters, ground truth, estimates and status.
 
-    Never raises for a failing point: ``status`` is "error" and ``error`` holds the message.
+    `point` maps parameter names (SimParams fields, ``material`` or the ALIASES) to values, as
+    `params_of` reads them; `settings` (a SweepSettings) says how the ground truth is computed
+    and which analyses are run on the point's record. Never raises for a failing point:
+    ``status`` is "error" and ``error`` holds the message.
     """
     from .lyapunov import lyapunov
 

@@ -47,7 +47,8 @@ def _cell(v):
 
 
 def read_table(path: str) -> list[dict]:
-    """Rows of a table written by ``write_table`` (numbers parsed, empty cells None)."""
+    """Rows of a table written by ``write_table`` (numbers parsed, empty cells None); `path` is
+    its file, CSV or, ending in ``.parquet``, Parquet (read with pandas)."""
     if path.endswith(".parquet"):
         import pandas as pd
 
@@ -75,7 +76,13 @@ def _parse(v: str):
 def plot_sweep(rows: Sequence[dict], path: str, *, x: str = "omega0_rad_s",
                y: str = "gt_exponent_nats_s") -> None:
     """Ground truth (+- 2 batch-means standard errors) against ``x``, one line per combination
-    of the other varied parameters; points that did not converge are drawn hollow."""
+    of the other varied parameters; points that did not converge are drawn hollow.
+
+    `rows` are the sweep's rows (`sim.sweep.run_point`, `read_table`): those with status "ok"
+    and a value of `y` are drawn, the others counted as failed in the title. `y` is the column
+    plotted (default the ground-truth exponent, nats/s; the error bars are ``gt_stderr_nats_s``
+    whatever `y` is). The figure is written as a PNG (120 dpi) to `path`, whole or not at all.
+    """
     from matplotlib.figure import Figure  # no pyplot: the caller's backend is left alone
 
     ok = [r for r in rows if r.get("status") == "ok" and r.get(y) is not None]
