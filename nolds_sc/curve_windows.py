@@ -30,7 +30,9 @@ def curve_min_length(*, dim: int, tau, theiler: int, max_steps: int) -> int:
 
 def auto_steps_cap(n_vectors: int, theiler: int) -> int:
     """Largest max_steps the automatic search doubles to on `n_vectors` delay vectors: it keeps
-    at least half of them as reference points, and MAX_AUTO_STEPS at most."""
+    at least half of them as reference points, and MAX_AUTO_STEPS at most (and leaves
+    MIN_REFERENCES reference points beyond the 2 * (theiler + 1) that a Theiler window of
+    `theiler` samples removes)."""
     return min(n_vectors // 2, n_vectors - 2 * (theiler + 1) - MIN_REFERENCES, MAX_AUTO_STEPS)
 
 
@@ -50,7 +52,11 @@ def fit_windows(n: int, n_vectors: int, *, dim: int, tau, theiler: int, steps: i
     times, too few for independent reference points, and the answer is "not determined". The
     steps are then cut to what the record allows (`auto_steps_cap`, at least MIN_AUTO_STEPS),
     the curve is still computed for the diagnosis, and `reason` (otherwise None) says why and
-    what record would do; `too_short_for_windows` applies it to the result."""
+    what record would do; `too_short_for_windows` applies it to the result.
+
+    `dim`, `tau` (an int or one delay per channel) and `theiler` (samples) are the estimate's
+    embedding and Theiler window, `steps` the max_steps to check; `what` (the request) and
+    `fix` (the remedy) go into the `check_min_length` message."""
     import math
 
     from ._validation import check_min_length
@@ -105,9 +111,10 @@ def default_windows(first, n, theiler, max_steps, auto):
 def check_fit_range(fit_range, steps, max_steps):
     """A user's fit range (k0, k1) checked, and the steps to follow so that it fits.
 
-    Returns ((k0, k1), max(steps, k1)), or (None, steps) without a fit range. `max_steps` is
-    the caller's argument: a range beyond a max_steps the user gave is refused, beyond an
-    automatic one the curve is followed further."""
+    `fit_range` is the user's inclusive range of steps k, or None; `steps` the max_steps the
+    curve would be followed for. Returns ((k0, k1), max(steps, k1)), or (None, steps) without a
+    fit range. `max_steps` is the caller's argument: a range beyond a max_steps the user gave
+    is refused, beyond an automatic one the curve is followed further."""
     from ._validation import check_int
 
     if fit_range is None:

@@ -63,7 +63,13 @@ __all__ = ["divergence_curve", "fit_divergence", "saturation_level", "still_risi
 
 
 def saturation_level(points, theiler, metric, rng, n_pairs=4000):
-    """Mean ln distance between random pairs of points more than `theiler` apart."""
+    """Mean ln distance between random pairs of points more than `theiler` apart.
+
+    `n_pairs` pairs of rows of `points` (the delay vectors) are drawn from `rng` (a numpy
+    Generator), those within the Theiler window left out; `metric` is a kernel code
+    (`nolds_sc.neighbors.metric_code`): Euclidean distance for ``_kernels.EUCLIDEAN``, else the
+    maximum norm. NaN when no pair is at a positive distance.
+    """
     m = points.shape[0]
     i = rng.integers(0, m, size=n_pairs)
     j = rng.integers(0, m, size=n_pairs)
@@ -80,7 +86,9 @@ def still_rising(y, sat_level, min_steps=0):
     The curve is done when its last fifth lies within 1 nat of the saturation level, or when its
     second half rises by less than `STILL_RISING_NATS` (flat or bounded curves never saturate;
     slowly diverging ones, such as a weakly chaotic mechanism sampled finely, need many steps,
-    so no curve is called flat before `min_steps`).
+    so no curve is called flat before `min_steps`). `y` is the ln-divergence curve (one value
+    per step k, NaN where undefined; fewer than 8 finite values count as rising), `sat_level`
+    its saturation level (`saturation_level`; NaN leaves only the second-half rule).
     """
     finite = y[np.isfinite(y)]
     if finite.size < 8:
@@ -103,6 +111,9 @@ def classify_curve(y, sat, window):
     "bounded": the curve never rises by more than max(min_rise, half of its way to saturation):
     neighbours stay neighbours, as on a periodic orbit.
     "non-exponential": everything else (growth, but without a straight part).
+    `y` is the ln-divergence curve (one value per step k; fewer than 2 finite values give
+    "bounded"), `sat` its saturation level (`saturation_level`; with NaN, "immediate" is never
+    returned).
     """
     finite = np.isfinite(y)
     if finite.sum() < 2:
@@ -188,10 +199,51 @@ def assemble_result(y, cnt, sat, *, dt, fit_range, n_boot, rng, detector, params
                     bounded_steps=0, noise=float("nan")):
     """Choose the fit range, fit, build the interval and the warnings, and return the result.
 
-    `bounded_steps`: a curve without a scaling region that stays flat is reported as bounded
-    (with its overall slope as the exponent) only when it spans at least this many steps
-    (`bounded_min_steps`); a shorter flat curve is "not determined" (NaN). `noise`: the
-    record's noise estimate (`calibration.record_noise`), for the systematic term."""
+    Parameters
+    ----------
+    y, cnt : ndarray, shape (steps + 1,)
+        The ln-divergence curve (k = 0..steps, in nats) and the pair count at each step.
+    sat : float
+        The curve's saturation level (`saturation_level`; NaN if unknown).
+    dt : float
+        Sampling interval: the exponent and its interval are the slopes per step / dt.
+    fit_range : (int, int) or None
+        The user's inclusive range of k to fit; None runs the scaling-region detector after
+        the embedding window (dim - 1) * tau.
+    n_boot : int
+        Block-bootstrap resamples (`blocks.bootstrap`); 0 computes none.
+    rng : numpy Generator
+        Draws the bootstrap resamples.
+    detector : dict or None
+        Overrides of ``nolds_sc.fit.DETECTOR_DEFAULTS``: the detector's thresholds, which also
+        decide whether a range given by the user counts as a scaling region.
+    params : dict
+        The result's `params` (returned as given); its "dim" and "tau" give the embedding
+        window, its "statistic" (default "mean") that of the curve.
+    n_points, n_samples : int
+        Reference points of the curve and samples of the record (the result's `n_points` and
+        `n_samples`; the calibrated systematic term depends on `n_samples`).
+    notes : sequence of str
+        Warnings the caller collected: they come first in the result's `warnings` and are
+        emitted as `EstimateWarning` after the ones found here.
+    blocks : MeanBlocks, MedianBlocks or None
+        The per-block data of the curve (`nolds_sc.fit`) for the bootstrap; None: no bootstrap.
+    halves : None, pair of curves, or callable
+        The half-record curves, as `half_slopes` takes them; None skips the check of the halves.
+    method : {"rosenstein", "kantz"}
+        The result's label; an automatic Rosenstein fit also gets the calibrated systematic
+        term (`calibration.widen`), a Kantz one gets it from `lyap_kantz`.
+    bounded_steps : int
+        A curve without a scaling region that stays flat is reported as bounded (with its
+        overall slope as the exponent) only when it spans at least this many steps
+        (`bounded_min_steps`); a shorter flat curve is "not determined" (NaN).
+    noise : float
+        The record's noise estimate (`calibration.record_noise`), for the systematic term.
+
+    Returns
+    -------
+    LyapunovResult
+    """
     cfg = dict(DETECTOR_DEFAULTS)
     cfg.update(detector or {})
     warn = list(notes)
@@ -301,6 +353,20 @@ def divergence_curve(x, *, dim: int, tau=1, dt: float = 1.0, method: str = "rose
     included); no bootstrap and no half-record curves are computed. `fit_divergence` reads an
     exponent from it (ChaosTools' split of `lyapunov_from_data` and `linear_region`).
 
+    Parameters
+    ----------
+    x : array_like, shape (n,) or (n, c)
+        The record, as the estimator takes it.
+    dim, tau : int
+        The embedding (dimension, delay in samples; `tau` may give one delay per channel).
+    dt : float
+        Sampling interval in time units (the curve's `time` is k * dt).
+    method : {"rosenstein", "kantz"}
+        Whose curve.
+    **options
+        Passed on to the estimator (``n_boot`` is 0 and, for Rosenstein, ``check_halves``
+        defaults to False).
+
     Returns
     -------
     DivergenceCurve
@@ -350,6 +416,10 @@ def fit_divergence(curve, *, fit_range: tuple[int, int] | None = None, dt: float
         rule).
     method : {"rosenstein", "kantz"}
         The label of the result for a bare curve.
+    detector : dict or None
+        Overrides of ``nolds_sc.fit.DETECTOR_DEFAULTS`` (min_rise, max_drift, max_residual,
+        min_points) for the scaling-region detector; they also decide whether a `fit_range`
+        given counts as a scaling region.
 
     Returns
     -------

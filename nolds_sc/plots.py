@@ -36,6 +36,11 @@ def plot_divergence(result, ax=None, *, time_unit: str = "time units"):
 
     The fitted line is drawn over the fit range; two thinner lines through its midpoint have the
     slopes of the interval's ends. The dashed line is the saturation level (random pairs).
+
+    `result` is a LyapunovResult (`lyap_rosenstein`, `lyap_kantz`, `fit_divergence`); `ax` the
+    matplotlib Axes to draw on (None makes a new 7 x 4.5 inch figure); `time_unit` the name of
+    the time unit in the labels (the axis is k * dt in the unit of the result's dt: the label
+    converts nothing).
     """
     ax = _axes(ax)
     curve = result.curve
@@ -75,7 +80,12 @@ def plot_divergence(result, ax=None, *, time_unit: str = "time units"):
 
 
 def plot_running(result, ax=None, *, time_unit: str = "time units"):
-    """Running estimate of a WolfResult against time, with its final value and interval."""
+    """Running estimate of a WolfResult against time, with its final value and interval.
+
+    `result` is what `lyap_wolf` returned; `ax` the matplotlib Axes to draw on (None makes a
+    new 7 x 4.5 inch figure); `time_unit` the name of the time unit in the axis labels (a label
+    only: the values are not converted).
+    """
     ax = _axes(ax)
     ax.plot(result.times, result.running, color="C0", lw=1.2, label="running estimate")
     if np.isfinite(result.exponent):
@@ -90,7 +100,12 @@ def plot_running(result, ax=None, *, time_unit: str = "time units"):
 
 
 def plot_spectrum_lyap(result, ax=None, *, time_unit: str = "time units"):
-    """Bar chart of a SpectrumResult: each exponent with its interval; spurious ones hatched."""
+    """Bar chart of a SpectrumResult: each exponent with its interval; spurious ones hatched.
+
+    `result` is what `lyap_spectrum` returned; `ax` the matplotlib Axes to draw on (None makes
+    a new 7 x 4.5 inch figure); `time_unit` the name of the time unit in the axis label (a
+    label only: the exponents are not converted).
+    """
     ax = _axes(ax)
     idx = np.arange(1, result.exponents.size + 1)
     lo = result.exponents - result.ci95[:, 0]
@@ -134,7 +149,13 @@ def _label_without_overlap(ax, points, fontsize="x-small"):
 
 def plot_power_spectrum(result, ax=None, *, freq_unit: str = "cycles per time unit",
                         n_marked: int = 5):
-    """PSD on a log scale with the strongest peaks marked (lines filled, bumps open)."""
+    """PSD on a log scale with the strongest peaks marked (lines filled, bumps open).
+
+    `result` is a PowerSpectrum (`power_spectrum`); `ax` the matplotlib Axes to draw on (None
+    makes a new 7 x 4.5 inch figure); `freq_unit` the name of the frequency unit in the axis
+    label (a label only); `n_marked` the number of the strongest peaks (the first of
+    ``result.peaks``) marked and labelled with their frequency.
+    """
     ax = _axes(ax)
     f, p = result.frequency[1:], result.power[1:]
     ax.semilogy(f, np.maximum(p, np.finfo(float).tiny), color="C0", lw=1.0, label="PSD")
@@ -156,7 +177,8 @@ def section_coordinates(result, labels=None):
     """(values, labels) of the in-plane coordinates of a section: for a plane section the
     coordinate the plane fixes is left out (p_j = value for a plane normal to axis j; otherwise
     an orthonormal basis of the plane, "in-plane 1", "in-plane 2", ...); a stroboscopic section
-    keeps every coordinate. `labels` names the state's coordinates (default "coordinate j")."""
+    keeps every coordinate. `result` is a PoincareResult (`poincare_section`,
+    `stroboscopic_section`); `labels` names the state's coordinates (default "coordinate j")."""
     pts = np.asarray(result.points, dtype=float).reshape(len(result.points), -1)
     d = pts.shape[1]
     labels = list(labels) if labels is not None else []
@@ -176,7 +198,9 @@ def section_coordinates(result, labels=None):
 def plot_section(result, ax=None, *, labels=None):
     """Points of a Poincaré or stroboscopic section in the section's own coordinates: the first
     two in-plane coordinates (`section_coordinates`), or the first-return map of the only one.
-    `labels` names the coordinates of the state (one per column of `result.points`)."""
+    `result` is a PoincareResult (`poincare_section`, `stroboscopic_section`); `labels` names
+    the coordinates of the state (one per column of `result.points`); `ax` the matplotlib Axes
+    to draw on (None makes a new 7 x 4.5 inch figure)."""
     ax = _axes(ax)
     pts, names = section_coordinates(result, labels)
     if pts.shape[1] >= 2:
@@ -195,7 +219,15 @@ def plot_section(result, ax=None, *, labels=None):
 def plot_phase_portrait(x, *, dim: int = 3, tau: int = 1, ax=None, labels=None,
                         max_points: int = 50_000, title: str | None = None):
     """2-D or 3-D phase portrait: delay coordinates of a series (n,), or up to three columns
-    of an (n, c) array (then `tau` is ignored). Long records are thinned to `max_points`."""
+    of an (n, c) array (then `tau` is ignored). Long records are thinned to `max_points`.
+
+    `x` is the series or the array; `dim` the number of delay coordinates (delay `tau` in
+    samples), or of leading columns, taken: with three or more the portrait is 3-D (the first
+    three), else 2-D. `ax` is the matplotlib Axes to draw on, a 3-D one for a 3-D portrait
+    (None makes a new figure); `labels` the axis labels (default "x(t)", then "x(t + m dt)"
+    with the lag m in samples for delays, "column k" for columns); `title` the title (default
+    "Phase portrait").
+    """
     import matplotlib.pyplot as plt
 
     x = np.asarray(x, float)
@@ -226,7 +258,14 @@ def plot_phase_portrait(x, *, dim: int = 3, tau: int = 1, ax=None, labels=None,
 
 def plot_series(t, x, *, ax=None, markers=None, marker_label="markers", ylabel="x",
                 time_unit: str = "time units", title: str | None = None):
-    """The record against time, with optional vertical markers (impacts, section times)."""
+    """The record against time, with optional vertical markers (impacts, section times).
+
+    `t` are the sample times and `x` the values; `ax` the matplotlib Axes to draw on (None
+    makes a new 7 x 4.5 inch figure). `markers` are the times of the vertical lines (None or
+    empty: none), named `marker_label` in the legend; `ylabel` is the label of the value axis,
+    `time_unit` the name of the time unit in the time axis's label, `title` the title (default
+    "Time series").
+    """
     ax = _axes(ax)
     ax.plot(t, x, lw=0.6, color="C0")
     if markers is not None and len(markers):
@@ -241,7 +280,9 @@ def plot_series(t, x, *, ax=None, markers=None, marker_label="markers", ylabel="
 
 
 def plot_surrogates(result, ax=None):
-    """Statistic of the surrogates (histogram) against that of the data (line), with p."""
+    """Statistic of the surrogates (histogram) against that of the data (line), with p.
+    `result` is a SurrogateResult (`surrogate_test`); `ax` the matplotlib Axes to draw on (None
+    makes a new 7 x 4.5 inch figure)."""
     ax = _axes(ax)
     vals = result.statistic_surrogates[np.isfinite(result.statistic_surrogates)]
     if vals.size:
@@ -257,7 +298,14 @@ def plot_surrogates(result, ax=None):
 
 
 def plot(result, ax=None, **kwargs):
-    """Plot any result object on `ax` (a new figure when None) and return the Axes."""
+    """Plot a result object on `ax` (a new figure when None) and return the Axes.
+
+    `result` is dispatched by its type to `plot_divergence`, `plot_delay`, `plot_dimension`,
+    `plot_spacetime`, `plot_running`, `plot_spectrum_lyap`, `plot_power_spectrum`,
+    `plot_section` or `plot_surrogates`, which get `kwargs` (for example ``time_unit``); any
+    other type raises TypeError (several have a plot function of their own: `plot_corrdim`,
+    `plot_entropy`, `plot_fluctuation`, `plot_chaos01`, `plot_recurrence`, `plot_denoise`).
+    """
     from . import results as r
 
     if isinstance(result, r.LyapunovResult):
@@ -282,7 +330,12 @@ def plot(result, ax=None, **kwargs):
 
 
 def plot_delay(result, ax=None, *, dt: float | None = None):
-    """A DelayCurve or DelayChoice: the curve against the lag, the chosen delay marked."""
+    """A DelayCurve or DelayChoice: the curve against the lag, the chosen delay marked.
+
+    `result` is what `mutual_information`, `autocorrelation` or `select_delay` returned; `ax`
+    the matplotlib Axes to draw on (None makes a new 7 x 4.5 inch figure); `dt`, the sampling
+    interval, puts the lags in time units (None: in samples).
+    """
     from .results_embedding import DelayChoice
 
     ax = _axes(ax)
@@ -308,7 +361,11 @@ def plot_delay(result, ax=None, *, dt: float | None = None):
 
 
 def plot_dimension(result, ax=None):
-    """An FNNResult, CaoResult or DimensionChoice against the embedding dimension."""
+    """An FNNResult, CaoResult or DimensionChoice against the embedding dimension.
+
+    `result` is what `false_nearest_neighbors`, `cao` or `select_dimension` returned; `ax` the
+    matplotlib Axes to draw on (None makes a new 7 x 4.5 inch figure).
+    """
     from .results_embedding import CaoResult, DimensionChoice, FNNResult
 
     ax = _axes(ax)
@@ -339,7 +396,12 @@ def plot_dimension(result, ax=None):
 
 
 def plot_spacetime(result, ax=None, *, dt: float | None = None):
-    """Space-time separation contours against the time separation."""
+    """Space-time separation contours against the time separation.
+
+    `result` is what `space_time_separation` returned; `ax` the matplotlib Axes to draw on
+    (None makes a new 7 x 4.5 inch figure); `dt`, the sampling interval, puts the time
+    separations in time units (None: in samples).
+    """
     ax = _axes(ax)
     scale = 1.0 if dt is None else dt
     for p, d in zip(result.fractions, result.distances):

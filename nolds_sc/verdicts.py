@@ -49,14 +49,17 @@ STALL_MIN_GAP = 1.0
 
 
 def lyapunov_times(exponent: float, n_samples: int, dt: float) -> float:
-    """How many e-folding times of `exponent` (per time unit) a record of n_samples spans."""
+    """How many e-folding times of `exponent` (per time unit) a record of `n_samples` samples
+    taken every `dt` time units spans: exponent * n_samples * dt."""
     return float(exponent) * int(n_samples) * float(dt)
 
 
 def short_record_message(exponent: float, lower: float, n_samples: int, dt: float) -> str | None:
-    """The reason a positive exponent (95 % interval above `lower`) is not trusted from this
-    record, or None. An estimate whose interval reaches zero is left alone: it already says
-    "consistent with no divergence" (a periodic record gives Wolf such an estimate)."""
+    """The reason a positive exponent (95 % interval above `lower`) is not trusted from a record
+    of `n_samples` samples taken every `dt` time units (`exponent` per time unit: the record
+    spans fewer than MIN_LYAPUNOV_TIMES `lyapunov_times`), or None. An estimate whose interval
+    reaches zero is left alone: it already says "consistent with no divergence" (a periodic
+    record gives Wolf such an estimate)."""
     import math
 
     span = lyapunov_times(exponent, n_samples, dt)
@@ -87,7 +90,8 @@ def short_record(result):
 
 def stall_message(result) -> str | None:
     """Why an automatically fitted exponential curve is not trusted because it stalls after its
-    straight part (`STALL_FRACTION`), or None."""
+    straight part (`STALL_FRACTION`), or None. `result` is a LyapunovResult (anything without a
+    `fit` and a `curve`, or with a fit range not chosen automatically, gives None)."""
     fit, curve = getattr(result, "fit", None), getattr(result, "curve", None)
     if fit is None or curve is None or fit.range is None or fit.chosen != "auto":
         return None
