@@ -1,6 +1,7 @@
 """Figures of results (reads results, never recomputes; matplotlib is imported lazily).
 
-plot              plot(result, ax=None) -> Axes for every result object
+plot              plot(result, ax=None) -> Axes for every estimator's result (the measures beyond
+                  the exponents through their own modules' plot functions)
 plot_divergence   the divergence curve of a LyapunovResult with the fit, its range and interval
 plot_delay        mutual information or autocorrelation against the lag, chosen delay marked
 plot_dimension    false nearest neighbours or Cao's E1/E2 against the dimension
@@ -32,7 +33,7 @@ def _axes(ax):
 
 
 def plot_divergence(result, ax=None, *, time_unit: str = "time units"):
-    """Mean log-divergence against time, with the fitted region shaded and the 95 % interval.
+    """The log-divergence curve (mean or median of ln d, as the curve says) against time, with the fitted region shaded and the 95 % interval.
 
     The fitted line is drawn over the fit range; two thinner lines through its midpoint have the
     slopes of the interval's ends. The dashed line is the saturation level (random pairs).
@@ -239,6 +240,9 @@ def plot_phase_portrait(x, *, dim: int = 3, tau: int = 1, ax=None, labels=None,
     else:
         pts = x[:, :dim]
         labels = labels or [f"column {k}" for k in range(pts.shape[1])]
+    if pts.shape[1] < 2:
+        raise ValueError(f"a phase portrait needs at least 2 coordinates, got {pts.shape[1]}: "
+                         "give dim >= 2 (or an array of two or more columns)")
     step = max(1, pts.shape[0] // max_points)
     pts = pts[::step]
     if pts.shape[1] >= 3:
@@ -297,15 +301,30 @@ def plot_surrogates(result, ax=None):
     return ax
 
 
+#: Results drawn by a plot function of their own module (imported only when one is plotted).
+_OTHER_PLOTS = {
+    "CorrelationDimensionResult": ("plots_corrdim", "plot_corrdim"),
+    "EntropyResult": ("entropy", "plot_entropy"),
+    "HurstResult": ("fluctuation", "plot_fluctuation"),
+    "DFAResult": ("fluctuation", "plot_fluctuation"),
+    "Chaos01Result": ("zero_one", "plot_chaos01"),
+    "RQAResult": ("recurrence", "plot_recurrence"),
+    "DenoiseResult": ("noise_reduction", "plot_denoise"),
+}
+
+
 def plot(result, ax=None, **kwargs):
     """Plot a result object on `ax` (a new figure when None) and return the Axes.
 
     `result` is dispatched by its type to `plot_divergence`, `plot_delay`, `plot_dimension`,
     `plot_spacetime`, `plot_running`, `plot_spectrum_lyap`, `plot_power_spectrum`,
-    `plot_section` or `plot_surrogates`, which get `kwargs` (for example ``time_unit``); any
-    other type raises TypeError (several have a plot function of their own: `plot_corrdim`,
-    `plot_entropy`, `plot_fluctuation`, `plot_chaos01`, `plot_recurrence`, `plot_denoise`).
+    `plot_section` or `plot_surrogates`, or to the plot function of its own module
+    (`plot_corrdim`, `plot_entropy`, `plot_fluctuation`, `plot_chaos01`, `plot_recurrence`,
+    `plot_denoise`), which get `kwargs` (for example ``time_unit``); any other type raises
+    TypeError.
     """
+    import importlib
+
     from . import results as r
 
     if isinstance(result, r.LyapunovResult):
@@ -326,6 +345,11 @@ def plot(result, ax=None, **kwargs):
         return plot_section(result, ax, **kwargs)
     if isinstance(result, r.SurrogateResult):
         return plot_surrogates(result, ax, **kwargs)
+    cls = type(result)
+    other = _OTHER_PLOTS.get(cls.__name__) if cls.__module__.startswith("nolds_sc.") else None
+    if other is not None:
+        fn = getattr(importlib.import_module(f"nolds_sc.{other[0]}"), other[1])
+        return fn(result, ax, **kwargs)
     raise TypeError(f"no plot is defined for {type(result).__name__}")
 
 

@@ -1,4 +1,5 @@
-"""plot(result) -> Axes for every result object, with labelled axes and a title."""
+"""plot(result) -> Axes for every result object, with labelled axes and a title (the measures
+beyond the exponents too, through their own modules' plot functions)."""
 import matplotlib
 
 matplotlib.use("Agg")
@@ -23,6 +24,15 @@ RESULTS = {
     "power spectrum": lambda: ns.power_spectrum(X),
     "section": lambda: ns.poincare_section(ns.delay_embed(X, dim=2, tau=1), plane=(0, 0.0)),
     "surrogates": lambda: ns.surrogate_test(X[:1000], dim=2, n_surrogates=19),
+    # the measures beyond the exponents, drawn by their own modules' functions through plot()
+    "correlation dimension": lambda: ns.correlation_dimension(X, dims=range(1, 4), tau=1),
+    "sample entropy": lambda: ns.sample_entropy(X),
+    "permutation entropy": lambda: ns.permutation_entropy(X),
+    "hurst": lambda: ns.hurst_rs(X),
+    "dfa": lambda: ns.dfa(X),
+    "0-1 test": lambda: ns.chaos01(X),
+    "rqa": lambda: ns.rqa(X, dim=2, tau=1, rate=0.02),
+    "denoise": lambda: ns.denoise(X + 0.01 * ns.datasets.henon(3000, random_state=2)[:, 0], dim=5, q=2),
 }
 
 
@@ -36,3 +46,15 @@ def test_plot_returns_labelled_axes(name):
 def test_plot_rejects_unknown_objects():
     with pytest.raises(TypeError, match="no plot is defined"):
         plot(object())
+
+
+def test_phase_portrait_needs_two_coordinates():
+    from nolds_sc.plots import plot_phase_portrait
+
+    with pytest.raises(ValueError, match="at least 2 coordinates"):
+        plot_phase_portrait(X, dim=1)
+    with pytest.raises(ValueError, match="at least 2 coordinates"):
+        plot_phase_portrait(X.reshape(-1, 1))
+    ax = plot_phase_portrait(X, dim=2)
+    assert ax.get_xlabel() == "x(t)" and ax.get_ylabel() == "x(t + 1 dt)"
+    plt.close("all")
