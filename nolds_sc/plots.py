@@ -33,7 +33,8 @@ def _axes(ax):
 
 
 def plot_divergence(result, ax=None, *, time_unit: str = "time units"):
-    """The log-divergence curve (mean or median of ln d, as the curve says) against time, with the fitted region shaded and the 95 % interval.
+    """The log-divergence curve (mean or median of ln d, as the curve says) against time, with
+    the fitted region shaded and the 95 % interval.
 
     The fitted line is drawn over the fit range; two thinner lines through its midpoint have the
     slopes of the interval's ends. The dashed line is the saturation level (random pairs).
