@@ -61,7 +61,8 @@ class FitInfo(Result):
     r2 : float
         Coefficient of determination of the fit over `range`.
     chosen : str
-        ``"auto"`` (scaling-region detector), ``"user"`` (fit_range given) or ``"none"``.
+        ``"auto"`` (scaling-region detector), ``"user"`` (fit_range given), ``"none"``, or
+        ``"run"`` (Wolf: the whole run, through the origin).
     scaling_region : bool
         True when `range` satisfies the detector's criteria of a scaling region.
     drift : float
@@ -265,6 +266,16 @@ class WolfResult(Result):
         Slope of ln L1 against ln L0 over the steps: about 1 when the separations grow
         exponentially (the final separation remembers the initial one), about 0 for noise. Below
         0.5 the exponent is NaN.
+    curve : DivergenceCurve
+        The diagnostic curve the exponent is read from, in the form of the other estimators':
+        the cumulative log-stretching sum ln(L1/L0) (nats, `log_divergence`, statistic
+        ``"sum"``) against the time evolved (k = evolve, 2 evolve, ... samples over the valid
+        steps; one pair per step, no saturation level). Its slope is the exponent.
+    fit : FitInfo
+        Wolf's estimate as a fit of that curve: the line through the origin and the curve's end
+        (slope = the exponent per sample, intercept 0, range the whole run, chosen ``"run"``),
+        with its r2 and relative residual against the curve (a straight cumulative sum: a
+        steady stretching rate) and the drift of the local slope across the run.
     params : dict
     n_points, n_samples : int
     warnings : tuple of str
@@ -281,12 +292,13 @@ class WolfResult(Result):
     n_kept: int
     n_failed: int
     memory: float
+    curve: DivergenceCurve
+    fit: FitInfo
     params: dict
     n_points: int
     n_samples: int
     warnings: tuple[str, ...] = ()
 
-    
 
 @dataclass(frozen=True, slots=True, kw_only=True, eq=False, repr=False)
 class SpectrumResult(Result):

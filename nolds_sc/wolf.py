@@ -176,8 +176,35 @@ def lyap_wolf(x, *, dim: int, tau: int = 1, dt: float = 1.0, evolve: int | None 
     params = dict(dim=dim, tau=tau_param(tau), dt=dt, evolve=evolve, theiler=theiler, scale_min=scale_min,
                   scale_max=scale_max, max_angle=max_angle, n_candidates=n_candidates,
                   metric=metric, noise_fraction=noise, auto=auto)
+    curve, fit = _curve_and_fit(contrib[ok], evolve, dt, lam)
     return short_record(WolfResult(
         exponent=lam, exponent_per_sample=lam * dt, exponent_bits=lam / LN2, ci95=(lo, hi),
         method="wolf", times=times, running=running, n_replacements=n_rep, n_kept=n_kept,
-        n_failed=n_fail, memory=memory, params=params, n_points=int(steps), n_samples=int(n),
-        warnings=tuple(warn)))
+        n_failed=n_fail, memory=memory, curve=curve, fit=fit, params=params,
+        n_points=int(steps), n_samples=int(n), warnings=tuple(warn)))
+
+
+def _curve_and_fit(stretches, evolve, dt, lam):
+    """Wolf's run as a divergence curve (the cumulative log-stretching against the time evolved)
+    and its fit: the line through the origin with the exponent's slope (NaN with the
+    exponent); r2, relative residual and drift measure how steady the stretching was."""
+    from .results import DivergenceCurve, FitInfo
+
+    k = evolve * np.arange(stretches.size + 1, dtype=np.int64)
+    y = np.concatenate([[0.0], np.cumsum(stretches)])
+    curve = DivergenceCurve(steps=k, time=k * dt, log_divergence=y,
+                            counts=np.ones(k.size, np.int64), saturation_level=float("nan"),
+                            statistic="sum")
+    slope = float(y[-1] / k[-1])  # per sample: the exponent of the whole run, before the checks
+    line = slope * k
+    ss_res = float(np.sum((y - line) ** 2))
+    ss_tot = float(np.sum((y - y.mean()) ** 2))
+    rise = float(abs(line[-1]))
+    # the local slope's relative change across the run, from a quadratic fit (as fit.window_stats)
+    c2, c1, _ = np.polyfit(k.astype(float), y, 2)
+    drift = float(abs(2 * c2 * k[-1]) / max(abs(c1 + c2 * k[-1]), 1e-300))
+    fit = FitInfo(range=(0, int(k[-1])), slope=slope if np.isfinite(lam) else float("nan"),
+                  intercept=0.0, r2=1.0 - ss_res / ss_tot if ss_tot > 0 else float("nan"),
+                  chosen="run", scaling_region=bool(np.isfinite(lam)), drift=drift, rise=rise,
+                  residual=math.sqrt(ss_res / k.size) / rise if rise > 0 else float("nan"))
+    return curve, fit

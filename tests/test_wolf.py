@@ -56,3 +56,20 @@ def test_round_trip_and_bad_input():
         lyap_wolf(datasets.henon(3000, random_state=2)[:, 0], dim=2, scale_min=1.0, scale_max=0.5)
     with pytest.raises(ValueError, match="needs at least"):
         lyap_wolf(np.arange(50.0), dim=2, evolve=5)
+
+
+def test_the_run_is_a_divergence_curve_with_its_fit():
+    # issue #17 item 3: Wolf gets a curve and a fit like Rosenstein and Kantz. The curve is the
+    # cumulative log-stretching against the time evolved; its end over its length is the
+    # exponent, by the algorithm's definition (Wolf et al. 1985: total stretching / time)
+    res = lyap_wolf(datasets.henon(10_000, random_state=3)[:, 0], dim=2)
+    c, f = res.curve, res.fit
+    assert c.statistic == "sum" and c.steps[0] == 0 and c.log_divergence[0] == 0.0
+    assert np.all(np.diff(c.steps) == res.params["evolve"]) and c.steps.size == res.n_points + 1
+    assert f.chosen == "run" and f.range == (0, int(c.steps[-1])) and f.intercept == 0.0
+    assert f.slope == pytest.approx(res.exponent_per_sample, rel=1e-12)
+    assert c.log_divergence[-1] / c.time[-1] == pytest.approx(res.exponent, rel=1e-12)
+    assert f.r2 > 0.99 and f.scaling_region  # a chaotic map stretches steadily
+    # white noise: no exponent, and the fit says so
+    noise = lyap_wolf(np.random.default_rng(0).normal(size=5000), dim=3)
+    assert np.isnan(noise.exponent) and np.isnan(noise.fit.slope) and not noise.fit.scaling_region

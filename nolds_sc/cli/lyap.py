@@ -320,6 +320,8 @@ def _cmd_wolf(args, ts) -> int:
     lines.append(f"  steps      {res.n_points:,} evolutions of {p['evolve']} samples: "
                  f"{res.n_replacements:,} replaced, {res.n_kept:,} kept, {res.n_failed:,} failed; "
                  f"memory {res.memory:.2f}")
+    lines.append(f"  fit        cumulative stretching over the run (t = 0..{_fmt(res.curve.time[-1])}): "
+                 f"r2 = {res.fit.r2:.4f}, slope drift {res.fit.drift:.2f}")
     lines.append(f"  params     dim={p['dim']} tau={_tau_text(p['tau'])} theiler={p['theiler']} dt={_fmt(p['dt'], 6)} "
                  f"scales [{p['scale_min']:.3g}, {p['scale_max']:.3g}] max_angle={p['max_angle']:g}")
     if surr_line:
