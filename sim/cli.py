@@ -212,6 +212,13 @@ def _cmd_sweep(ns) -> int:
     _check_out_dir(ns.output)
     if not ns.output.endswith((".csv", ".parquet")):
         raise _Error(f"-o {ns.output}: the table is .csv or .parquet; give one of those")
+    for gone in ("analyze", "analyze_columns", "surrogates"):
+        if getattr(ns, gone) is not None:
+            flag = "--" + gone.replace("_", "-")
+            raise _Error(f"{flag} was removed: sc-sim no longer runs nolds-sc. Keep each point's "
+                         "record with --records-dir DIR (and --record-columns), then analyse them "
+                         "with `nolds-sc lyap 'DIR/*.csv' --column y_c5_m --method M --table "
+                         "estimates.csv` (the row's `record` column names each point's file)")
     if ns.records_dir is not None and not os.path.isdir(ns.records_dir):
         raise _Error(f"--records-dir {ns.records_dir} does not exist; create it first")
     for flag in ("--revolutions", "--min-revolutions"):
@@ -221,7 +228,6 @@ def _cmd_sweep(ns) -> int:
                      f"{ns.revolutions}; lower it or raise --revolutions")
     _check_int(ns, "--transient-revolutions", 0)
     _check_int(ns, "--record-revolutions", 1)
-    _check_int(ns, "--surrogates", 0)
     _check_int(ns, "--workers", 1)
     if not (math.isfinite(ns.target_spread) and ns.target_spread < 1):
         raise _Error(f"--target-spread {ns.target_spread}: need a fraction below 1 (0: always "
@@ -231,15 +237,13 @@ def _cmd_sweep(ns) -> int:
     _check_float(ns, "--dt-out")
     if ns.time_limit is not None:
         _check_float(ns, "--time-limit")
-    methods = tuple(m for m in (ns.analyze or "").split(",") if m)
+    columns = tuple(c for c in ns.record_columns.split(",") if c) if ns.records_dir else ()
     settings = SweepSettings(
         revolutions=ns.revolutions, min_revolutions=ns.min_revolutions,
         target_spread=None if ns.target_spread <= 0 else ns.target_spread,
         transient_revolutions=ns.transient_revolutions, delta0=ns.delta0, rtol=ns.rtol,
-        atol=ns.atol, seed=ns.seed, analyze=methods,
-        analyze_columns=tuple(ns.analyze_columns.split(",")),
-        record_revolutions=ns.record_revolutions, dt_out=ns.dt_out, surrogates=ns.surrogates,
-        records_dir=ns.records_dir)
+        atol=ns.atol, seed=ns.seed, record_columns=columns,
+        record_revolutions=ns.record_revolutions, dt_out=ns.dt_out, records_dir=ns.records_dir)
     bar = _Bar(f"sc-sim sweep ({len(points)} points)", not ns.quiet)
     failed = []
 
@@ -360,19 +364,19 @@ def _build() -> argparse.ArgumentParser:
     sw.add_argument("--time-limit", type=float, default=None, metavar="S",
                     help="start no new point after S seconds; the rest are marked 'not run' "
                     "and the same command computes them later (default: no limit)")
-    sw.add_argument("--analyze", default="", metavar="METHODS",
-                    help="also simulate a record per point and run nolds-sc lyap on it with "
-                    "these methods (comma-separated: rosenstein,kantz,wolf; default: none)")
-    sw.add_argument("--analyze-columns", default="y_c5_m",
-                    help="record columns analysed (default: y_c5_m)")
+    sw.add_argument("--records-dir", default=None, metavar="DIR",
+                    help="also simulate a record of each point and write it to DIR (its path in "
+                    "the row's `record` column), for `nolds-sc lyap 'DIR/*.csv' --table ...` "
+                    "(default: no records)")
+    sw.add_argument("--record-columns", default="y_c5_m", metavar="COLS",
+                    help="columns of the records, comma-separated (default: y_c5_m)")
     sw.add_argument("--record-revolutions", type=int, default=500,
-                    help="length of the analysed record in revolutions (default: 500)")
+                    help="length of the records in revolutions (default: 500)")
     sw.add_argument("--dt-out", type=float, default=0.008, metavar="S",
-                    help="sampling interval of the analysed record [s] (default: 0.008)")
-    sw.add_argument("--surrogates", type=int, default=0,
-                    help="IAAFT surrogates for the verdict of rosenstein/kantz (default: 0)")
-    sw.add_argument("--records-dir", default=None,
-                    help="keep the analysed records in this directory (default: deleted)")
+                    help="sampling interval of the records [s] (default: 0.008)")
+    # removed in favour of analysing the records with nolds-sc (a usage error that says how)
+    for gone in ("--analyze", "--analyze-columns", "--surrogates"):
+        sw.add_argument(gone, default=None, help=argparse.SUPPRESS)
     sw.set_defaults(func=_cmd_sweep)
     return ap
 

@@ -28,9 +28,12 @@ finished table, reuses every point whose key (parameters + ground-truth settings
 status ``ok``, and runs the rest (failed points are retried). The table is written only at the
 end, whole; the journal is then removed.
 
-Data-based estimates (``analyze``) go through the CSV contract: the point's record is written
-with ``sim.write_csv`` and analysed by the ``nolds-sc lyap --json`` command in a subprocess
-(``sim`` imports no analysis of ``nolds_sc``, only its executor and file writer).
+Records (``record_columns``): each point can also write a record of link 5 (``sim.write_csv``,
+the CSV contract) into ``records_dir``; the row holds its path. ``sim`` neither imports nor runs
+the analysis: "simulate then analyse" is orchestrated where both are allowed, by
+``nolds-sc lyap 'DIR/*.csv' --column y_c5_m --table estimates.csv`` on the records, or by the
+reproduction script (docs/reproduction/reproduce.py). ``sim`` imports only ``nolds_sc``'s
+standard-library executor and file writer.
 """
 from __future__ import annotations
 
@@ -40,10 +43,6 @@ import itertools
 import json
 import math
 import os
-import shutil
-import subprocess
-import sys
-import tempfile
 import threading
 import time
 import traceback
@@ -60,7 +59,6 @@ __all__ = ["expand_grid", "SweepSettings", "point_key", "run_point", "sweep", "w
 ALIASES = {"omega0": "omega0_rad_s", "M0": "M0_N_m", "E": "E_Pa", "rho": "rho_kg_m3",
            "e": "e_restitution", "kt": "kt_rule", "sphere": "sphere_model"}
 _FIELDS = {f.name: f for f in dataclasses.fields(SimParams)}
-_METHODS = ("rosenstein", "kantz", "wolf")
 
 
 def _canonical(name: str) -> str:
@@ -87,18 +85,16 @@ def expand_grid(spec: Mapping[str, Sequence]) -> list[dict]:
 
 @dataclass(frozen=True, slots=True, kw_only=True)
 class SweepSettings:
-    """How each point is computed. Ground-truth fields enter the point key; the rest do not
-    (changing the analysis reuses nothing: it is part of the key too, see ``point_key``).
+    """How each point is computed. Every field but `records_dir` enters the point key
+    (``point_key``): a point computed with other settings is not reused.
 
     revolutions, min_revolutions, target_spread : maximum and minimum renormalisations, and the
         relative spread (half range over the last half) at which a point stops early.
     transient_revolutions, delta0, rtol, atol, seed : as in ``sim.lyapunov``.
-    analyze : methods of ``nolds-sc lyap`` run on the point's record ((): ground truth only).
-    analyze_columns : record columns analysed (each with every method).
+    record_columns : record columns written per point into `records_dir` ((): no record).
     record_revolutions, dt_out : length (nominal revolutions after 100 transient ones) and
-        sampling interval (s) of the analysed record.
-    surrogates : IAAFT surrogates for the Rosenstein/Kantz verdict (0: none).
-    records_dir : keep the analysed records there (default: temporary, deleted).
+        sampling interval (s) of the record.
+    records_dir : the directory the records are written to (needed with record_columns).
     """
 
     revolutions: int = 8000
@@ -109,27 +105,25 @@ class SweepSettings:
     rtol: float = 1e-9
     atol: float = 1e-11
     seed: int = 0
-    analyze: tuple[str, ...] = ()
-    analyze_columns: tuple[str, ...] = ("y_c5_m",)
+    record_columns: tuple[str, ...] = ()
     record_revolutions: int = 500
     dt_out: float = 0.008
-    surrogates: int = 0
     records_dir: str | None = None
 
     def __post_init__(self):
-        bad = [m for m in self.analyze if m not in _METHODS]
-        if bad:
-            raise ValueError(f"unknown analysis method(s) {bad}; choose from {_METHODS}")
         from .io import CSV_COLUMNS
 
-        bad = [c for c in self.analyze_columns if c not in CSV_COLUMNS or c == "t_s"]
+        object.__setattr__(self, "record_columns", tuple(self.record_columns))
+        bad = [c for c in self.record_columns if c not in CSV_COLUMNS or c == "t_s"]
         if bad:
-            raise ValueError(f"unknown record column(s) {bad} to analyse; choose from "
+            raise ValueError(f"unknown record column(s) {bad}; choose from "
                              f"{', '.join(c for c in CSV_COLUMNS if c != 't_s')}")
+        if self.record_columns and self.records_dir is None:
+            raise ValueError("record_columns needs records_dir, the directory the records are "
+                             "written to")
         # the checks sim.lyapunov and the record would make inside every point, made once here
         for name, low in (("revolutions", 20), ("min_revolutions", 20),
-                          ("transient_revolutions", 0), ("record_revolutions", 1),
-                          ("surrogates", 0)):
+                          ("transient_revolutions", 0), ("record_revolutions", 1)):
             v = getattr(self, name)
             if not (isinstance(v, int) and not isinstance(v, bool) and v >= low):
                 raise ValueError(f"{name} = {v!r}; need an integer >= {low}")
@@ -149,8 +143,7 @@ class SweepSettings:
     def key_fields(self) -> dict:
         d = dataclasses.asdict(self)
         d.pop("records_dir")
-        d["analyze"] = list(d["analyze"])
-        d["analyze_columns"] = list(d["analyze_columns"])
+        d["record_columns"] = list(d["record_columns"])
         return d
 
 
@@ -211,39 +204,12 @@ def point_key(point: Mapping, settings: SweepSettings) -> str:
     return hashlib.sha1(blob.encode()).hexdigest()[:12]
 
 
-def _analyse(csv_path: str, column: str, method: str, surrogates: int) -> dict:
-    """Columns ``<column>_<method>_*`` from ``nolds-sc lyap --json`` on the record."""
-    pre = f"{column}_{method}_"
-    cmd = [sys.executable, "-m", "nolds_sc", "lyap", csv_path, "--column", column,
-           "--method", method, "--json"]
-    if surrogates and method != "wolf":
-        cmd += ["--surrogates", str(surrogates)]
-    try:
-        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=3600)
-    except (OSError, subprocess.TimeoutExpired) as exc:
-        return {pre + "error": f"{type(exc).__name__}: {exc}"}
-    if proc.returncode != 0:
-        msg = (proc.stderr.strip().splitlines() or [f"exit code {proc.returncode}"])[-1]
-        return {pre + "error": msg}
-    env = json.loads(proc.stdout)  # the --json envelope, schema 1 (docs/cli.md)
-    d, emb = env["result"], env["selection"]["embedding"] or {}
-    lo, hi = d.get("ci95") or (None, None)
-    row = {pre + "exponent_nats_s": d.get("exponent"), pre + "ci_low": lo, pre + "ci_high": hi,
-           pre + "dim": emb.get("dim"), pre + "tau": emb.get("tau"),
-           pre + "divergence": d.get("divergence") or "n/a",
-           pre + "n_warnings": len(env["warnings"]), pre + "error": ""}
-    if "surrogates" in env["checks"]:
-        row[pre + "surrogate_p"] = env["checks"]["surrogates"]["p_value"]
-        row[pre + "surrogate_reject"] = env["checks"]["surrogates"]["reject"]
-    return row
-
-
 def run_point(point: Mapping, settings: SweepSettings) -> dict:
     """Compute one point: a dict of its parameters, ground truth, estimates and status.
 
     `point` maps parameter names (SimParams fields, ``material`` or the ALIASES) to values, as
     `params_of` reads them; `settings` (a SweepSettings) says how the ground truth is computed
-    and which analyses are run on the point's record. Never raises for a failing point:
+    and whether a record is written (its path in ``record``). Never raises for a failing point:
     ``status`` is "error" and ``error`` holds the message.
     """
     from .lyapunov import lyapunov
@@ -267,8 +233,8 @@ def run_point(point: Mapping, settings: SweepSettings) -> dict:
                    gt_stderr_nats_s=res.stderr, gt_converged=res.converged,
                    gt_renormalisations=res.n_renormalisations, gt_skipped=res.skipped,
                    mean_revolution_s=res.mean_revolution_s, gt_wall_s=res.wall_s)
-        if settings.analyze:
-            row.update(_record_and_analyse(p, row["key"], settings))
+        if settings.record_columns:
+            row["record"] = _write_record(p, row["key"], settings)
     except Exception as exc:  # one failing point must not stop the sweep
         row["status"] = "error"
         tb = traceback.extract_tb(exc.__traceback__)
@@ -278,7 +244,8 @@ def run_point(point: Mapping, settings: SweepSettings) -> dict:
     return row
 
 
-def _record_and_analyse(p: SimParams, key: str, settings: SweepSettings) -> dict:
+def _write_record(p: SimParams, key: str, settings: SweepSettings) -> str:
+    """The point's record (100 transient revolutions left out) in settings.records_dir; its path."""
     from .io import write_csv
     from .simulate import simulate
 
@@ -286,21 +253,9 @@ def _record_and_analyse(p: SimParams, key: str, settings: SweepSettings) -> dict
     transient = math.ceil(100 * T / settings.dt_out) * settings.dt_out
     rec = simulate(p, t_end=transient + settings.record_revolutions * T,
                    dt_out=settings.dt_out, transient=transient)
-    tmp = None
-    directory = settings.records_dir
-    if directory is None:
-        directory = tmp = tempfile.mkdtemp(prefix="sc-sim-sweep-")
-    try:
-        path = os.path.join(directory, f"{p.material}_w{p.omega0_rad_s:g}_{key}.csv")
-        write_csv(rec, path, columns=("t_s",) + tuple(settings.analyze_columns))
-        out = {"record": path if tmp is None else ""}
-        for col in settings.analyze_columns:
-            for method in settings.analyze:
-                out.update(_analyse(path, col, method, settings.surrogates))
-        return out
-    finally:
-        if tmp is not None:
-            shutil.rmtree(tmp, ignore_errors=True)
+    path = os.path.join(settings.records_dir, f"{p.material}_w{p.omega0_rad_s:g}_{key}.csv")
+    write_csv(rec, path, columns=("t_s",) + tuple(settings.record_columns))
+    return path
 
 
 def _journal_path(out: str) -> str:

@@ -102,22 +102,70 @@ def estimates() -> None:
 
 # --------------------------------------------------------------------------- switches sweep --
 
+SWITCH_METHODS = ("rosenstein", "kantz", "wolf")
+
+
 def switches() -> None:
-    """Ground truth and data-based estimates at omega0 = 30 for each open choice of the paper."""
-    from sim.sweep import SweepSettings, sweep
+    """Ground truth and data-based estimates at omega0 = 30 for each open choice of the paper:
+    the sweep computes the ground truth and writes each point's record (sim runs no analysis);
+    `nolds-sc lyap --json` then analyses every record with each method, here."""
+    import tempfile
+
+    from sim.sweep import SweepSettings, sweep, write_table
 
     points = [{"material": m, "omega0_rad_s": 30.0, **changes}
               for m in MATERIALS for _, changes in SWITCHES]
-    settings = SweepSettings(revolutions=3000, min_revolutions=2000, rtol=1e-8, atol=1e-10,
-                             delta0=1e-5, analyze=("rosenstein", "kantz", "wolf"),
-                             analyze_columns=COLUMNS, record_revolutions=1000)
+    out = os.path.join(HERE, "switches.csv")
     t0 = time.perf_counter()
 
     def progress(done, total, row):
         print(f"[{done}/{total}] {row.get('material')} {row.get('status')} "
               f"{row.get('gt_exponent_nats_s')} ({time.perf_counter() - t0:.0f} s)", flush=True)
 
-    sweep(points, os.path.join(HERE, "switches.csv"), settings, progress=progress)
+    with tempfile.TemporaryDirectory(prefix="switches-") as records:
+        settings = SweepSettings(revolutions=3000, min_revolutions=2000, rtol=1e-8, atol=1e-10,
+                                 delta0=1e-5, record_columns=COLUMNS, record_revolutions=1000,
+                                 records_dir=records)
+        rows = sweep(points, out, settings, progress=progress)
+        for row in rows:
+            path = row.pop("record", "")
+            wall = row.pop("wall_s", None)
+            if row.get("status") == "ok" and path:
+                for col in COLUMNS:
+                    for method in SWITCH_METHODS:
+                        row.update(analyse_record(path, col, method))
+            row["record"], row["wall_s"] = "", wall
+        write_table(rows, out)
+
+
+def analyse_record(csv_path: str, column: str, method: str, surrogates: int = 0) -> dict:
+    """Columns ``<column>_<method>_*`` from ``nolds-sc lyap --json`` on a record (the --json
+    envelope, schema 1, docs/cli.md): exponent, interval, embedding, verdict, warnings."""
+    import subprocess
+
+    pre = f"{column}_{method}_"
+    cmd = [sys.executable, "-m", "nolds_sc", "lyap", csv_path, "--column", column,
+           "--method", method, "--json"]
+    if surrogates and method != "wolf":
+        cmd += ["--surrogates", str(surrogates)]
+    try:
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=3600)
+    except (OSError, subprocess.TimeoutExpired) as exc:
+        return {pre + "error": f"{type(exc).__name__}: {exc}"}
+    if proc.returncode != 0:
+        msg = (proc.stderr.strip().splitlines() or [f"exit code {proc.returncode}"])[-1]
+        return {pre + "error": msg}
+    env = json.loads(proc.stdout)
+    d, emb = env["result"], env["selection"]["embedding"] or {}
+    lo, hi = d.get("ci95") or (None, None)
+    row = {pre + "exponent_nats_s": d.get("exponent"), pre + "ci_low": lo, pre + "ci_high": hi,
+           pre + "dim": emb.get("dim"), pre + "tau": emb.get("tau"),
+           pre + "divergence": d.get("divergence") or "n/a",
+           pre + "n_warnings": len(env["warnings"]), pre + "error": ""}
+    if "surrogates" in env["checks"]:
+        row[pre + "surrogate_p"] = env["checks"]["surrogates"]["p_value"]
+        row[pre + "surrogate_reject"] = env["checks"]["surrogates"]["reject"]
+    return row
 
 
 # ------------------------------------------------------------------------------- figures --

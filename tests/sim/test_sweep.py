@@ -168,13 +168,21 @@ def test_time_limit_holds_with_one_worker(tmp_path, monkeypatch):
     assert [r["status"] for r in sw.read_table(out)] == ["ok", "not run", "not run"]
 
 
-def test_analyse_reads_the_nolds_sc_json_envelope():
-    """`sweep --analyze` runs `nolds-sc lyap --json` on each point's record and reads its
-    envelope (docs/cli.md); here on the shipped Lorenz record (x, dt = 0.01), whose exponent is
-    0.9056 per time unit (Sprott 2003)."""
-    path = os.path.join(os.path.dirname(__file__), "..", "..", "data", "lorenz.csv")
-    row = sw._analyse(path, "x", "rosenstein", 0)
-    assert row["x_rosenstein_error"] == "", row
-    lam, lo, hi = (row[f"x_rosenstein_{k}"] for k in ("exponent_nats_s", "ci_low", "ci_high"))
-    assert lo <= lam <= hi and abs(lam / 0.9056 - 1) < 0.10
-    assert row["x_rosenstein_dim"] == 3 and row["x_rosenstein_divergence"] == "exponential"
+def test_records_are_written_for_the_analysis_outside_sim(tmp_path):
+    """#17 item 5: a sweep writes each point's record (the CSV contract) and runs no analysis;
+    `nolds-sc lyap 'DIR/*.csv' --table` (or the reproduction script) analyses them."""
+    import csv
+
+    settings = sw.SweepSettings(revolutions=30, min_revolutions=20, transient_revolutions=2,
+                                record_columns=("x_c5_m", "y_c5_m"), record_revolutions=2,
+                                records_dir=str(tmp_path))
+    rows = sw.sweep([{"material": "aluminum", "omega0": 30.0}], str(tmp_path / "t.csv"), settings,
+                    workers=1)
+    assert rows[0]["status"] == "ok", rows[0]["error"]
+    path = rows[0]["record"]
+    assert os.path.dirname(path) == str(tmp_path) and rows[0]["key"] in os.path.basename(path)
+    with open(path) as fh:
+        assert next(csv.reader(fh)) == ["t_s", "x_c5_m", "y_c5_m"]
+    assert not any(k.startswith(("x_c5_m_", "y_c5_m_")) for k in rows[0])  # no estimates here
+    with pytest.raises(ValueError, match="record_columns needs records_dir"):
+        sw.SweepSettings(record_columns=("y_c5_m",))
