@@ -3,7 +3,7 @@
 Index
 -----
 expand_grid(spec)                    the Cartesian product of {parameter: values} as a list of points
-SweepSettings                        ground-truth, record and analysis settings (frozen)
+SweepSettings                        ground-truth and record settings (frozen)
 point_key(point, settings)           stable identifier of a point under given settings (for resume)
 run_point(point, settings) -> dict   one table row; never raises (a failure is a row with its error)
 sweep(points, out, settings, ...)    run all points on local processes or a Dask cluster, resumable
