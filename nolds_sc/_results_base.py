@@ -15,6 +15,7 @@ these types; the type says how the field is stored, written to JSON and read bac
     tuple[str, ...]        a tuple of strings (warnings)
     tuple[dict, ...]       a tuple of dicts (rows: Kantz's radii, consensus members, peaks);
                            the keys named in `_row_floats` hold floats or float pairs
+    tuple[AResult, ...]    a tuple of nested results (the correlation dimension's fits)
     dict                   a dict (params), copied
     AResult, AResult | None  a nested result, through its own to_dict / from_dict
     int, str, bool, X | None  as they are
@@ -94,6 +95,8 @@ def _kind(annotation: str) -> tuple[str, str | None, bool]:
              "tuple": "rows", "dict": "dict"}
     if core in kinds:
         return kinds[core], None, optional
+    if core.startswith("tuple[") and core.endswith(",...]") and core[6:7].isupper():
+        return "results", core[6:-5], optional
     if core[:1].isupper() and core.isidentifier():
         return "result", core, optional
     return "plain", None, optional
@@ -138,6 +141,8 @@ class Result:
                 v = tuple(v)
             elif kind == "rows":
                 v = tuple(dict(r) for r in v)
+            elif kind == "results":
+                v = tuple(v)
             elif kind == "dict":
                 v = dict(v)
             else:
@@ -169,6 +174,8 @@ class Result:
                 v = tuple(v)
             elif kind == "result":
                 v = _REGISTRY[nested].from_dict(v)
+            elif kind == "results":
+                v = tuple(_REGISTRY[nested].from_dict(u) for u in v)
             d[name] = v
         return cls(**d)
 

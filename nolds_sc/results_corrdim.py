@@ -4,17 +4,17 @@ NoSaturationWarning         the slope does not saturate with the embedding dimen
 CorrelationFit              the scaling-region fit of ln C against ln r for one dimension
 CorrelationDimensionResult  the estimate with the curves it was read from
 
-Frozen dataclasses with read-only arrays; ``to_dict()`` gives plain Python types (None for NaN)
-ready for ``json.dumps``. Returned by `nolds_sc.corrdim.correlation_dimension`.
+Frozen dataclasses with read-only arrays on the one result base (`nolds_sc._results_base`):
+``to_dict()`` gives plain Python types (None for NaN) ready for ``json.dumps``, ``from_dict``
+reads it back. Returned by `nolds_sc.corrdim.correlation_dimension`.
 """
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from .results import EstimateWarning, _nan, _plain, _readonly
+from ._results_base import EstimateWarning, Result, _readonly
 
 __all__ = ["NoSaturationWarning", "CorrelationFit", "CorrelationDimensionResult"]
 
@@ -23,8 +23,8 @@ class NoSaturationWarning(EstimateWarning):
     """The correlation-sum slope does not saturate with the embedding dimension."""
 
 
-@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
-class CorrelationFit:
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False, repr=False)
+class CorrelationFit(Result):
     """Scaling-region fit of ln C against ln r for one embedding dimension.
 
     Attributes
@@ -64,25 +64,9 @@ class CorrelationFit:
     takens: float = float("nan")
     pairs: int = 0
 
-    def __post_init__(self):
-        object.__setattr__(self, "window_slopes", _readonly(self.window_slopes))
 
-    def to_dict(self) -> dict:
-        return {f.name: _plain(getattr(self, f.name)) for f in dataclasses.fields(self)}
-
-    @classmethod
-    def from_dict(cls, d: dict) -> "CorrelationFit":
-        d = dict(d)
-        for key in ("slope", "intercept", "r2", "drift", "residual", "takens"):
-            d[key] = _nan(d[key])
-        for key in ("range", "radius_range"):
-            d[key] = None if d[key] is None else tuple(d[key])
-        d["window_slopes"] = np.array(d["window_slopes"], dtype=float)
-        return cls(**d)
-
-
-@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
-class CorrelationDimensionResult:
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False, repr=False)
+class CorrelationDimensionResult(Result):
     """Correlation dimension of a series with the curves it was read from.
 
     Attributes
@@ -143,7 +127,7 @@ class CorrelationDimensionResult:
     dims: np.ndarray
     slopes: np.ndarray
     takens: np.ndarray
-    fit: tuple
+    fit: tuple[CorrelationFit, ...]
     radii: np.ndarray
     correlation_sum: np.ndarray
     pair_counts: np.ndarray
@@ -153,35 +137,10 @@ class CorrelationDimensionResult:
     params: dict
     warnings: tuple[str, ...] = ()
 
-    def __post_init__(self):
-        for name in ("slopes", "takens", "radii", "correlation_sum", "local_slopes"):
-            object.__setattr__(self, name, _readonly(getattr(self, name)))
-        for name in ("dims", "plateau_dims", "pair_counts"):
-            object.__setattr__(self, name, _readonly(getattr(self, name), dtype=np.int64))
-        for name in ("ci95", "gp_ci95", "takens_ci95"):
-            object.__setattr__(self, name, tuple(float(v) for v in getattr(self, name)))
-        object.__setattr__(self, "fit", tuple(self.fit))
-        object.__setattr__(self, "warnings", tuple(self.warnings))
+    _int_arrays = ("dims", "plateau_dims", "pair_counts")
 
     def __repr__(self):  # the curves are (n_dims, n_radii) arrays: a summary, not 20k characters
         state = (f"{self.dimension:.4g} [{self.ci95[0]:.4g}, {self.ci95[1]:.4g}]"
                  if self.reason is None else f"not determined: {self.reason[:60]}")
         return (f"CorrelationDimensionResult({self.method} {state}, dims={self.dims.tolist()}, "
                 f"n_points={self.n_points}, n_ref={self.n_ref}, warnings={len(self.warnings)})")
-
-    def to_dict(self) -> dict:
-        return {f.name: _plain(getattr(self, f.name)) for f in dataclasses.fields(self)}
-
-    @classmethod
-    def from_dict(cls, d: dict) -> "CorrelationDimensionResult":
-        """Rebuild a result from `to_dict()` output (also after a JSON round trip)."""
-        d = dict(d)
-        for key in ("dimension", "gp_dimension", "takens_dimension"):
-            d[key] = _nan(d[key])
-        for key in ("ci95", "gp_ci95", "takens_ci95"):
-            d[key] = tuple(_nan(v) for v in d[key])
-        for key in ("slopes", "takens", "radii", "correlation_sum", "local_slopes"):
-            d[key] = np.array(d[key], dtype=float)  # None (JSON null) becomes NaN
-        d["fit"] = tuple(CorrelationFit.from_dict(f) for f in d["fit"])
-        d["warnings"] = tuple(d["warnings"])
-        return cls(**d)

@@ -35,6 +35,7 @@ import numpy as np
 from ._validation import as_points, as_series, check_tau, tau_span
 from .delay import mutual_information, select_delay
 from .fnn import FNN_THRESHOLD, cao, false_nearest_neighbors, select_dimension
+from ._results_base import Result
 from .results import EstimateWarning
 from .results_embedding import DelayChoice, DimensionChoice
 from .theiler import decorrelation_time, default_theiler, mean_period
@@ -45,8 +46,8 @@ __all__ = ["choose_embedding", "EmbeddingChoice", "default_max_lag", "MAP_LIKE_S
 MAP_LIKE_SAMPLES = 2
 
 
-@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
-class EmbeddingChoice:
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False, repr=False)
+class EmbeddingChoice(Result):
     """Delay, dimension and Theiler window chosen from the data.
 
     Attributes
@@ -70,20 +71,16 @@ class EmbeddingChoice:
     tau: int | tuple[int, ...]
     dim: int
     theiler: int
+    auto: tuple[str, ...]
     delay: DelayChoice | None
     dimension: DimensionChoice | None
-    auto: tuple[str, ...]
     warnings: tuple[str, ...] = ()
     delays: tuple[DelayChoice, ...] = ()
 
-    def to_dict(self) -> dict:
-        return {
-            "tau": list(self.tau) if isinstance(self.tau, tuple) else self.tau, "dim": self.dim, "theiler": self.theiler, "auto": list(self.auto),
-            "delay": None if self.delay is None else self.delay.to_dict(),
-            "dimension": None if self.dimension is None else self.dimension.to_dict(),
-            "warnings": list(self.warnings),
-            "delays": [d.to_dict() for d in self.delays],
-        }
+    def __post_init__(self):
+        Result.__post_init__(self)
+        if not isinstance(self.tau, (int, np.integer)):  # one delay per channel (a JSON list too)
+            object.__setattr__(self, "tau", tuple(int(t) for t in self.tau))
 
 
 #: The dimension is chosen on at most this many samples (the first ones). False nearest

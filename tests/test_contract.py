@@ -249,3 +249,30 @@ def test_data_positional_everything_else_keyword_only():
                 found.add(f"{info.name.removeprefix('nolds_sc.')}.{name}")
     assert found - set(POSITIONAL_OK) == set(), sorted(found - set(POSITIONAL_OK))
     assert set(POSITIONAL_OK) - found == set(), sorted(set(POSITIONAL_OK) - found)
+
+
+def test_every_result_class_is_on_the_one_base():
+    """#17 item 3: every result dataclass of nolds_sc (anything with a to_dict) derives from
+    nolds_sc._results_base.Result, so conversion, JSON, from_dict and repr are one code."""
+    import dataclasses
+    import importlib
+    import inspect
+    import pkgutil
+
+    import nolds_sc
+    from nolds_sc._results_base import Result
+
+    off = []
+    for info in pkgutil.walk_packages(nolds_sc.__path__, "nolds_sc."):
+        if "._kernels" in info.name or info.name.endswith("__main__"):
+            continue
+        mod = importlib.import_module(info.name)
+        for name, cls in inspect.getmembers(mod, inspect.isclass):
+            if (cls.__module__ == info.name and dataclasses.is_dataclass(cls)
+                    and hasattr(cls, "to_dict") and not issubclass(cls, Result)):
+                off.append(f"{info.name}.{name}")
+    assert off == [], off
+    from nolds_sc.results_corrdim import CorrelationDimensionResult
+    from nolds_sc.selection import EmbeddingChoice
+
+    assert issubclass(CorrelationDimensionResult, Result) and issubclass(EmbeddingChoice, Result)
