@@ -7,13 +7,14 @@ fit_windows        max_steps checked against the record; an automatic start too 
                    cut, and the result will be "not determined" (verdicts.too_short_for_windows)
 default_windows    the automatic Theiler window and max_steps start
 check_fit_range    a user's fit range checked, and the steps it needs
+follow_until_saturated  the automatic max_steps search: a curve computed, doubled while rising
 """
 from __future__ import annotations
 
 from ._validation import tau_span
 
 __all__ = ["curve_min_length", "auto_steps_cap", "fit_windows", "default_windows",
-           "check_fit_range", "MIN_REFERENCES", "MAX_AUTO_STEPS", "MIN_AUTO_STEPS"]
+           "check_fit_range", "follow_until_saturated", "MIN_REFERENCES", "MAX_AUTO_STEPS", "MIN_AUTO_STEPS"]
 
 #: Reference points needed beyond the 2 * (theiler + 1) that a Theiler window removes.
 MIN_REFERENCES = 20
@@ -125,3 +126,20 @@ def check_fit_range(fit_range, steps, max_steps):
     if max_steps is not None and k1 > steps:
         raise ValueError(f"fit_range ends at k={k1} beyond max_steps={steps}; raise max_steps")
     return (k0, k1), max(steps, k1)
+
+
+def follow_until_saturated(compute, steps: int, *, cap: int, automatic: bool, rising):
+    """(out, steps): ``out = compute(steps)`` for the caller's max_steps and, when max_steps is
+    `automatic`, again with it doubled (at most to `cap`, `auto_steps_cap`) while
+    ``rising(out)`` says the curve still rises (`divergence.still_rising`). The shorter curve is
+    let go before the longer one is computed (the median's histograms are large)."""
+    out = None
+    while True:
+        out = None
+        out = compute(steps)
+        if not automatic or not rising(out):
+            return out, steps
+        new = min(2 * steps, cap)
+        if new <= steps:
+            return out, steps
+        steps = new

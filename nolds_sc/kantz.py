@@ -33,7 +33,7 @@ from . import _kernels
 from ._validation import (as_rng, check_int, check_positive, check_tau,
                           n_channels, tau_param)
 from .curve_windows import (MIN_REFERENCES, auto_steps_cap, check_fit_range, curve_min_length,
-                            default_windows, fit_windows)
+                            default_windows, fit_windows, follow_until_saturated)
 from .divergence import assemble_result, bounded_min_steps, saturation_level, still_rising
 from .verdicts import short_record, stalled, too_short_for_windows
 from .embed import embed_record
@@ -124,8 +124,8 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
     m = points.shape[0]
     cap = auto_steps_cap(m, theiler)
     radii_given = radii is not None
-    while True:
-        n_ref = m - steps
+    def compute(k):
+        n_ref = m - k
         cand = np.ascontiguousarray(points[:n_ref])
         refs = np.unique(np.linspace(0, n_ref - 1, min(n_refs, n_ref)).round().astype(np.int64))
         idx, dist = knn_theiler(cand, refs, max_neighbors, theiler, code)
@@ -137,14 +137,12 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
             r_lo, r_hi = np.median(d1), np.median(dk)
             r_arr = np.geomspace(r_lo, max(r_hi, r_lo * 1.01), 5)
         n_blocks = int(np.clip(refs.size // 50, 4, 64))
-        blocks = _curves(points, refs, idx, dist, steps, code, r_arr, n_blocks)
-        curves = [b.curve() for b in blocks]
-        if "max_steps" not in auto or not any(still_rising(y, sat, min_steps) for y, _ in curves):
-            break
-        new = min(2 * steps, cap)
-        if new <= steps:
-            break
-        steps = new
+        blocks = _curves(points, refs, idx, dist, k, code, r_arr, n_blocks)
+        return refs, r_arr, n_blocks, blocks, [b.curve() for b in blocks]
+
+    (refs, r_arr, n_blocks, blocks, curves), steps = follow_until_saturated(
+        compute, steps, cap=cap, automatic="max_steps" in auto,
+        rising=lambda out: any(still_rising(y, sat, min_steps) for y, _ in out[4]))
     noise, noise_msg = record_noise(raw, theiler)
     params = dict(dim=dim, tau=tau_param(tau), theiler=theiler, dt=dt, max_steps=steps, metric=metric,
                   statistic="mean", n_blocks=n_blocks, max_neighbors=max_neighbors,

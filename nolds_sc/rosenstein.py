@@ -29,7 +29,8 @@ from ._validation import (as_rng, check_int, check_positive,
                           check_tau, n_channels, tau_param, tau_span)
 from .embed import embed_record
 from .curve_windows import (MAX_AUTO_STEPS, MIN_REFERENCES, auto_steps_cap,  # noqa: F401
-                            check_fit_range, curve_min_length, default_windows, fit_windows)
+                            check_fit_range, curve_min_length, default_windows, fit_windows,
+                            follow_until_saturated)
 from .divergence import assemble_result, bounded_min_steps, saturation_level, still_rising
 from .verdicts import short_record, stalled, too_short_for_windows
 from .fit import MeanBlocks, MedianBlocks
@@ -311,17 +312,14 @@ def _curve_and_fit(*, statistic, points, raw, first, xs, dim, tau, theiler, step
     """The divergence curve with one statistic (the automatic max_steps search included), its
     half-record curves, and the assembled result (before the stall and short-record rules)."""
     cap = auto_steps_cap(points.shape[0], theiler)
-    while True:
-        n_ref, blocks, nn = _divergence(points, theiler, steps, code, statistic, subsample,
-                                        xs, tau_span(tau))
-        y, cnt = blocks.curve()
-        if "max_steps" not in auto or not still_rising(y, sat, min_steps):
-            break
-        new = min(2 * steps, cap)
-        if new <= steps:
-            break
-        steps = new
-        blocks = y = cnt = None  # free the shorter curve's histograms before the longer one
+    def compute(k):
+        n_ref_k, blocks_k, nn_k = _divergence(points, theiler, k, code, statistic, subsample,
+                                              xs, tau_span(tau))
+        return (n_ref_k, blocks_k, nn_k) + blocks_k.curve()
+
+    (n_ref, blocks, nn, y, cnt), steps = follow_until_saturated(
+        compute, steps, cap=cap, automatic="max_steps" in auto,
+        rising=lambda out: still_rising(out[3], sat, min_steps))
     notes = []
     near = _near_window_fraction(nn, theiler)
     if near > 0.2 and theiler < decorrelation_time(first):
