@@ -46,9 +46,15 @@ def _cell(v):
     return v
 
 
+#: Columns that hold text whatever they look like: a point key is 12 hex digits, which can be all
+#: decimal digits ("410166581154") or read as a float ("1e5..."), and must come back as written.
+TEXT_COLUMNS = ("key", "error", "record", "material")
+
+
 def read_table(path: str) -> list[dict]:
-    """Rows of a table written by ``write_table`` (numbers parsed, empty cells None); `path` is
-    its file, CSV or, ending in ``.parquet``, Parquet (read with pandas)."""
+    """Rows of a table written by ``write_table`` (numbers parsed, empty cells None, the
+    TEXT_COLUMNS kept as text); `path` is its file, CSV or, ending in ``.parquet``, Parquet (read
+    with pandas)."""
     if path.endswith(".parquet"):
         import pandas as pd
 
@@ -56,7 +62,8 @@ def read_table(path: str) -> list[dict]:
     import csv
 
     with open(path, newline="", encoding="utf-8") as fh:
-        return [{k: _parse(v) for k, v in r.items()} for r in csv.DictReader(fh)]
+        return [{k: (v or None) if k in TEXT_COLUMNS else _parse(v) for k, v in r.items()}
+                for r in csv.DictReader(fh)]
 
 
 def _parse(v: str):

@@ -186,3 +186,17 @@ def test_records_are_written_for_the_analysis_outside_sim(tmp_path):
     assert not any(k.startswith(("x_c5_m_", "y_c5_m_")) for k in rows[0])  # no estimates here
     with pytest.raises(ValueError, match="record_columns needs records_dir"):
         sw.SweepSettings(record_columns=("y_c5_m",))
+
+
+def test_a_key_of_decimal_digits_is_read_back_as_text(tmp_path):
+    # a point key is 12 hex digits: "410166581154" (all decimal) or "12e456789abc" came back from
+    # the CSV as a number, so the point was not found in the table and was computed again (the
+    # batch-and-sweeps tutorial's resumed sweep recomputed one of its four points)
+    rows = [{"key": "410166581154", "status": "ok", "x": 1.5},
+            {"key": "12e456789012", "status": "ok", "x": 2.0}]
+    path = str(tmp_path / "t.csv")
+    sw.write_table(rows, path)
+    back = sw.read_table(path)
+    assert [r["key"] for r in back] == ["410166581154", "12e456789012"]
+    assert [r["x"] for r in back] == [1.5, 2.0]
+    assert set(sw._load_done(path)) == {"410166581154", "12e456789012"}
