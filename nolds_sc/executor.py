@@ -312,8 +312,23 @@ def check_interrupt() -> None:
         raise KeyboardInterrupt
 
 
+def _in_llvm(frame) -> bool:
+    """Whether the interrupted Python code runs inside llvmlite (numba compiling a kernel: a
+    callback from LLVM's C++ code), where an exception cannot unwind safely."""
+    while frame is not None:
+        if "llvmlite" in frame.f_code.co_filename:
+            return True
+        frame = frame.f_back
+    return False
+
+
 def _on_sigint(signum, frame):
     _STATE["seen"] = True
+    if _in_llvm(frame):
+        # raising here is swallowed by the ctypes callback or, in a fresh-clone CI run, crashed
+        # the process (SIGSEGV, exit -11) while the first run compiled its kernels: remember
+        # it; the command stops at its next check (`check_interrupt`) and writes nothing
+        return
     raise KeyboardInterrupt
 
 

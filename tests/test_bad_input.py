@@ -391,9 +391,11 @@ def test_ctrl_c_during_the_analysis_exits_130(tmp_path, after_s):
     # swallowed by llvmlite's ctypes callback and then only takes effect at the command's next
     # check (tests/test_cli.py::test_ctrl_c_swallowed_by_a_callback_is_still_an_interrupt);
     # this test is about an interrupt inside a running kernel
+    # (2x10^4 samples: with 3,000 the cross-check's spectrum was too short to run, so its
+    # kernels were compiled during the timed run, where the signal could land)
     warm = tmp_path / "warm" / "w.npy"
     warm.parent.mkdir()
-    np.save(warm, x[:3000])
+    np.save(warm, x[:20_000])
     subprocess.run([sys.executable, "-m", "nolds_sc", "lyap", str(warm), "--dim", "3", "--tau",
                     "10"], cwd=ROOT, capture_output=True, check=True, timeout=600)
     p = tmp_path / "l.npy"

@@ -471,3 +471,31 @@ def test_outputs_follow_the_umask(tmp_path, capsys):
         assert oct(os.stat(tmp_path / "rec.csv").st_mode & 0o777) == oct(0o640)
     finally:
         os.umask(old)
+
+
+def test_ctrl_c_inside_llvm_is_deferred_not_raised():
+    # a fresh-clone CI run (2026-12-21): SIGINT while numba compiled a kernel was raised inside
+    # llvmlite's C++ callback and the process died of SIGSEGV (exit -11) instead of exiting 130;
+    # the handler now only records it there, and the command stops at its next check
+    import types
+
+    from nolds_sc import executor
+
+    def frames(*files):
+        f = None
+        for name in files:
+            f = types.SimpleNamespace(f_code=types.SimpleNamespace(co_filename=name), f_back=f)
+        return f
+
+    previous = executor.watch_interrupts()
+    try:
+        inside = frames("/x/nolds_sc/cli/__init__.py", "/x/numba/core/compiler.py",
+                        "/x/llvmlite/binding/executionengine.py")
+        executor._on_sigint(2, inside)  # no exception
+        assert executor.seen_interrupt()
+        with pytest.raises(KeyboardInterrupt):
+            executor.check_interrupt()  # at the command's next check
+        with pytest.raises(KeyboardInterrupt):  # elsewhere (a running kernel, Python code)
+            executor._on_sigint(2, frames("/x/nolds_sc/rosenstein.py"))
+    finally:
+        executor.restore_interrupts(previous)
