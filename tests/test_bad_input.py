@@ -381,12 +381,13 @@ def _cpu_seconds(pid):
 @pytest.mark.skipif(not os.path.isdir("/proc/self"), reason="needs Linux /proc")
 @pytest.mark.parametrize("after_s", [3.0, 6.0])
 def test_ctrl_c_during_the_analysis_exits_130(tmp_path, after_s):
-    # 3x10^5 Lorenz samples keep the kernels busy for longer than the signal takes to arrive
-    # (10^5 finished in 2.8 s on 2 cores, before 6 s of CPU, in one CI run); an interrupt
-    # inside a numba kernel used to print a SystemError traceback and exit 1
+    # 10^6 Lorenz samples keep the kernels busy for longer than the signal takes to arrive
+    # (10^5 finished in 2.8 s on 2 cores, before 6 s of CPU, in one CI run; 3x10^5 in 3.1 s
+    # once the warm-up below compiled every kernel it uses); an interrupt inside a numba kernel
+    # used to print a SystemError traceback and exit 1
     from nolds_sc import datasets
 
-    x = datasets.lorenz(300_000, random_state=0)[:, 0]
+    x = datasets.lorenz(1_000_000, random_state=0)[:, 0]
     # the kernels compiled first (a cold numba cache in CI): Ctrl-C while numba compiles can be
     # swallowed by llvmlite's ctypes callback and then only takes effect at the command's next
     # check (tests/test_cli.py::test_ctrl_c_swallowed_by_a_callback_is_still_an_interrupt);
