@@ -183,6 +183,17 @@ def _check_arguments(params, revolutions, transient_revolutions, delta0, discard
     if params.allow_reimpact:
         raise ValueError("lyapunov needs allow_reimpact=False (the sphere states would have to "
                          "be part of the perturbation)")
+    discard = check_renormalisation(revolutions, transient_revolutions, delta0, discard, margin)
+    if target_spread is not None and not (0 < target_spread < 1):
+        raise ValueError(f"target_spread = {target_spread!r}; need 0 < target_spread < 1")
+    if not (isinstance(min_revolutions, int) and min_revolutions >= 20):
+        raise ValueError(f"min_revolutions = {min_revolutions!r}; need an integer >= 20")
+    return discard
+
+
+def check_renormalisation(revolutions, transient_revolutions, delta0, discard, margin) -> int:
+    """The checks `lyapunov` and `sim.spectrum.lyapunov_spectrum` share; returns `discard`
+    (default min(10, revolutions // 4))."""
     if not (isinstance(revolutions, int) and revolutions >= 10):
         raise ValueError(f"revolutions = {revolutions!r}; need an integer >= 10")
     if not (isinstance(transient_revolutions, int) and transient_revolutions >= 0):
@@ -193,10 +204,6 @@ def _check_arguments(params, revolutions, transient_revolutions, delta0, discard
         discard = min(10, revolutions // 4)
     if not (isinstance(discard, int) and 0 <= discard < revolutions // 2):
         raise ValueError(f"discard = {discard!r}; need an integer in [0, revolutions/2)")
-    if target_spread is not None and not (0 < target_spread < 1):
-        raise ValueError(f"target_spread = {target_spread!r}; need 0 < target_spread < 1")
-    if not (isinstance(min_revolutions, int) and min_revolutions >= 20):
-        raise ValueError(f"min_revolutions = {min_revolutions!r}; need an integer >= 20")
     if not (0 < margin < 0.5):
         raise ValueError(f"margin = {margin!r}; need 0 < margin < 0.5 (fraction of a revolution)")
     return discard

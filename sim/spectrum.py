@@ -51,7 +51,7 @@ import numpy as np
 from . import _kernels as kn
 from .contraction import _Recorder, flow_divergence, ln_det_impact, ln_det_reduced_mass  # noqa: F401
 from .integrator import Trajectory
-from .lyapunov import _set_from_z, _z, start_after_impact
+from .lyapunov import _set_from_z, _z, check_renormalisation, start_after_impact
 from .params import SimParams
 from .results import LyapunovSpectrumResult
 
@@ -274,21 +274,9 @@ def _check_arguments(params, k, revolutions, transient_revolutions, substeps, de
         raise ValueError(f"k = {k!r}; need an integer in [1, {dim}] (2 n independent "
                          "coordinates)")
     k = int(k)
-    if not (isinstance(revolutions, int) and revolutions >= 10):
-        raise ValueError(f"revolutions = {revolutions!r}; need an integer >= 10")
-    if not (isinstance(transient_revolutions, int) and transient_revolutions >= 0):
-        raise ValueError(f"transient_revolutions = {transient_revolutions!r}; need an integer "
-                         ">= 0")
+    discard = check_renormalisation(revolutions, transient_revolutions, delta0, discard, margin)
     if not (isinstance(substeps, int) and 1 <= substeps <= 1000):
         raise ValueError(f"substeps = {substeps!r}; need an integer in [1, 1000]")
-    if not (0 < delta0 < 1e-3):
-        raise ValueError(f"delta0 = {delta0!r}; need 0 < delta0 < 1e-3")
-    if discard is None:
-        discard = min(10, revolutions // 4)
-    if not (isinstance(discard, int) and 0 <= discard < revolutions // 2):
-        raise ValueError(f"discard = {discard!r}; need an integer in [0, revolutions/2)")
-    if not (0 < margin < 0.5):
-        raise ValueError(f"margin = {margin!r}; need 0 < margin < 0.5 (fraction of a revolution)")
     if not (isinstance(samples_per_revolution, int) and samples_per_revolution >= 10):
         raise ValueError(f"samples_per_revolution = {samples_per_revolution!r}; need an integer "
                          ">= 10")
