@@ -133,9 +133,8 @@ def follow_until_saturated(compute, steps: int, *, cap: int, automatic: bool, ri
     `automatic`, again with it doubled (at most to `cap`, `auto_steps_cap`) while
     ``rising(out)`` says the curve still rises (`divergence.still_rising`). The shorter curve is
     let go before the longer one is computed (the median's histograms are large)."""
-    out = None
     while True:
-        out = None
+        out = None  # the shorter curve goes before the longer one is computed
         out = compute(steps)
         if not automatic or not rising(out):
             return out, steps

@@ -258,20 +258,18 @@ def test_every_result_class_is_on_the_one_base():
     import dataclasses
     import importlib
     import inspect
-    import pkgutil
 
     import nolds_sc
     from nolds_sc._results_base import Result
+    from tests.package_modules import package_modules
 
     off = []
-    for info in pkgutil.walk_packages(nolds_sc.__path__, "nolds_sc."):
-        if "._kernels" in info.name or info.name.endswith("__main__"):
-            continue
-        mod = importlib.import_module(info.name)
+    for mod_name in package_modules(nolds_sc):
+        mod = importlib.import_module(mod_name)
         for name, cls in inspect.getmembers(mod, inspect.isclass):
-            if (cls.__module__ == info.name and dataclasses.is_dataclass(cls)
+            if (cls.__module__ == mod_name and dataclasses.is_dataclass(cls)
                     and hasattr(cls, "to_dict") and not issubclass(cls, Result)):
-                off.append(f"{info.name}.{name}")
+                off.append(f"{mod_name}.{name}")
     assert off == [], off
     from nolds_sc.results_corrdim import CorrelationDimensionResult
     from nolds_sc.selection import EmbeddingChoice

@@ -19,13 +19,11 @@ from __future__ import annotations
 
 import importlib
 import inspect
-import pkgutil
 import re
 
 import pytest
 
-import nolds_sc
-import sim
+from tests.package_modules import package_modules
 
 #: the numpydoc sections whose entries document parameters
 PARAMETER_SECTIONS = ("Parameters", "Other Parameters")
@@ -35,14 +33,7 @@ ENTRY = re.compile(r"^(?P<names>\*{0,2}\w+(?:\s*,\s*\*{0,2}\w+)*)\s*(?::.*)?$")
 SKIPPED_KINDS = (inspect.Parameter.VAR_POSITIONAL, inspect.Parameter.VAR_KEYWORD)
 
 
-def _modules():
-    for pkg in (nolds_sc, sim):
-        for info in pkgutil.walk_packages(pkg.__path__, pkg.__name__ + "."):
-            if "._kernels" not in info.name and not info.name.endswith("__main__"):
-                yield info.name
-
-
-MODULES = sorted(_modules())
+MODULES = package_modules()
 
 
 def _sections(doc: str) -> dict[str, list[str]]:

@@ -9,22 +9,12 @@ from __future__ import annotations
 
 import doctest
 import importlib
-import pkgutil
 
 import pytest
 
-import nolds_sc
-import sim
+from tests.package_modules import package_modules
 
-
-def _modules():
-    for pkg in (nolds_sc, sim):
-        for info in pkgutil.walk_packages(pkg.__path__, pkg.__name__ + "."):
-            if "._kernels" not in info.name and not info.name.endswith("__main__"):
-                yield info.name
-
-
-MODULES = sorted(_modules())
+MODULES = package_modules()
 
 
 def test_the_examples_are_found():
