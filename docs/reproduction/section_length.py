@@ -21,9 +21,7 @@ from __future__ import annotations
 
 import json
 import os
-import subprocess
 import sys
-import tempfile
 import time
 
 import numpy as np
@@ -31,6 +29,8 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, ROOT)
+sys.path.insert(0, HERE)
+from strain import default_lyap  # noqa: E402 (docs/reproduction/strain.py, beside this script)
 TRUTH = 1.124  # nats/s, ground_truth_8000.csv
 LENGTHS = (1000, 2000, 5000, 10_000, 20_000, 50_000, 100_000)
 CHUNK = 2000
@@ -76,24 +76,6 @@ def observables(states):
     return dict(x_c5_m=x5, y_c5_m=y5, bend_c5_rad=bend, omega1_rad_s=states[:, N])
 
 
-def default_lyap(columns: dict, dt: float):
-    """The default `nolds-sc lyap --json` on a record of these columns (all analysed together
-    when there are several) -> (envelope or None, stderr tail or None, seconds)."""
-    names = list(columns)
-    with tempfile.TemporaryDirectory() as d:
-        path = os.path.join(d, "section.csv")
-        np.savetxt(path, np.column_stack([columns[c] for c in names]), fmt="%.12g",
-                   delimiter=",", header=",".join(names), comments="")
-        t0 = time.perf_counter()
-        out = subprocess.run([sys.executable, "-m", "nolds_sc", "lyap", path, "--column",
-                              ",".join(names), "--dt", repr(dt), "--json"],
-                             capture_output=True, text=True, cwd=ROOT)
-        secs = time.perf_counter() - t0
-    if out.returncode != 0:
-        return None, out.stderr.strip()[-300:], secs
-    return json.loads(out.stdout), None, secs
-
-
 def _row(label, n, env, err, secs):
     if err is not None:
         return dict(record=label, revolutions=n, error=err, seconds=round(secs, 1))
@@ -118,7 +100,8 @@ def main(cache=None):
         for label, names in (("x_C5", ("x_c5_m",)), ("bending at link 5", ("bend_c5_rad",)),
                              ("omega_1", ("omega1_rad_s",)),
                              ("x_C5 and y_C5", ("x_c5_m", "y_c5_m"))):
-            rows.append(_row(label, n, *default_lyap({c: obs[c][:n] for c in names}, T)))
+            rows.append(_row(label, n, *default_lyap({c: obs[c][:n] for c in names}, T,
+                                                     fmt="%.12g")))
             r = rows[-1]
             print(f"{label:14s} {n:7d}: {r.get('exponent')} {r.get('ci95')} {r.get('divergence')} "
                   f"dim {r.get('dim')} ({r['seconds']} s)", flush=True)

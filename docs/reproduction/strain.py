@@ -59,16 +59,20 @@ def _section(theta, x, t):
     return x[i] + frac * (x[i + 1] - x[i]), float(np.mean(np.diff(t[i] + frac * (t[i + 1] - t[i]))))
 
 
-def default_lyap(values, dt, column, fmt="%.10g"):
-    """The default `nolds-sc lyap --json` on a one-column record, run as a user runs it ->
-    (envelope or None, stderr tail or None, seconds). Also used by convergence.py."""
+def default_lyap(values, dt, column=None, fmt="%.10g"):
+    """The default `nolds-sc lyap --json` on a record, run as a user runs it -> (envelope or
+    None, stderr tail or None, seconds): `values` one column named `column`, or a dict of
+    columns analysed together. Also used by convergence.py and section_length.py."""
+    cols = values if isinstance(values, dict) else {column: values}
+    names = list(cols)
     with tempfile.TemporaryDirectory() as d:
         path = os.path.join(d, "record.csv")
-        np.savetxt(path, values, fmt=fmt, header=column, comments="")
+        np.savetxt(path, np.column_stack([np.asarray(cols[c]) for c in names]), fmt=fmt,
+                   delimiter=",", header=",".join(names), comments="")
         t0 = time.perf_counter()
-        out = subprocess.run([sys.executable, "-m", "nolds_sc", "lyap", path, "--column", column,
-                              "--dt", repr(dt), "--json"], capture_output=True, text=True,
-                             cwd=ROOT)
+        out = subprocess.run([sys.executable, "-m", "nolds_sc", "lyap", path, "--column",
+                              ",".join(names), "--dt", repr(dt), "--json"], capture_output=True,
+                             text=True, cwd=ROOT)
         secs = time.perf_counter() - t0
     if out.returncode != 0:
         return None, out.stderr.strip()[-300:], secs
