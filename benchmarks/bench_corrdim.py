@@ -62,7 +62,7 @@ def worker(system, n, seed, repeats, dims_max):
     return dict(times_s=times, cpu_s=cpu, import_s=t_import, load=os.getloadavg()[0], peak_mb=_peak_mb(), base_mb=base,
                 dimension=res.dimension, ci95=res.ci95, takens=res.takens_dimension,
                 takens_ci95=res.takens_ci95, saturation_dim=res.saturation_dim,
-                reason=res.reason, n_ref=res.n_ref, tau=res.params["tau"],
+                reason=res.reason, n_references=res.n_references, tau=res.params["tau"],
                 theiler=res.params["theiler"], slopes=[float(v) for v in res.slopes])
 
 
@@ -81,14 +81,14 @@ def bench_speed():
         env = dict(os.environ, NUMBA_CACHE_DIR=cache)
         cold = _spawn("lorenz", n, 1, 1, 8, env=env)
         warm = _spawn("lorenz", n, 1, 3, 8, env=env)
-    print("| run | wall s | CPU s | peak RSS MB (data alone) | estimate | n_ref | load avg |")
+    print("| run | wall s | CPU s | peak RSS MB (data alone) | estimate | n_references | load avg |")
     print("|---|---|---|---|---|---|---|")
     print(f"| cold (empty numba cache) | {cold['times_s'][0]:.2f} | {cold['cpu_s'][0]:.2f} | "
           f"{cold['peak_mb']:.0f} ({cold['base_mb']:.0f}) | {cold['dimension']:.4f} | "
-          f"{cold['n_ref']} | {cold['load']:.1f} |")
+          f"{cold['n_references']} | {cold['load']:.1f} |")
     print(f"| warm, min of 3 (median {sorted(warm['times_s'])[1]:.2f}) | {min(warm['times_s']):.2f} | "
           f"{min(warm['cpu_s']):.2f} | {warm['peak_mb']:.0f} ({warm['base_mb']:.0f}) | "
-          f"{warm['dimension']:.4f} | {warm['n_ref']} | {warm['load']:.1f} |")
+          f"{warm['dimension']:.4f} | {warm['n_references']} | {warm['load']:.1f} |")
 
 
 def bench_big():
@@ -98,7 +98,7 @@ def bench_big():
     print(f"## Lorenz x, N = {n:,}, dims 1-8 (target <= 60 s): {r['times_s'][0]:.1f} s wall, "
           f"{r['cpu_s'][0]:.1f} s CPU (load average {r['load']:.1f}), peak RSS "
           f"{r['peak_mb']:.0f} MB (data alone {r['base_mb']:.0f}); D = {r['dimension']:.4f} "
-          f"[{r['ci95'][0]:.4f}, {r['ci95'][1]:.4f}], Takens {r['takens']:.4f}, n_ref {r['n_ref']}")
+          f"[{r['ci95'][0]:.4f}, {r['ci95'][1]:.4f}], Takens {r['takens']:.4f}, n_references {r['n_references']}")
 
 
 def bench_accuracy():
@@ -123,7 +123,7 @@ def bench_noise():
         r = _spawn("noise", n, 1, 1, 8)
         print(f"## white noise N = {n:,}: dimension {r['dimension']}, reason: {r['reason']}; "
               f"slopes {', '.join(f'{v:.2f}' for v in r['slopes'])}; {r['times_s'][0]:.1f} s, "
-              f"n_ref {r['n_ref']}")
+              f"n_references {r['n_references']}")
 
 
 def main(argv):

@@ -90,10 +90,10 @@ def worker_ours(n, repeats=1):
         t_fast.append(time.perf_counter() - t0)
     # nolds' definition for the curve comparison: mean of ln d, neighbours followed from the
     # nearest sample (the default follows them from their closest approach on flows)
-    same = lyap_rosenstein(x, dt=0.01, statistic="mean", subsample=False, check_halves=False,
+    same = lyap_rosenstein(x, dt=0.01, aggregate="mean", subsample=False, check_halves=False,
                            n_boot=0, **PARAMS)
     return dict(times_s=times, time_curve_only_s=t_fast, peak_mb=_peak_mb(), base_mb=base,
-                exponent=res.exponent, fit=same.fit.range, ci95=res.ci95,
+                exponent=res.exponent, fit=same.fit.fit_range, ci95=res.ci95,
                 curve=np.asarray(same.curve.log_divergence).tolist())
 
 
@@ -105,7 +105,7 @@ def worker_accuracy(system, n, seed, dim, tau, dt):
     x = data if data.ndim == 1 else data[:, 0]
     t0 = time.perf_counter()
     res = lyap_rosenstein(x, dim=dim, tau=tau, dt=dt)
-    return dict(exponent=res.exponent, ci95=res.ci95, fit=res.fit.range, time_s=time.perf_counter() - t0,
+    return dict(exponent=res.exponent, ci95=res.ci95, fit=res.fit.fit_range, time_s=time.perf_counter() - t0,
                 divergence=res.divergence, theiler=res.params["theiler"],
                 max_steps=res.params["max_steps"])
 

@@ -40,7 +40,7 @@ def stall_features(result) -> dict:
 
     y = np.asarray(result.curve.log_divergence, dtype=float)
     sat, slope = float(result.curve.saturation_level), float(result.fit.slope)
-    b = int(result.fit.range[1])
+    b = int(result.fit.fit_range[1])
     gap = sat - y[b]
     room = y.size - 1 - b
     after = float(np.nanmax(y[b:]) - y[b])
@@ -66,7 +66,7 @@ def _one(task):
     out = dict(system=row["system"], n=row["n"], noise=row["noise"], method=method,
                truth=row["truth"], exponent=float(r.exponent), lo=float(r.ci95[0]),
                hi=float(r.ci95[1]))
-    if r.divergence == "exponential" and r.fit.range is not None:
+    if r.divergence == "exponential" and r.fit.fit_range is not None:
         out.update(stall_features(r))
     return out
 

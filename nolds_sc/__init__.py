@@ -83,7 +83,7 @@ _LAZY = {
 }
 _SUBMODULES = ('datasets',)
 
-__version__ = "0.1.0"
+__version__ = "0.2.0"
 
 
 def __getattr__(name):

@@ -22,6 +22,9 @@ these types; the type says how the field is stored, written to JSON and read bac
 
 Subclasses declare fields and, where needed, `_int_arrays`, `_bool_arrays`, `_row_floats`;
 they write no __post_init__, to_dict or from_dict of their own unless a field needs more.
+A field renamed since schema 1 (`nolds_sc.renames`) is named in `_renamed` (old -> new):
+``result.old`` still reads the field (with a DeprecationWarning) and ``from_dict`` accepts the
+old key.
 """
 from __future__ import annotations
 
@@ -111,6 +114,8 @@ class Result:
     _bool_arrays: tuple[str, ...] = ()
     #: keys of the dicts in tuple[dict, ...] fields that hold a float or a list of floats
     _row_floats: tuple[str, ...] = ()
+    #: old field name -> new (renamed since schema 1; see nolds_sc.renames)
+    _renamed: dict[str, str] = {}
 
     def __init_subclass__(cls, **kwargs):
         super().__init_subclass__(**kwargs)
@@ -149,14 +154,28 @@ class Result:
                 continue
             object.__setattr__(self, name, v)
 
+    def __getattr__(self, name):
+        # only reached when normal lookup fails: an old (schema-1) name of a renamed field
+        new = type(self)._renamed.get(name)
+        if new is None:
+            raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
+        from .renames import warn_renamed
+
+        warn_renamed(f"{type(self).__name__}.{name}", new)
+        return getattr(self, new)
+
     def to_dict(self) -> dict:
         """Plain Python types (lists, floats, None for NaN), ready for ``json.dumps``."""
         return {f.name: _plain(getattr(self, f.name)) for f in dataclasses.fields(self)}
 
     @classmethod
     def from_dict(cls, d: dict):
-        """The result back from its ``to_dict()`` (or its JSON)."""
+        """The result back from its ``to_dict()`` (or its JSON; schema-1 keys are read as the
+        fields they were renamed to)."""
         d = dict(d)
+        for old, new in cls._renamed.items():
+            if old in d and new not in d:
+                d[new] = d.pop(old)
         for name, kind, nested, optional in cls._kinds():
             if name not in d or (d[name] is None and optional):
                 continue

@@ -16,7 +16,7 @@ with i over the reference points and j over every delay vector. The pair counts 
 kd-tree range search per reference point at the largest radius, every found pair falling into
 the bin of its distance on a geometric grid of `n_radii` radii, so all radii are counted at once
 (O(N log N) time for the tree, O(N) memory; never a distance matrix). The reference points are
-all delay vectors, or a seeded random subset of `n_ref` of them (sorted in time) when counting
+all delay vectors, or a seeded random subset of `n_references` of them (sorted in time) when counting
 every pair would exceed `max_pairs` pairs per dimension; the neighbours are always every vector.
 The Theiler window (Theiler 1986) removes pairs close in time, which on a finely sampled flow
 otherwise make C(r) scale with dimension 1 at small r.
@@ -79,6 +79,7 @@ from .embed import delay_embed
 from .corrdim_decision import _bootstrap, _decide, _fit_dimension, takens_theiler
 from .neighbors import build_tree, knn_theiler, metric_code
 from .plots_corrdim import plot_corrdim
+from .renames import take_renamed
 from .results import EstimateWarning, NoScalingRegionWarning
 from .results_corrdim import CorrelationDimensionResult, CorrelationFit, NoSaturationWarning
 
@@ -224,11 +225,11 @@ def _check_dims(dims):
 
 def correlation_dimension(x, *, dims=range(1, 9), tau: int | None = None,
                           theiler: int | None = None, dt: float = 1.0, radii=None,
-                          n_radii: int = 40, c_max: float = 0.01, n_ref: int | None = None,
+                          n_radii: int = 40, c_max: float = 0.01, n_references: int | None = None,
                           max_pairs: float = 1e7, method: str = "gp",
                           metric: str = "euclidean", min_count: int = 20, min_span: float = 4.0,
                           plateau_tol: float = 0.05, min_plateau: int = 3, n_boot: int = 200,
-                          random_state=0, detector: dict | None = None
+                          random_state=0, detector: dict | None = None, **deprecated
                           ) -> CorrelationDimensionResult:
     """Correlation dimension of a scalar series (Grassberger & Procaccia 1983).
 
@@ -257,12 +258,12 @@ def correlation_dimension(x, *, dims=range(1, 9), tau: int | None = None,
         Radii of the automatic grid.
     c_max : float
         Fraction of pairs within the largest automatic radius (0 < c_max <= 1).
-    n_ref : int or None
+    n_references : int or None
         Reference points (a seeded random subset, sorted in time); None: all points, or as many
         as keep the counted pairs near `max_pairs` per dimension.
     max_pairs : float
-        Target number of pairs counted per dimension when `n_ref` is None:
-        n_ref = max(1000, max_pairs / (N c_max)), at most all points.
+        Target number of pairs counted per dimension when `n_references` is None:
+        n_references = max(1000, max_pairs / (N c_max)), at most all points.
     method : {"gp", "takens"}
         Which estimate is reported as `dimension`.
     metric : {"euclidean", "chebyshev"}
@@ -280,6 +281,8 @@ def correlation_dimension(x, *, dims=range(1, 9), tau: int | None = None,
         Seeds the reference subset, the random pairs of the grid and the bootstrap.
     detector : dict or None
         Overrides of `CORRDIM_DETECTOR` (keys of ``nolds_sc.fit.find_scaling_region``).
+    **deprecated
+        ``n_ref``, the old name of `n_references` (DeprecationWarning; `nolds_sc.renames`).
 
     Returns
     -------
@@ -309,7 +312,7 @@ def correlation_dimension(x, *, dims=range(1, 9), tau: int | None = None,
     Cost: about 30 ns per counted pair and core (kd-tree search and binning), so the defaults
     count about 1e7 pairs per dimension; Lorenz x with N = 1e5, dims 1-8 took 4.7 s of CPU and
     200 MB, N = 1e6 14 s and 440 MB (benchmarks/bench_corrdim.py). On white noise at high m a
-    kd-tree prunes little and the cost approaches n_ref x N distance evaluations.
+    kd-tree prunes little and the cost approaches n_references x N distance evaluations.
 
     References
     ----------
@@ -324,6 +327,8 @@ def correlation_dimension(x, *, dims=range(1, 9), tau: int | None = None,
     >>> round(res.dimension, 1)
     1.2
     """
+    n_references = take_renamed("correlation_dimension", deprecated, {"n_ref": "n_references"},
+                                n_references=(n_references, None))
     x = as_series(x)
     n = x.size
     dims = _check_dims(dims)
@@ -345,8 +350,8 @@ def correlation_dimension(x, *, dims=range(1, 9), tau: int | None = None,
     max_dim = int(dims[-1])
     tau, theiler, auto, warn = _embedding(x, max_dim, tau, theiler)
     rng = as_rng(random_state)
-    refs = _reference_points(n - (max_dim - 1) * tau, n, n_ref, max_pairs, c_max, rng, max_dim,
-                             warn)
+    refs = _reference_points(n - (max_dim - 1) * tau, n, n_references, max_pairs, c_max, rng,
+                             max_dim, warn)
     n_blocks = int(np.clip(refs.size // 50, 2, 64))
     edges = np.linspace(0, refs.size, n_blocks + 1).round().astype(np.int64)
     hists, totals, radii_all = _pair_counts(x, dims, tau, theiler, code, refs, edges,
@@ -367,7 +372,7 @@ def correlation_dimension(x, *, dims=range(1, 9), tau: int | None = None,
     fits = [f for f, _, _ in fitted]
     slopes = np.array([f.slope for f in fits])
     takens = np.array([f.takens for f in fits])
-    boot_gp, boot_tt = _bootstrap(hists, totals, lr, radii_all, [f.range for f in fits], n_boot,
+    boot_gp, boot_tt = _bootstrap(hists, totals, lr, radii_all, [f.fit_range for f in fits], n_boot,
                                   n_blocks, rng)
     gp = _decide("GP", slopes, [w for _, w, _ in fitted], boot_gp, dims, plateau_tol,
                  min_plateau, n)
@@ -380,7 +385,7 @@ def correlation_dimension(x, *, dims=range(1, 9), tau: int | None = None,
     if user_radii is None:
         auto.append("radii")
     params = dict(tau=int(tau), theiler=int(theiler), dims=dims.tolist(), dt=dt, metric=metric,
-                  method=method, n_ref=int(refs.size), n_blocks=n_blocks, n_radii=int(radii_all.shape[1]),
+                  method=method, n_references=int(refs.size), n_blocks=n_blocks, n_radii=int(radii_all.shape[1]),
                   c_max=c_max, max_pairs=max_pairs, min_count=min_count, min_span=min_span,
                   plateau_tol=plateau_tol, min_plateau=min_plateau, n_boot=n_boot,
                   detector=cfg, auto=auto,
@@ -390,7 +395,7 @@ def correlation_dimension(x, *, dims=range(1, 9), tau: int | None = None,
         takens_dimension=tk[0], takens_ci95=tk[1], saturated=reason is None or sat_dim is not None,
         saturation_dim=sat_dim, plateau_dims=plateau_dims, reason=reason, dims=dims,
         slopes=slopes, takens=takens, fit=fits, radii=radii_all, correlation_sum=csum,
-        pair_counts=counts, local_slopes=local, n_points=n, n_ref=int(refs.size), params=params,
+        pair_counts=counts, local_slopes=local, n_samples=n, n_references=int(refs.size), params=params,
         warnings=tuple(warn))
 
 
@@ -419,21 +424,21 @@ def _embedding(x, max_dim, tau, theiler):
     return tau, theiler, auto, notes
 
 
-def _reference_points(m_min, n, n_ref, max_pairs, c_max, rng, max_dim, warn):
+def _reference_points(m_min, n, n_references, max_pairs, c_max, rng, max_dim, warn):
     """Reference rows: those that exist at the largest dimension (m_min of them), the same for
     every dimension; all, or a seeded random subset sorted in time."""
-    if n_ref is None:
-        n_ref_used = int(min(m_min, max(1000, max_pairs / (n * c_max))))
+    if n_references is None:
+        n_used = int(min(m_min, max(1000, max_pairs / (n * c_max))))
     else:
-        n_ref_used = check_int(n_ref, "n_ref", minimum=10)
-        if n_ref_used > m_min:
-            warn.append(f"n_ref={n_ref_used} exceeds the {m_min:,} delay vectors of dimension "
+        n_used = check_int(n_references, "n_references", minimum=10)
+        if n_used > m_min:
+            warn.append(f"n_references={n_used} exceeds the {m_min:,} delay vectors of dimension "
                         f"{max_dim}; all of them are used")
             _warnings.warn(warn[-1], EstimateWarning, stacklevel=3)
-            n_ref_used = m_min
-    if n_ref_used >= m_min:
+            n_used = m_min
+    if n_used >= m_min:
         return np.arange(m_min, dtype=np.int64)
-    return np.sort(rng.choice(m_min, size=n_ref_used, replace=False)).astype(np.int64)
+    return np.sort(rng.choice(m_min, size=n_used, replace=False)).astype(np.int64)
 
 
 def _pair_counts(x, dims, tau, theiler, code, refs, edges, user_radii, n_radii, c_max, rng):
@@ -457,7 +462,7 @@ def _pair_counts(x, dims, tau, theiler, code, refs, edges, user_radii, n_radii, 
 def _outcome_warnings(fits, gp, tk, method, reason):
     """(message, category) of what the user must know about the fits and the decision."""
     out = []
-    no_region = [f.dim for f in fits if f.range is None]
+    no_region = [f.dim for f in fits if f.fit_range is None]
     if no_region:
         out.append((f"no scaling region of ln C(r) at dims {', '.join(map(str, no_region))} "
                     "(too few pairs, or C(r) not a power law there)", NoScalingRegionWarning))

@@ -115,7 +115,7 @@ def _fit_dimension(m, y, lr, radii, csum, counts, cfg, min_span):
                                  min_rise=cfg["min_rise"], max_drift=cfg["max_drift"],
                                  max_residual=cfg["max_residual"])
     if region is None:
-        return (CorrelationFit(dim=m, range=None, radius_range=None, slope=nan, intercept=nan,
+        return (CorrelationFit(dim=m, fit_range=None, radius_range=None, slope=nan, intercept=nan,
                                r2=nan, drift=nan, residual=nan), (nan, nan), (nan, nan))
     tt = takens_theiler(radii, csum)
     a, b = region
@@ -130,7 +130,7 @@ def _fit_dimension(m, y, lr, radii, csum, counts, cfg, min_span):
     s = max(1, int(round(0.1 * (b - a))))
     tw = tt[[k for k in (b - s, b, min(b + s, tt.size - 1)) if k >= a]]
     tw = tw[np.isfinite(tw)]
-    fit = CorrelationFit(dim=m, range=(a, b), radius_range=(float(radii[a]), float(radii[b])),
+    fit = CorrelationFit(dim=m, fit_range=(a, b), radius_range=(float(radii[a]), float(radii[b])),
                          slope=slope, intercept=intercept, r2=r2,
                          drift=float((max(sub) - min(sub)) / abs(slope)),
                          residual=float(np.sqrt(np.mean(resid ** 2)) / abs(rise)),

@@ -29,6 +29,7 @@ import numpy as np
 from . import _kernels
 from ._validation import tau_span
 from .calibration import widen
+from .renames import renamed_keywords
 from .fit import (
     DETECTOR_DEFAULTS,
     combine_interval,
@@ -102,10 +103,12 @@ def still_rising(y, sat_level, min_steps=0):
     return bool(half.max() - half[0] >= STILL_RISING_NATS)
 
 
-def classify_curve(y, sat, window):
+@renamed_keywords(window="embedding_window")
+def classify_curve(y, sat, embedding_window):
     """What a curve without a scaling region shows: bounded, immediate or non-exponential.
 
-    "immediate": once the embedding window (`window` = (dim-1)*tau + 1 steps, after which two
+    "immediate": once the embedding window (`embedding_window` = (dim-1)*tau + 1 steps
+    (schema 1 called it ``window``), after which two
     delay vectors share no sample of their own past) has passed, the curve stays within half of
     its way to the saturation level: neighbours forget each other as fast as noise does.
     "bounded": the curve never rises by more than max(min_rise, half of its way to saturation):
@@ -120,7 +123,7 @@ def classify_curve(y, sat, window):
         return "bounded"
     yk = y[finite]
     start = yk[0]
-    later = yk[min(window, yk.size - 1):]
+    later = yk[min(embedding_window, yk.size - 1):]
     span = (sat - start) if np.isfinite(sat) else np.nan
     if np.isfinite(span) and span > 0 and (later.min() - start) > 0.5 * span:
         return "immediate"
@@ -194,7 +197,7 @@ def bounded_min_steps(first) -> int:
     return int(math.ceil(BOUNDED_MIN_PERIODS * mp)) if math.isfinite(mp) else 0
 
 
-def assemble_result(y, cnt, sat, *, dt, fit_range, n_boot, rng, detector, params, n_points,
+def assemble_result(y, cnt, sat, *, dt, fit_range, n_boot, rng, detector, params, n_references,
                     n_samples, notes, blocks, halves=None, method="rosenstein",
                     bounded_steps=0, noise=float("nan")):
     """Choose the fit range, fit, build the interval and the warnings, and return the result.
@@ -219,9 +222,9 @@ def assemble_result(y, cnt, sat, *, dt, fit_range, n_boot, rng, detector, params
         decide whether a range given by the user counts as a scaling region.
     params : dict
         The result's `params` (returned as given); its "dim" and "tau" give the embedding
-        window, its "statistic" (default "mean") that of the curve.
-    n_points, n_samples : int
-        Reference points of the curve and samples of the record (the result's `n_points` and
+        window, its "aggregate" (default "mean") that of the curve.
+    n_references, n_samples : int
+        Reference points of the curve and samples of the record (the result's `n_references` and
         `n_samples`; the calibrated systematic term depends on `n_samples`).
     notes : sequence of str
         Warnings the caller collected: they come first in the result's `warnings` and are
@@ -331,14 +334,14 @@ def assemble_result(y, cnt, sat, *, dt, fit_range, n_boot, rng, detector, params
         _warnings.warn(msg, EstimateWarning, stacklevel=4)
     steps = np.arange(y.size)
     curve = DivergenceCurve(steps=steps, time=steps * dt, log_divergence=y, counts=cnt,
-                            saturation_level=sat, statistic=params.get("statistic", "mean"))
-    fit = FitInfo(range=None if a is None else (a, b), slope=slope, intercept=intercept, r2=r2,
+                            saturation_level=sat, aggregate=params.get("aggregate", "mean"))
+    fit = FitInfo(fit_range=None if a is None else (a, b), slope=slope, intercept=intercept, r2=r2,
                   chosen=chosen, scaling_region=region, drift=drift, rise=rise,
                   residual=residual, window_slopes=wslopes, bootstrap_slopes=bslopes)
     return LyapunovResult(
         exponent=slope / dt, exponent_per_sample=slope, exponent_bits=slope / dt / LN2,
         ci95=(lo / dt, hi / dt), method=method, divergence=divergence, curve=curve,
-        fit=fit, params=params, n_points=int(n_points), n_samples=int(n_samples),
+        fit=fit, params=params, n_references=int(n_references), n_samples=int(n_samples),
         half_exponents=(half[0] / dt, half[1] / dt), warnings=tuple(warn),
     )
 
@@ -349,7 +352,7 @@ def divergence_curve(x, *, dim: int, tau=1, dt: float = 1.0, method: str = "rose
 
     The curve `lyap_rosenstein` (``method="rosenstein"``) or `lyap_kantz` (``"kantz"``: the
     curve of its median radius) computes with the same arguments (`options`: theiler,
-    max_steps, metric, statistic, subsample, radii, ...; the automatic max_steps search
+    max_steps, metric, aggregate, subsample, radii, ...; the automatic max_steps search
     included); no bootstrap and no half-record curves are computed. `fit_divergence` reads an
     exponent from it (ChaosTools' split of `lyapunov_from_data` and `linear_region`).
 
@@ -370,7 +373,7 @@ def divergence_curve(x, *, dim: int, tau=1, dt: float = 1.0, method: str = "rose
     Returns
     -------
     DivergenceCurve
-        steps k, time k * dt, ln-divergence, pair counts, saturation level, statistic.
+        steps k, time k * dt, ln-divergence, pair counts, saturation level, aggregate.
     """
     import warnings
 
@@ -448,16 +451,16 @@ def fit_divergence(curve, *, fit_range: tuple[int, int] | None = None, dt: float
     by_radius = ()
     if isinstance(curve, LyapunovResult):
         res = curve
-        c, params, n_points, n_samples = res.curve, dict(res.params), res.n_points, res.n_samples
+        c, params, n_references, n_samples = res.curve, dict(res.params), res.n_references, res.n_samples
         method, by_radius = res.method, res.by_radius
         noise = float(params.get("noise_fraction", float("nan")))
     elif isinstance(curve, DivergenceCurve):
-        c, n_points, noise = curve, int(np.max(curve.counts, initial=0)), float("nan")
-        n_samples = n_points if n_samples is None else check_int(n_samples, "n_samples", minimum=1)
+        c, n_references, noise = curve, int(np.max(curve.counts, initial=0)), float("nan")
+        n_samples = n_references if n_samples is None else check_int(n_samples, "n_samples", minimum=1)
         steps, time = np.asarray(c.steps), np.asarray(c.time)
         d = dt if dt is not None else (float(time[1] / steps[1]) if steps.size > 1 and steps[1] else 1.0)
         params = dict(dim=check_int(dim, "dim", minimum=1), tau=check_tau(tau, int(np.size(tau))), dt=d,
-                      statistic=c.statistic, max_steps=int(steps[-1]) if steps.size else 0)
+                      aggregate=c.aggregate, max_steps=int(steps[-1]) if steps.size else 0)
     else:
         raise TypeError(f"curve must be a DivergenceCurve or a LyapunovResult, not {type(curve).__name__}")
     if method not in ("rosenstein", "kantz"):
@@ -473,6 +476,6 @@ def fit_divergence(curve, *, fit_range: tuple[int, int] | None = None, dt: float
     new = assemble_result(
         y, np.array(c.counts), c.saturation_level, dt=float(params["dt"]), fit_range=fit_range,
         n_boot=0, rng=np.random.default_rng(0), detector=detector, params=params,
-        n_points=n_points, n_samples=n_samples, notes=[], blocks=None, method=method, noise=noise)
+        n_references=n_references, n_samples=n_samples, notes=[], blocks=None, method=method, noise=noise)
     new = dataclasses.replace(new, by_radius=by_radius)
     return new if fit_range is not None else short_record(stalled(new))

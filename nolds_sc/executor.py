@@ -15,8 +15,9 @@ watch_interrupts, restore_interrupts       a command's SIGINT handler and unrais
 seen_interrupt, check_interrupt            whether one came (raise KeyboardInterrupt if so)
 from_interrupt(exc)                        whether an exception was caused by a Ctrl-C
 
-Standard library only (dask.distributed only when a scheduler address is given): the one
-module of ``nolds_sc`` that ``sim`` imports (with ``nolds_sc.atomic``). ``nolds_sc.engine``
+Standard library only (dask.distributed only when a scheduler address is given): one of the
+three modules of ``nolds_sc`` that ``sim`` imports (with ``nolds_sc.atomic`` and
+``nolds_sc.renames``). ``nolds_sc.engine``
 (the analysis side) and ``sim.executor`` (the simulator's sweeps) re-export it.
 
 Engines: ``workers`` local processes (default: all cores; 1 runs inline in this process,

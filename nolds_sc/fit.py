@@ -31,6 +31,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _kernels
+from .renames import renamed_keywords
 
 __all__ = [
     "linear_fit",
@@ -178,7 +179,7 @@ class MeanBlocks:
     the correlation between neighbouring reference points.
     """
 
-    statistic = "mean"
+    aggregate = "mean"
 
     def __init__(self, sums, counts):
         self.sums = sums
@@ -207,7 +208,7 @@ class MedianBlocks:
     median is interpolated inside its bin.
     """
 
-    statistic = "median"
+    aggregate = "median"
 
     def __init__(self, hist, lo, width):
         self.hist = hist
@@ -241,16 +242,18 @@ class MedianBlocks:
         return _slopes_of_rows(curves, np.arange(a, b + 1, dtype=float))
 
 
-def combine_interval(slope: float, boot, window) -> tuple[float, float]:
+@renamed_keywords(window="window_slopes")
+def combine_interval(slope: float, boot, window_slopes) -> tuple[float, float]:
     """95 % interval around `slope` (same units as the inputs).
 
     The half-width on each side is the quadrature sum of the bootstrap half-width (2.5 / 97.5 %
-    percentiles) and the window half-width (the range of the sensitivity slopes). `boot` are
-    the bootstrap slopes (fewer than 10 add no bootstrap term), `window` the slopes of
-    `window_sensitivity` (none add no window term). (NaN, NaN) when `slope` is not finite.
+    percentiles) and the fit-window half-width (the range of the sensitivity slopes). `boot`
+    are the bootstrap slopes (fewer than 10 add no bootstrap term), `window_slopes` the slopes
+    of `window_sensitivity` (none add no window term; schema 1 called it ``window``). (NaN,
+    NaN) when `slope` is not finite.
     """
     boot = np.asarray(boot, float)
-    window = np.asarray(window, float)
+    window = np.asarray(window_slopes, float)
     if not np.isfinite(slope):
         return float("nan"), float("nan")
     b_lo, b_hi = (np.percentile(boot, [2.5, 97.5]) if boot.size >= 10 else (slope, slope))

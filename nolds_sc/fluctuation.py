@@ -240,7 +240,7 @@ def _fit_info(lx, y, inside, slope, intercept, se, jk_halves, chosen, scales):
     resid = y[ok] - (intercept + slope * lx[ok])
     syy = float(((y[ok] - y[ok].mean()) ** 2).sum())
     r2 = 1.0 - float(resid @ resid) / syy if syy > 0 else float("nan")
-    return dict(range=[int(scales[ok][0]), int(scales[ok][-1])], n_scales=int(ok.sum()),
+    return dict(fit_range=[int(scales[ok][0]), int(scales[ok][-1])], n_scales=int(ok.sum()),
                 slope=slope, intercept=intercept, r2=r2, se=se, halves=list(jk_halves),
                 chosen=chosen)
 
@@ -434,7 +434,7 @@ def plot_fluctuation(result, ax=None):
     is_rs = isinstance(result, HurstResult)
     lx = np.asarray(result.log_scales)
     y = np.asarray(result.log_fluctuation)
-    a, b = result.fit["range"]
+    a, b = result.fit["fit_range"]
     sel = (np.asarray(result.scales) >= a) & (np.asarray(result.scales) <= b)
     ax.plot(lx, y, "o", color="0.6", label="all scales")
     ax.plot(lx[sel], y[sel], "o", color="C0", label=f"fitted: n = {a}..{b}")

@@ -3,7 +3,7 @@
 lyap_kantz           exponent from the stretching of epsilon-neighbourhoods, for several radii
 kantz_min_length     the shortest series lyap_kantz accepts
 
-Algorithm. For reference vectors i (evenly spaced, at most `n_refs`), U_i(r) holds the
+Algorithm. For reference vectors i (evenly spaced, at most `n_references`), U_i(r) holds the
 neighbours j, |i - j| > theiler, within distance r (the `max_neighbors` nearest at most). The
 stretching curve S_r(k) = < ln( mean_{j in U_i(r)} ||X[i+k] - X[j+k]|| ) >_i grows with slope
 lambda in its scaling region. Each radius gets its own curve, scaling-region fit and interval
@@ -14,8 +14,8 @@ includes the dependence on the radius).
 Averaging the distance inside the logarithm over a neighbourhood, rather than following one
 nearest neighbour, makes the curve less sensitive to the direction of the initial separation;
 Kantz's estimate of Lorenz reaches +0.3 % at N = 1e5 in TISEAN's lyap_k. Cost: the neighbour
-sets are capped (`max_neighbors`) and the references subsampled (`n_refs`), so the work is
-O(n_refs * max_steps * max_neighbors) instead of TISEAN's O(N^2) at a fixed radius.
+sets are capped (`max_neighbors`) and the references subsampled (`n_references`), so the work is
+O(n_references * max_steps * max_neighbors) instead of TISEAN's O(N^2) at a fixed radius.
 
 References
 ----------
@@ -40,6 +40,7 @@ from .embed import embed_record
 from .calibration import record_noise, widen
 from .fit import MeanBlocks
 from .neighbors import knn_theiler, metric_code
+from .renames import take_renamed
 from .results import LN2, EstimateWarning, LyapunovResult
 
 __all__ = ["lyap_kantz", "kantz_min_length"]
@@ -60,9 +61,9 @@ def _curves(points, refs, idx, dist, steps, code, radii, n_blocks):
 
 def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
                theiler: int | None = None, max_steps: int | None = None,
-               max_neighbors: int = 20, n_refs: int = 8000, fit_range=None,
+               max_neighbors: int = 20, n_references: int = 8000, fit_range=None,
                metric: str = "euclidean", n_boot: int = 200, random_state=0,
-               detector: dict | None = None) -> LyapunovResult:
+               detector: dict | None = None, **deprecated) -> LyapunovResult:
     """Largest Lyapunov exponent of a time series (Kantz 1994).
 
     Parameters
@@ -85,7 +86,7 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
         `lyap_rosenstein`), not an error.
     max_neighbors : int
         At most this many (nearest) neighbours per neighbourhood.
-    n_refs : int
+    n_references : int
         At most this many reference points, evenly spaced in time.
     fit_range : (int, int) or None
         Inclusive step range to fit for every radius; None: scaling-region detector.
@@ -94,6 +95,8 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
     random_state : None, int or Generator
     detector : dict or None
         Overrides of ``nolds_sc.fit.DETECTOR_DEFAULTS``.
+    **deprecated
+        ``n_refs``, the old name of `n_references` (DeprecationWarning; `nolds_sc.renames`).
 
     Returns
     -------
@@ -103,12 +106,14 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
         and `fit` are those of the radius whose exponent it is, and `by_radius` lists every
         radius.
     """
+    n_references = take_renamed("lyap_kantz", deprecated, {"n_refs": "n_references"},
+                                n_references=(n_references, 8000))
     dim = check_int(dim, "dim", minimum=1)
     tau = check_tau(tau, n_channels(x))
     dt = check_positive(dt, "dt")
     code = metric_code(metric)
     max_neighbors = check_int(max_neighbors, "max_neighbors", minimum=1)
-    n_refs = check_int(n_refs, "n_refs", minimum=MIN_REFERENCES)
+    n_references = check_int(n_references, "n_references", minimum=MIN_REFERENCES)
     rng = as_rng(random_state)
     raw, points, first, _ = embed_record(x, dim=dim, tau=tau)
     n = raw.shape[0]
@@ -127,7 +132,7 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
     def compute(k):
         n_ref = m - k
         cand = np.ascontiguousarray(points[:n_ref])
-        refs = np.unique(np.linspace(0, n_ref - 1, min(n_refs, n_ref)).round().astype(np.int64))
+        refs = np.unique(np.linspace(0, n_ref - 1, min(n_references, n_ref)).round().astype(np.int64))
         idx, dist = knn_theiler(cand, refs, max_neighbors, theiler, code)
         if radii_given:
             r_arr = np.array(sorted(check_positive(float(r), "radii") for r in radii))
@@ -145,16 +150,16 @@ def lyap_kantz(x, *, dim: int, tau: int = 1, dt: float = 1.0, radii=None,
         rising=lambda out: any(still_rising(y, sat, min_steps) for y, _ in out[4]))
     noise, noise_msg = record_noise(raw, theiler)
     params = dict(dim=dim, tau=tau_param(tau), theiler=theiler, dt=dt, max_steps=steps, metric=metric,
-                  statistic="mean", n_blocks=n_blocks, max_neighbors=max_neighbors,
-                  n_refs=int(refs.size), radii=r_arr.tolist(), noise_fraction=noise,
+                  aggregate="mean", n_blocks=n_blocks, max_neighbors=max_neighbors,
+                  n_references=int(refs.size), radii=r_arr.tolist(), noise_fraction=noise,
                   auto=auto + ([] if radii_given else ["radii"]))
     per_radius, emitted = _fit_each_radius(
         r_arr, blocks, curves, sat, dt=dt, fit_range=fit_range, n_boot=n_boot, rng=rng,
-        detector=detector, params=params, n_points=int(refs.size), n_samples=n, notes=[],
+        detector=detector, params=params, n_references=int(refs.size), n_samples=n, notes=[],
         method="kantz", bounded_steps=bounded_min_steps(first))
     table = tuple(
         dict(radius=r, exponent=res.exponent, ci95=list(res.ci95),
-             scaling_region=bool(res.fit.scaling_region), fit_range=res.fit.range,
+             scaling_region=bool(res.fit.scaling_region), fit_range=res.fit.fit_range,
              n_references=int(res.curve.counts[0]))
         for r, res in per_radius)
     good = [i for i, (_, res) in enumerate(per_radius)  # indices of the radii that count

@@ -49,11 +49,11 @@ def plot_divergence(result, ax=None, *, time_unit: str = "time units"):
     dt = result.params["dt"]
     t = curve.time
     y = curve.log_divergence
-    stat = getattr(curve, "statistic", "mean")
+    stat = getattr(curve, "aggregate", "mean")
     ax.plot(t, y, color="C0", lw=1.5, label=f"{stat} of ln d(k) over {int(curve.counts[0]):,} pairs")
     fit = result.fit
-    if fit.range is not None:
-        a, b = fit.range
+    if fit.fit_range is not None:
+        a, b = fit.fit_range
         ax.axvspan(a * dt, b * dt, color="C1", alpha=0.15, label=f"fit range k = {a}..{b}")
         tt = np.array([a, b], float)
         ax.plot(tt * dt, fit.intercept + fit.slope * tt, color="C1", lw=2.0,

@@ -36,8 +36,8 @@ def plot_corrdim(result, ax=None, *, kind: str = "slopes"):
             np.where(result.correlation_sum[q] > 0, result.correlation_sum[q], np.nan))
         ax.plot(r, yv, color=col, lw=1.0, label=f"m = {m}")
         f = result.fit[q]
-        if f.range is not None:
-            a, b = f.range
+        if f.fit_range is not None:
+            a, b = f.fit_range
             yy = (np.full(b - a + 1, f.slope) if kind == "slopes"
                   else f.intercept + f.slope * np.log(r[a:b + 1]))
             ax.plot(r[a:b + 1], yy, color=col, lw=3.0, alpha=0.8)

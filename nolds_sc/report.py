@@ -180,7 +180,7 @@ def build_report(ts, *, phase=None, period=None, surrogates: int = 19, progress=
             name: _exponent_entry(r) for name, r in (("rosenstein", ros), ("kantz", kan),
                                                     ("wolf", wol))}
         summary["exponents"]["rosenstein"]["divergence"] = ros.divergence
-        summary["exponents"]["rosenstein"]["fit_range"] = ros.fit.range
+        summary["exponents"]["rosenstein"]["fit_range"] = ros.fit.fit_range
         progress("lyapunov spectrum")
         spec = _try(lambda: lyap_spectrum(x, **kw))
         summary["spectrum"] = _spectrum_entry(spec)

@@ -52,19 +52,20 @@ class FitInfo(Result):
 
     Attributes
     ----------
-    range : (int, int)
-        First and last step k of the fitted points (inclusive), in samples.
+    fit_range : (int, int)
+        First and last step k of the fitted points (inclusive), in samples (the `fit_range`
+        argument's form; schema 1 called it ``range``).
     slope : float
         Fitted slope in nats per sample (NaN when nothing could be fitted).
     intercept : float
         Fitted value at k = 0, in nats.
     r2 : float
-        Coefficient of determination of the fit over `range`.
+        Coefficient of determination of the fit over `fit_range`.
     chosen : str
         ``"auto"`` (scaling-region detector), ``"user"`` (fit_range given), ``"none"``, or
         ``"run"`` (Wolf: the whole run, through the origin).
     scaling_region : bool
-        True when `range` satisfies the detector's criteria of a scaling region.
+        True when `fit_range` satisfies the detector's criteria of a scaling region.
     drift : float
         Relative change of the local slope across the range (from a quadratic fit): 0 for a
         straight line.
@@ -76,10 +77,10 @@ class FitInfo(Result):
         Slopes (nats per sample) of the fits over the range with both ends moved by about 10 %:
         the sensitivity to the fit window.
     bootstrap_slopes : ndarray
-        Slopes (nats per sample) over `range` of block-bootstrap resamples of the reference points.
+        Slopes (nats per sample) over `fit_range` of block-bootstrap resamples of the reference points.
     """
 
-    range: tuple[int, int] | None
+    fit_range: tuple[int, int] | None
     slope: float
     intercept: float
     r2: float
@@ -90,6 +91,8 @@ class FitInfo(Result):
     residual: float
     window_slopes: np.ndarray = field(default_factory=lambda: _readonly([]))
     bootstrap_slopes: np.ndarray = field(default_factory=lambda: _readonly([]))
+
+    _renamed = {"range": "fit_range"}
 
 
 @dataclass(frozen=True, slots=True, kw_only=True, eq=False, repr=False)
@@ -107,8 +110,9 @@ class DivergenceCurve(Result):
         was zero).
     counts : ndarray of int
         Number of pairs with nonzero distance that entered each value.
-    statistic : str
-        ``"median"`` or ``"mean"``: how ln d(k) was averaged over the pairs.
+    aggregate : str
+        ``"median"`` or ``"mean"``: how ln d(k) was aggregated over the pairs (Wolf's curve:
+        ``"sum"``; schema 1 called it ``statistic``).
     saturation_level : float
         Mean ln distance between random pairs of points: the level the curve saturates at.
     """
@@ -118,9 +122,10 @@ class DivergenceCurve(Result):
     log_divergence: np.ndarray
     counts: np.ndarray
     saturation_level: float
-    statistic: str = "mean"
+    aggregate: str = "mean"
 
     _int_arrays = ("steps", "counts")
+    _renamed = {"statistic": "aggregate"}
 
 
 @dataclass(frozen=True, slots=True, kw_only=True, eq=False, repr=False)
@@ -162,8 +167,9 @@ class LyapunovResult(Result):
     params : dict
         Parameters actually used (dim, tau, theiler, dt, max_steps, metric, ...) and ``auto``,
         the list of those chosen automatically.
-    n_points : int
-        Number of reference points (delay vectors whose neighbours were followed).
+    n_references : int
+        Number of reference points (delay vectors whose neighbours were followed; schema 1
+        called it ``n_points``).
     n_samples : int
         Length of the input series.
     half_exponents : (float, float)
@@ -185,13 +191,14 @@ class LyapunovResult(Result):
     curve: DivergenceCurve
     fit: FitInfo
     params: dict
-    n_points: int
+    n_references: int
     n_samples: int
     half_exponents: tuple[float, float] = (float("nan"), float("nan"))
     by_radius: tuple[dict, ...] = ()
     warnings: tuple[str, ...] = ()
 
     _row_floats = ("exponent", "ci95")  # of the by_radius rows
+    _renamed = {"n_points": "n_references"}
 
     @property
     def ci95_per_sample(self) -> tuple[float, float]:
@@ -268,7 +275,7 @@ class WolfResult(Result):
         0.5 the exponent is NaN.
     curve : DivergenceCurve
         The diagnostic curve the exponent is read from, in the form of the other estimators':
-        the cumulative log-stretching sum ln(L1/L0) (nats, `log_divergence`, statistic
+        the cumulative log-stretching sum ln(L1/L0) (nats, `log_divergence`, aggregate
         ``"sum"``) against the time evolved (k = evolve, 2 evolve, ... samples over the valid
         steps; one pair per step, no saturation level). Its slope is the exponent.
     fit : FitInfo
@@ -277,7 +284,9 @@ class WolfResult(Result):
         with its r2 and relative residual against the curve (a straight cumulative sum: a
         steady stretching rate) and the drift of the local slope across the run.
     params : dict
-    n_points, n_samples : int
+    n_evolutions : int
+        Evolution steps of the run (schema 1 called it ``n_points``).
+    n_samples : int
     warnings : tuple of str
     """
 
@@ -295,9 +304,11 @@ class WolfResult(Result):
     curve: DivergenceCurve
     fit: FitInfo
     params: dict
-    n_points: int
+    n_evolutions: int
     n_samples: int
     warnings: tuple[str, ...] = ()
+
+    _renamed = {"n_points": "n_evolutions"}
 
 
 @dataclass(frozen=True, slots=True, kw_only=True, eq=False, repr=False)
@@ -329,8 +340,8 @@ class SpectrumResult(Result):
     exponents_bits : ndarray
         `exponents` in bits per time unit.
     params : dict
-    n_points : int
-        Steps of the QR chain.
+    n_evolutions : int
+        Steps of the QR chain (schema 1 called it ``n_points``).
     warnings : tuple of str
     """
 
@@ -344,10 +355,11 @@ class SpectrumResult(Result):
     kaplan_yorke_kind: str = "value"
     exponents_bits: np.ndarray
     params: dict
-    n_points: int
+    n_evolutions: int
     warnings: tuple[str, ...] = ()
 
     _bool_arrays = ("spurious",)
+    _renamed = {"n_points": "n_evolutions"}
 
 
 @dataclass(frozen=True, slots=True, kw_only=True, eq=False, repr=False)

@@ -30,7 +30,7 @@ class CorrelationFit(Result):
     Attributes
     ----------
     dim : int
-    range : (int, int) or None
+    fit_range : (int, int) or None
         First and last radius index of the fit (inclusive), None without a scaling region.
     radius_range : (float, float) or None
         The radii at those indices (units of x).
@@ -53,7 +53,7 @@ class CorrelationFit(Result):
     """
 
     dim: int
-    range: tuple[int, int] | None
+    fit_range: tuple[int, int] | None
     radius_range: tuple[float, float] | None
     slope: float
     intercept: float
@@ -63,6 +63,8 @@ class CorrelationFit(Result):
     window_slopes: np.ndarray = field(default_factory=lambda: _readonly([]))
     takens: float = float("nan")
     pairs: int = 0
+
+    _renamed = {"range": "fit_range"}
 
 
 @dataclass(frozen=True, slots=True, kw_only=True, eq=False, repr=False)
@@ -104,10 +106,10 @@ class CorrelationDimensionResult(Result):
         Pairs within r.
     local_slopes : ndarray, shape (n_dims, n_radii)
         d ln C / d ln r by central differences (NaN where fewer than `min_count` pairs).
-    n_points : int
-        Samples of the series.
-    n_ref : int
-        Reference points.
+    n_samples : int
+        Samples of the series (schema 1: ``n_points``).
+    n_references : int
+        Reference points (schema 1: ``n_ref``).
     params : dict
         Parameters used (tau, theiler, chosen automatically when ``auto`` lists them).
     warnings : tuple of str
@@ -132,15 +134,16 @@ class CorrelationDimensionResult(Result):
     correlation_sum: np.ndarray
     pair_counts: np.ndarray
     local_slopes: np.ndarray
-    n_points: int
-    n_ref: int
+    n_samples: int
+    n_references: int
     params: dict
     warnings: tuple[str, ...] = ()
 
     _int_arrays = ("dims", "plateau_dims", "pair_counts")
+    _renamed = {"n_points": "n_samples", "n_ref": "n_references"}
 
     def __repr__(self):  # the curves are (n_dims, n_radii) arrays: a summary, not 20k characters
         state = (f"{self.dimension:.4g} [{self.ci95[0]:.4g}, {self.ci95[1]:.4g}]"
                  if self.reason is None else f"not determined: {self.reason[:60]}")
         return (f"CorrelationDimensionResult({self.method} {state}, dims={self.dims.tolist()}, "
-                f"n_points={self.n_points}, n_ref={self.n_ref}, warnings={len(self.warnings)})")
+                f"n_samples={self.n_samples}, n_references={self.n_references}, warnings={len(self.warnings)})")

@@ -35,13 +35,14 @@ from .divergence import assemble_result, bounded_min_steps, saturation_level, st
 from .verdicts import short_record, stalled, too_short_for_windows
 from .fit import MeanBlocks, MedianBlocks
 from .neighbors import metric_code, nearest_theiler
+from .renames import take_renamed
 from .results import LyapunovResult
 from .theiler import decorrelation_time
 
 __all__ = ["lyap_rosenstein", "rosenstein_min_length", "refit_rosenstein", "smooth_trajectory",
            "MIN_REFERENCES", "SMOOTH_MIN"]
 
-#: statistic="auto" takes the median from this many reference points per Theiler window on.
+#: aggregate="auto" takes the median from this many reference points per Theiler window on.
 MEDIAN_MIN_INDEPENDENT = 500
 #: subsample="auto" follows neighbours from their closest approach when the median cosine of
 #: successive steps of the delay vectors is at least this (finely sampled flows: 0.97-1.00).
@@ -82,7 +83,7 @@ def smooth_trajectory(points, *, max_rows=20_001) -> float:
     return float(np.median(num[ok] / den[ok])) if ok.any() else 0.0
 
 
-def _divergence(points, theiler, max_steps, metric, statistic, subsample, xs, tau, row0=0,
+def _divergence(points, theiler, max_steps, metric, aggregate, subsample, xs, tau, row0=0,
                 n_blocks_max=64, k_first=0):
     """Neighbour search and per-block statistics (MeanBlocks or MedianBlocks) for max_steps.
 
@@ -97,14 +98,14 @@ def _divergence(points, theiler, max_steps, metric, statistic, subsample, xs, ta
     else:
         base, frac = nn, np.zeros(n_ref)
     n_blocks = int(np.clip(n_ref // (10 * (theiler + 1)), 4, n_blocks_max))
-    if statistic == "median":
+    if aggregate == "median":
         n_blocks = min(n_blocks, max(2, _HIST_BYTES // ((max_steps + 1) * MEDIAN_BINS * 4)))
     n_blocks = min(n_blocks, n_ref)
     # steps k >= k_first only: the pair (i, j + s) at step k is the pair (i + k_first,
     # j + s + k_first) at step k - k_first, so the kernels run on the rows from k_first on
     # (the same numbers as the full run at those steps) and the earlier steps stay empty
     later = points[k_first:]
-    if statistic == "median":
+    if aggregate == "median":
         lo, width = _log_range(points, dist, metric)
         edges = np.linspace(0, n_ref, n_blocks + 1).round().astype(np.int64)
         hist = _kernels.divergence_histograms(later, base, frac, n_ref, max_steps - k_first,
@@ -135,10 +136,10 @@ def _pad_steps(a, k_first):
 
 def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int | None = None,
                     max_steps: int | None = None, fit_range: tuple[int, int] | None = None,
-                    metric: str = "euclidean", statistic: str = "auto", subsample="auto",
+                    metric: str = "euclidean", aggregate: str = "auto", subsample="auto",
                     n_boot: int = 200,
                     random_state=0, detector: dict | None = None,
-                    check_halves: bool = True) -> LyapunovResult:
+                    check_halves: bool = True, **deprecated) -> LyapunovResult:
     """Largest Lyapunov exponent of a time series (Rosenstein et al. 1993).
 
     Parameters
@@ -164,8 +165,9 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
     fit_range : (int, int) or None
         Inclusive range of k to fit. None lets the scaling-region detector choose.
     metric : {"euclidean", "chebyshev"}
-    statistic : {"auto", "median", "mean"}
-        How the ln-distances of the pairs are averaged at each step. ``"mean"`` is Rosenstein et
+    aggregate : {"auto", "median", "mean"}
+        How the ln-distances of the pairs are aggregated at each step (schema 1 called this
+        ``statistic``). ``"mean"`` is Rosenstein et
         al.'s definition (and nolds'). ``"median"`` is robust to the pairs that saturate early:
         with the mean, the upper tail of ln d(k) reaches the attractor size long before the
         typical pair does and bends the whole curve (Lorenz x, N = 1e5, dim 5, tau 10: -2.4 %
@@ -179,11 +181,11 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
         measurement noise the median is the better (median error 8.5 % against 14 %). ``"auto"``
         (default) takes the median when the record carries noise (`calibration.record_noise` at
         least ``calibration.NOISE_WARN`` = 1 %) and there are at least `MEDIAN_MIN_INDEPENDENT`
-        = 500 reference points per Theiler window length (n_points / (theiler + 1), a count of
+        = 500 reference points per Theiler window length (n_references / (theiler + 1), a count of
         nearly independent pairs), else the mean; and when the mean curve's only straight part
         lies within the embedding window (``"early"``: its upper tail bent it) and there are
         that many references, the median curve is tried and reported if it has a scaling region
-        (a warning says so). `params["statistic"]` records the statistic of the reported curve.
+        (a warning says so). `params["aggregate"]` records the aggregate of the reported curve.
         The median comes from per-block histograms of ln d (400 bins from below the smallest
         neighbour distance to the diameter of the data). See docs/performance.md for the
         measurements.
@@ -213,6 +215,8 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
         difference from the full-record value (the dependence on record length: Rosenstein
         estimates on flows converge slowly, from below) widens the interval on that side, and
         a large disagreement between the halves (non-stationarity) is warned about.
+    **deprecated
+        ``statistic``, the old name of `aggregate` (DeprecationWarning; `nolds_sc.renames`).
 
     Returns
     -------
@@ -252,10 +256,12 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
     >>> res.ci95[0] < 0.41922 < res.ci95[1]
     True
     """
+    aggregate = take_renamed("lyap_rosenstein", deprecated, {"statistic": "aggregate"},
+                             aggregate=(aggregate, "auto"))
     dim = check_int(dim, "dim", minimum=1)
     tau = check_tau(tau, n_channels(x))
-    if statistic not in ("auto", "median", "mean"):
-        raise ValueError(f"unknown statistic {statistic!r}; use 'auto', 'median' or 'mean'")
+    if aggregate not in ("auto", "median", "mean"):
+        raise ValueError(f"unknown aggregate {aggregate!r}; use 'auto', 'median' or 'mean'")
     if not (isinstance(subsample, (bool, np.bool_)) or subsample == "auto"):
         raise ValueError(f"unknown subsample {subsample!r}; use 'auto', True or False")
     dt = check_positive(dt, "dt")
@@ -274,16 +280,16 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
                                    what=what, fix="use a longer record or lower dim, tau, max_steps or theiler")
     noise, noise_msg = record_noise(raw, theiler)
     fallback = False
-    if statistic == "auto":
-        auto.append("statistic")
+    if aggregate == "auto":
+        auto.append("aggregate")
         n_ref_guess = points.shape[0] - steps
         many = n_ref_guess / (theiler + 1) >= MEDIAN_MIN_INDEPENDENT
         # the median for noisy records (noise at the warning level), the mean (Rosenstein's
         # definition) otherwise; a mean curve whose only straight part lies within the
-        # embedding window is tried again as the median (see `statistic` in the docstring)
+        # embedding window is tried again as the median (see `aggregate` in the docstring)
         noisy = np.isfinite(noise) and noise >= NOISE_WARN
-        statistic = "median" if many and noisy else "mean"
-        fallback = many and statistic == "mean"
+        aggregate = "median" if many and noisy else "mean"
+        fallback = many and aggregate == "mean"
     if isinstance(subsample, str):
         auto.append("subsample")
         subsample = smooth_trajectory(points) >= SMOOTH_MIN
@@ -294,9 +300,9 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
                 fit_range=fit_range, n_boot=n_boot, rng=rng, detector=detector, metric=metric,
                 check_halves=check_halves, n=n, noise=noise, noise_msg=noise_msg,
                 min_steps=min_steps)
-    result = _curve_and_fit(statistic=statistic, **args)
+    result = _curve_and_fit(aggregate=aggregate, **args)
     if fallback and result.divergence == "early":
-        again = _curve_and_fit(statistic="median", **args)
+        again = _curve_and_fit(aggregate="median", **args)
         if np.isfinite(again.exponent):
             result = dataclasses.replace(again, warnings=(
                 "the mean-of-ln-d curve's only straight part lies within the embedding window "
@@ -306,14 +312,14 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
     return too_short_for_windows(short_record(stalled(result)), too_short)
 
 
-def _curve_and_fit(*, statistic, points, raw, first, xs, dim, tau, theiler, steps, code, subsample,
+def _curve_and_fit(*, aggregate, points, raw, first, xs, dim, tau, theiler, steps, code, subsample,
                    sat, auto, dt, fit_range, n_boot, rng, detector, metric, check_halves, n,
                    noise, noise_msg, min_steps):
-    """The divergence curve with one statistic (the automatic max_steps search included), its
+    """The divergence curve with one aggregate (the automatic max_steps search included), its
     half-record curves, and the assembled result (before the stall and short-record rules)."""
     cap = auto_steps_cap(points.shape[0], theiler)
     def compute(k):
-        n_ref_k, blocks_k, nn_k = _divergence(points, theiler, k, code, statistic, subsample,
+        n_ref_k, blocks_k, nn_k = _divergence(points, theiler, k, code, aggregate, subsample,
                                               xs, tau_span(tau))
         return (n_ref_k, blocks_k, nn_k) + blocks_k.curve()
 
@@ -333,13 +339,13 @@ def _curve_and_fit(*, statistic, points, raw, first, xs, dim, tau, theiler, step
         )
     halves = None
     if check_halves:
-        if _half_curves(points, theiler, steps, code, statistic, subsample, xs, tau_span(tau),
+        if _half_curves(points, theiler, steps, code, aggregate, subsample, xs, tau_span(tau),
                         dry_run=True) is None:
             notes.append("the record is too short to repeat the estimate on each half; the "
                          "interval does not include the dependence on the record length")
         else:
             def halves(first_step, last_step):
-                return _half_curves(points, theiler, last_step, code, statistic, subsample,
+                return _half_curves(points, theiler, last_step, code, aggregate, subsample,
                                     xs, tau_span(tau), k_first=first_step)
     if still_rising(y, sat):
         notes.append(
@@ -351,9 +357,9 @@ def _curve_and_fit(*, statistic, points, raw, first, xs, dim, tau, theiler, step
     return assemble_result(
         y, cnt, sat, dt=dt, fit_range=fit_range, n_boot=n_boot, rng=rng, detector=detector,
         params=dict(dim=dim, tau=tau_param(tau), theiler=theiler, dt=dt, max_steps=steps, metric=metric,
-                    statistic=statistic, subsample=subsample, n_blocks=int(blocks.n_blocks),
+                    aggregate=aggregate, subsample=subsample, n_blocks=int(blocks.n_blocks),
                     noise_fraction=noise, auto=auto), noise=noise,
-        n_points=n_ref, n_samples=n, notes=notes, blocks=blocks, halves=halves,
+        n_references=n_ref, n_samples=n, notes=notes, blocks=blocks, halves=halves,
         bounded_steps=bounded_min_steps(first),
     )
 
@@ -366,7 +372,7 @@ def _near_window_fraction(nn, theiler):
     return float(np.mean(np.abs(nn[i] - i) <= 2 * (theiler + 1)))
 
 
-def _half_curves(points, theiler, steps, code, statistic, subsample, xs, tau, dry_run=False,
+def _half_curves(points, theiler, steps, code, aggregate, subsample, xs, tau, dry_run=False,
                  k_first=0):
     """Divergence curves (k = k_first..steps; NaN before) of the first and the second half of
     the delay vectors, or None when a half is too short. `dry_run` only checks the length."""
@@ -380,7 +386,7 @@ def _half_curves(points, theiler, steps, code, statistic, subsample, xs, tau, dr
     for row0, part in ((0, points[:h]), (h, points[h:])):
         # only the curve is needed (no bootstrap), and it does not depend on the block split:
         # the fewest blocks keep the per-block histograms small
-        _, blocks, _ = _divergence(np.ascontiguousarray(part), theiler, steps, code, statistic,
+        _, blocks, _ = _divergence(np.ascontiguousarray(part), theiler, steps, code, aggregate,
                                    subsample, xs, tau, row0, n_blocks_max=4, k_first=k_first)
         out.append(blocks.curve()[0])
         blocks = None

@@ -254,4 +254,4 @@ def lyap_spectrum(x, *, dim: int, tau: int = 1, dt: float = 1.0, n_neighbors: in
                           ridge_sensitivity=sensitivity,
                           zero=zero, kaplan_yorke=ky, kaplan_yorke_kind=ky_kind,
                           exponents_bits=lam / LN2, params=params,
-                          n_points=int(steps), warnings=tuple(warn))
+                          n_evolutions=int(steps), warnings=tuple(warn))

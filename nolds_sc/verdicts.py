@@ -93,11 +93,11 @@ def stall_message(result) -> str | None:
     straight part (`STALL_FRACTION`), or None. `result` is a LyapunovResult (anything without a
     `fit` and a `curve`, or with a fit range not chosen automatically, gives None)."""
     fit, curve = getattr(result, "fit", None), getattr(result, "curve", None)
-    if fit is None or curve is None or fit.range is None or fit.chosen != "auto":
+    if fit is None or curve is None or fit.fit_range is None or fit.chosen != "auto":
         return None
     y = np.asarray(curve.log_divergence, dtype=float)
     sat, slope = float(curve.saturation_level), float(fit.slope)
-    b = int(fit.range[1])
+    b = int(fit.fit_range[1])
     if not (np.isfinite(sat) and np.isfinite(slope) and slope > 0 and b < y.size - 1
             and np.isfinite(y[b])):
         return None
@@ -109,7 +109,7 @@ def stall_message(result) -> str | None:
     if after >= STALL_FRACTION * gap:
         return None
     dt = float(result.params["dt"])
-    return (f"the divergence curve stalls after its straight part (k = {fit.range[0]}..{b}, slope "
+    return (f"the divergence curve stalls after its straight part (k = {fit.fit_range[0]}..{b}, slope "
             f"{slope / dt:.4g} per time unit): it ends {gap:.1f} nats below the saturation level, and "
             f"in the {room} steps after it, in which that slope would have reached saturation, it "
             f"rises by only {after:.2f} nats; the fitted part is the separation of a small component "

@@ -107,8 +107,8 @@ def warmup(progress=None) -> list[tuple[str, float]]:
     steps = [
         ("embedding (delay, false nearest neighbours)", lambda: choose_embedding(x)),
         ("Rosenstein (flow, median and mean)", lambda: (
-            lyap_rosenstein(x, dim=3, tau=10, dt=0.01, statistic="median"),
-            lyap_rosenstein(x, dim=3, tau=10, dt=0.01, statistic="mean"))),
+            lyap_rosenstein(x, dim=3, tau=10, dt=0.01, aggregate="median"),
+            lyap_rosenstein(x, dim=3, tau=10, dt=0.01, aggregate="mean"))),
         ("Rosenstein (map, multichannel)", lambda: (
             lyap_rosenstein(henon, dim=2), lyap_rosenstein(np.ascontiguousarray(flow[:, :2]),
                                                            dim=2, tau=10, dt=0.01))),

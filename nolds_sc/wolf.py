@@ -6,7 +6,7 @@ wolf_min_length  the shortest series lyap_wolf accepts for given parameters
 Algorithm (Wolf et al. 1985, the "FET" program). Start at the first delay vector and its nearest
 neighbour at least `scale_min` away. Evolve both for `evolve` samples; add ln(L1 / L0), the
 log-ratio of their final and initial separations. Then replace the neighbour: among the
-`n_candidates` nearest points of the new reference that lie between `scale_min` and `scale_max`,
+`n_neighbors` nearest points of the new reference that lie between `scale_min` and `scale_max`,
 take the one whose separation vector makes the smallest angle with the evolved separation,
 provided that angle is at most `max_angle` (keeping the direction of largest growth). If none
 qualifies, keep the evolved neighbour while it is still within the scales, or else take the
@@ -36,6 +36,7 @@ from ._validation import (check_int, check_min_length, check_positive, check_tau
 from .calibration import record_noise, widen
 from .verdicts import short_record
 from .neighbors import build_tree, metric_code
+from .renames import take_renamed
 from .results import LN2, EstimateWarning, WolfResult
 from .curve_windows import MIN_REFERENCES
 from .embed import embed_record
@@ -58,8 +59,8 @@ MIN_MEMORY = 0.5
 
 def lyap_wolf(x, *, dim: int, tau: int = 1, dt: float = 1.0, evolve: int | None = None,
               scale_min: float | None = None, scale_max: float | None = None,
-              max_angle: float = 0.3, theiler: int | None = None, n_candidates: int = 30,
-              metric: str = "euclidean") -> WolfResult:
+              max_angle: float = 0.3, theiler: int | None = None, n_neighbors: int = 30,
+              metric: str = "euclidean", **deprecated) -> WolfResult:
     """Largest Lyapunov exponent by Wolf et al.'s fixed-evolution-time algorithm.
 
     Parameters
@@ -84,14 +85,19 @@ def lyap_wolf(x, *, dim: int, tau: int = 1, dt: float = 1.0, evolve: int | None 
         Largest angle (radians) between the new and the evolved separation (Wolf et al.: 0.2-0.3).
     theiler : int or None
         Theiler window (samples) for candidate neighbours; None: `default_theiler`.
-    n_candidates : int
-        Nearest points examined for each replacement.
+    n_neighbors : int
+        Nearest points examined for each replacement (the candidates).
     metric : {"euclidean", "chebyshev"}
+    **deprecated
+        ``n_candidates``, the old name of `n_neighbors` (DeprecationWarning;
+        `nolds_sc.renames`).
 
     Returns
     -------
     WolfResult
     """
+    n_neighbors = take_renamed("lyap_wolf", deprecated, {"n_candidates": "n_neighbors"},
+                               n_neighbors=(n_neighbors, 30))
     dim = check_int(dim, "dim", minimum=1)
     tau = check_tau(tau, n_channels(x))
     dt = check_positive(dt, "dt")
@@ -121,7 +127,7 @@ def lyap_wolf(x, *, dim: int, tau: int = 1, dt: float = 1.0, evolve: int | None 
     if not 0 <= scale_min < scale_max:
         raise ValueError(f"need 0 <= scale_min < scale_max, got {scale_min} and {scale_max}")
     max_angle = check_positive(max_angle, "max_angle")
-    n_candidates = check_int(n_candidates, "n_candidates", minimum=1)
+    n_neighbors = check_int(n_neighbors, "n_neighbors", minimum=1)
     need = wolf_min_length(dim=dim, tau=tau, evolve=evolve, theiler=theiler)
     check_min_length(n, need, f"dim={dim}, tau={tau}, evolve={evolve}, theiler={theiler} "
                      f"({MIN_EVOLUTIONS} evolution steps)", "use a longer record or lower evolve, dim or tau")
@@ -129,7 +135,7 @@ def lyap_wolf(x, *, dim: int, tau: int = 1, dt: float = 1.0, evolve: int | None 
     n_usable = m - evolve
     tree = build_tree(np.ascontiguousarray(points[:n_usable]))
     log_ratio, flag, refs, d0 = _kernels.wolf_fet(points, n_usable, *tree, theiler, code, evolve,
-                                                  scale_min, scale_max, max_angle, n_candidates)
+                                                  scale_min, scale_max, max_angle, n_neighbors)
     ok = np.isfinite(log_ratio)
     steps = int(ok.sum())
     warn = []
@@ -174,14 +180,14 @@ def lyap_wolf(x, *, dim: int, tau: int = 1, dt: float = 1.0, evolve: int | None 
     for w in warn:
         _warnings.warn(w, EstimateWarning, stacklevel=2)
     params = dict(dim=dim, tau=tau_param(tau), dt=dt, evolve=evolve, theiler=theiler, scale_min=scale_min,
-                  scale_max=scale_max, max_angle=max_angle, n_candidates=n_candidates,
+                  scale_max=scale_max, max_angle=max_angle, n_neighbors=n_neighbors,
                   metric=metric, noise_fraction=noise, auto=auto)
     curve, fit = _curve_and_fit(contrib[ok], evolve, dt, lam)
     return short_record(WolfResult(
         exponent=lam, exponent_per_sample=lam * dt, exponent_bits=lam / LN2, ci95=(lo, hi),
         method="wolf", times=times, running=running, n_replacements=n_rep, n_kept=n_kept,
         n_failed=n_fail, memory=memory, curve=curve, fit=fit, params=params,
-        n_points=int(steps), n_samples=int(n), warnings=tuple(warn)))
+        n_evolutions=int(steps), n_samples=int(n), warnings=tuple(warn)))
 
 
 def _curve_and_fit(stretches, evolve, dt, lam):
@@ -194,7 +200,7 @@ def _curve_and_fit(stretches, evolve, dt, lam):
     y = np.concatenate([[0.0], np.cumsum(stretches)])
     curve = DivergenceCurve(steps=k, time=k * dt, log_divergence=y,
                             counts=np.ones(k.size, np.int64), saturation_level=float("nan"),
-                            statistic="sum")
+                            aggregate="sum")
     slope = float(y[-1] / k[-1])  # per sample: the exponent of the whole run, before the checks
     line = slope * k
     ss_res = float(np.sum((y - line) ** 2))
@@ -203,7 +209,7 @@ def _curve_and_fit(stretches, evolve, dt, lam):
     # the local slope's relative change across the run, from a quadratic fit (as fit.window_stats)
     c2, c1, _ = np.polyfit(k.astype(float), y, 2)
     drift = float(abs(2 * c2 * k[-1]) / max(abs(c1 + c2 * k[-1]), 1e-300))
-    fit = FitInfo(range=(0, int(k[-1])), slope=slope if np.isfinite(lam) else float("nan"),
+    fit = FitInfo(fit_range=(0, int(k[-1])), slope=slope if np.isfinite(lam) else float("nan"),
                   intercept=0.0, r2=1.0 - ss_res / ss_tot if ss_tot > 0 else float("nan"),
                   chosen="run", scaling_region=bool(np.isfinite(lam)), drift=drift, rise=rise,
                   residual=math.sqrt(ss_res / k.size) / rise if rise > 0 else float("nan"))

@@ -6,11 +6,12 @@ SimParams, aluminum, steel, preset    parameter sets (sim.params)
 simulate(params, *, t_end, dt_out, transient)   uniformly sampled record + impact log
 write_csv(record, path)               plain CSV, first column t_s (the contract with nolds_sc)
 lyapunov(params, ...)                 the model's own largest Lyapunov exponent (spec 5.5)
-lyapunov_spectrum(params, k, ...)     its leading k exponents and Kaplan-Yorke dimension
+lyapunov_spectrum(params, k=...)     its leading k exponents and Kaplan-Yorke dimension
 
 ``sim`` imports no analysis of ``nolds_sc``; the CSV schema written by ``sim.write_csv`` is the
-contract. Its only imports from there are the two standard-library-only modules both packages
-share: ``nolds_sc.executor`` (the sweeps' executor) and ``nolds_sc.atomic`` (the file writer).
+contract. Its only imports from there are the three standard-library-only modules both packages
+share: ``nolds_sc.executor`` (the sweeps' executor), ``nolds_sc.atomic`` (the file writer) and
+``nolds_sc.renames`` (the renamed names and their deprecation path).
 """
 from .io import CSV_COLUMNS, write_csv
 from .lyapunov import lyapunov

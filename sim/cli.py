@@ -17,6 +17,8 @@ import os
 import sys
 import time
 
+from nolds_sc.renames import deprecated_option
+
 from .cli_args import (_PARAM_FLAGS, _Bar, _Error, _Parser, _add_params, _check_float,
                        _check_int, _check_out_dir, _params)
 
@@ -75,17 +77,17 @@ def _cmd_lyap(ns) -> int:
     if p.allow_reimpact:
         raise _Error("--reimpact does not apply to sc-sim lyap (the flying spheres would have to "
                      "be part of the perturbation); leave it out")
-    _check_int(ns, "--revolutions", 10)
+    _check_int(ns, "--renormalisations", 10)
     _check_int(ns, "--transient-revolutions", 0)
     if not 0 < ns.delta0 < 1e-3:
         raise _Error(f"--delta0 {ns.delta0}: need 0 < delta0 < 1e-3")
     if ns.spectrum is not None:
         return _cmd_lyap_spectrum(ns, p)
-    bar = _Bar("sc-sim lyap", not ns.quiet and ns.revolutions >= 100)
+    bar = _Bar("sc-sim lyap", not ns.quiet and ns.renormalisations >= 100)
     try:
-        res = lyapunov(p, revolutions=ns.revolutions,
+        res = lyapunov(p, renormalisations=ns.renormalisations,
                        transient_revolutions=ns.transient_revolutions, delta0=ns.delta0,
-                       rtol=ns.rtol, atol=ns.atol, seed=ns.seed, progress=bar)
+                       rtol=ns.rtol, atol=ns.atol, random_state=ns.random_state, progress=bar)
     except RuntimeError as exc:
         raise _Error(str(exc)) from None
     if ns.curve:
@@ -120,12 +122,12 @@ def _cmd_lyap_spectrum(ns, p) -> int:
         raise _Error("--spectrum needs the clock schedule (with --schedule crank the release "
                      "times of the spheres in flight join the state); leave out --schedule or "
                      "use sc-sim lyap without --spectrum")
-    bar = _Bar("sc-sim lyap --spectrum", not ns.quiet and ns.revolutions >= 20)
+    bar = _Bar("sc-sim lyap --spectrum", not ns.quiet and ns.renormalisations >= 20)
     try:
-        res = lyapunov_spectrum(p, ns.spectrum, revolutions=ns.revolutions,
+        res = lyapunov_spectrum(p, k=ns.spectrum, renormalisations=ns.renormalisations,
                                 transient_revolutions=ns.transient_revolutions,
-                                delta0=ns.delta0, rtol=ns.rtol, atol=ns.atol, seed=ns.seed,
-                                progress=bar)
+                                delta0=ns.delta0, rtol=ns.rtol, atol=ns.atol,
+                                random_state=ns.random_state, progress=bar)
     except RuntimeError as exc:
         raise _Error(str(exc)) from None
     if ns.curve:
@@ -221,17 +223,18 @@ def _cmd_sweep(ns) -> int:
                          "estimates.csv` (the row's `record` column names each point's file)")
     if ns.records_dir is not None and not os.path.isdir(ns.records_dir):
         raise _Error(f"--records-dir {ns.records_dir} does not exist; create it first")
-    for flag in ("--revolutions", "--min-revolutions"):
+    for flag in ("--renormalisations", "--min-renormalisations"):
         _check_int(ns, flag, 20)
-    if ns.min_revolutions > ns.revolutions:
-        raise _Error(f"--min-revolutions {ns.min_revolutions} exceeds --revolutions "
-                     f"{ns.revolutions}; lower it or raise --revolutions")
+    if ns.min_renormalisations > ns.renormalisations:
+        raise _Error(f"--min-renormalisations {ns.min_renormalisations} exceeds "
+                     f"--renormalisations {ns.renormalisations}; lower it or raise "
+                     "--renormalisations")
     _check_int(ns, "--transient-revolutions", 0)
     _check_int(ns, "--record-revolutions", 1)
     _check_int(ns, "--workers", 1)
     if not (math.isfinite(ns.target_spread) and ns.target_spread < 1):
         raise _Error(f"--target-spread {ns.target_spread}: need a fraction below 1 (0: always "
-                     "run --revolutions)")
+                     "run --renormalisations)")
     if not 0 < ns.delta0 < 1e-3:
         raise _Error(f"--delta0 {ns.delta0}: need 0 < delta0 < 1e-3")
     _check_float(ns, "--dt-out")
@@ -239,10 +242,10 @@ def _cmd_sweep(ns) -> int:
         _check_float(ns, "--time-limit")
     columns = tuple(c for c in ns.record_columns.split(",") if c) if ns.records_dir else ()
     settings = SweepSettings(
-        revolutions=ns.revolutions, min_revolutions=ns.min_revolutions,
+        renormalisations=ns.renormalisations, min_renormalisations=ns.min_renormalisations,
         target_spread=None if ns.target_spread <= 0 else ns.target_spread,
         transient_revolutions=ns.transient_revolutions, delta0=ns.delta0, rtol=ns.rtol,
-        atol=ns.atol, seed=ns.seed, record_columns=columns,
+        atol=ns.atol, random_state=ns.random_state, record_columns=columns,
         record_revolutions=ns.record_revolutions, dt_out=ns.dt_out, records_dir=ns.records_dir)
     bar = _Bar(f"sc-sim sweep ({len(points)} points)", not ns.quiet)
     failed = []
@@ -313,14 +316,16 @@ def _build() -> argparse.ArgumentParser:
     ly = sub.add_parser("lyap", help="the model's own largest Lyapunov exponent",
                         description="Two-trajectory Benettin estimate (model-spec 5.5).")
     _add_params(ly)
-    ly.add_argument("--revolutions", type=int, default=2000,
+    ly.add_argument("--renormalisations", type=int, default=2000,
                     help="renormalisations, one per impact (default: 2000)")
+    deprecated_option(ly, "--revolutions", "--renormalisations", type=int)
     ly.add_argument("--transient-revolutions", type=int, default=100,
                     help="nominal revolutions discarded first (default: 100)")
     ly.add_argument("--delta0", type=float, default=1e-6,
                     help="separation in (q, qdot/omega0) [rad] (default: 1e-6)")
-    ly.add_argument("--seed", type=int, default=0,
+    ly.add_argument("--random-state", type=int, default=0,
                     help="seed of the initial direction (default: 0)")
+    deprecated_option(ly, "--seed", "--random-state", type=int)
     ly.add_argument("--spectrum", type=int, default=None, metavar="K",
                     help="the leading K exponents (1..2n, 14 for n = 7) by K perturbed "
                     "trajectories with QR, and the Kaplan-Yorke dimension")
@@ -344,18 +349,23 @@ def _build() -> argparse.ArgumentParser:
     sw.add_argument("-o", "--output", required=True, help="table path (.csv or .parquet)")
     sw.add_argument("--plot", default=None, metavar="PNG",
                     help="also draw the ground truth against omega0")
-    sw.add_argument("--revolutions", type=int, default=8000,
+    sw.add_argument("--renormalisations", type=int, default=8000,
                     help="maximum renormalisations per point (default: 8000)")
-    sw.add_argument("--min-revolutions", type=int, default=2000,
+    deprecated_option(sw, "--revolutions", "--renormalisations", type=int)
+    sw.add_argument("--min-renormalisations", type=int, default=2000,
                     help="renormalisations before a point may stop (default: 2000)")
+    deprecated_option(sw, "--min-revolutions", "--min-renormalisations", type=int)
     sw.add_argument("--target-spread", type=float, default=0.05,
                     help="stop a point when its spread over the last half is at most this "
-                    "fraction of the exponent (default: 0.05; 0: always run --revolutions)")
+                    "fraction of the exponent (default: 0.05; 0: always run "
+                    "--renormalisations)")
     sw.add_argument("--transient-revolutions", type=int, default=100,
                     help="nominal revolutions discarded first (default: 100)")
     sw.add_argument("--delta0", type=float, default=1e-6,
                     help="separation in (q, qdot/omega0) [rad] (default: 1e-6)")
-    sw.add_argument("--seed", type=int, default=0, help="seed of the initial direction")
+    sw.add_argument("--random-state", type=int, default=0,
+                    help="seed of the initial direction (default: 0)")
+    deprecated_option(sw, "--seed", "--random-state", type=int)
     sw.add_argument("--workers", type=int, default=None,
                     help="local worker processes (default: all cores)")
     sw.add_argument("--scheduler", default=None, metavar="ADDRESS",

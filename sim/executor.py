@@ -10,8 +10,8 @@ Terminated        SIGTERM arrived while the workers ran (they have been ended)
 _end_workers(ex)  SIGTERM, then SIGKILL, every worker process and its children
 
 ``nolds_sc.executor`` is standard library only (dask.distributed when a scheduler address is
-given) and imports nothing else of ``nolds_sc``: it and ``nolds_sc.atomic`` (the file writer)
-are the only modules of ``nolds_sc`` that ``sim`` imports.
+given) and imports nothing else of ``nolds_sc``: it, ``nolds_sc.atomic`` (the file writer) and
+``nolds_sc.renames`` (renamed names) are the only modules of ``nolds_sc`` that ``sim`` imports.
 """
 from __future__ import annotations
 

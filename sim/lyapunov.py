@@ -28,6 +28,8 @@ from .integrator import Trajectory
 from .params import SimParams
 from .results import GroundTruthResult
 
+from nolds_sc.renames import renamed_keywords
+
 __all__ = ["lyapunov"]
 
 
@@ -65,19 +67,23 @@ def _next_impact(tr: Trajectory, horizon: float):
     return imp[-1]
 
 
-def lyapunov(params: SimParams, *, revolutions: int = 2000, transient_revolutions: int = 100,
-             delta0: float = 1e-6, margin: float = 0.05, discard: int | None = None,
-             rtol: float = 1e-9, atol: float = 1e-11,
-             seed: int = 0, progress: Callable[[float], None] | None = None,
-             target_spread: float | None = None, min_revolutions: int = 2000) -> GroundTruthResult:
+@renamed_keywords(revolutions="renormalisations", min_revolutions="min_renormalisations",
+                  seed="random_state")
+def lyapunov(params: SimParams, *, renormalisations: int = 2000,
+             transient_revolutions: int = 100, delta0: float = 1e-6, margin: float = 0.05,
+             discard: int | None = None, rtol: float = 1e-9, atol: float = 1e-11,
+             random_state: int = 0, progress: Callable[[float], None] | None = None,
+             target_spread: float | None = None,
+             min_renormalisations: int = 2000) -> GroundTruthResult:
     """Largest Lyapunov exponent of the simulated model, by two trajectories (spec 5.5).
 
     Parameters
     ----------
     params : SimParams
         Parameter set; ``allow_reimpact`` must be False (one impact per sphere).
-    revolutions : int
-        Number of renormalisations (one per impact, i.e. about one per revolution). Spec 4.1:
+    renormalisations : int
+        Number of renormalisations (one per impact, i.e. about one per revolution; schema 1
+        called it ``revolutions``). Spec 4.1:
         >= 2000 for a +-5 % estimate.
     transient_revolutions : int
         Nominal revolutions (2 pi/omega0 each) integrated before the pair is started.
@@ -90,22 +96,23 @@ def lyapunov(params: SimParams, *, revolutions: int = 2000, transient_revolution
     discard : int, optional
         Renormalisations at the start that only align the separation with the leading
         direction; they are done but left out of the estimate (and of the curve).
-        Default ``min(10, revolutions // 4)``; the value used is in ``settings``.
+        Default ``min(10, renormalisations // 4)``; the value used is in ``settings``.
     margin : float
         Renormalise ``margin * 2 pi/omega0`` seconds after the later of the two impacts.
     rtol, atol : float
         Integrator tolerances for both trajectories.
-    seed : int
+    random_state : int
         Seed of the initial perturbation direction (``numpy.random.default_rng``).
     progress : callable, optional
-        Called with the completed fraction (of ``revolutions``, the maximum when stopping early).
+        Called with the completed fraction (of ``renormalisations``, the maximum when stopping
+        early).
     target_spread : float, optional
         Stop early, as soon as the spread over the last half of the running estimate is at
         most ``target_spread * |exponent|`` (0.05 is the +-5 % convergence of spec 4.1);
-        checked every 100 renormalisations from ``min_revolutions`` on. ``revolutions`` is
-        then the maximum; ``converged`` says whether the target was reached. None (default):
-        always run ``revolutions``.
-    min_revolutions : int
+        checked every 100 renormalisations from ``min_renormalisations`` on.
+        ``renormalisations`` is then the maximum; ``converged`` says whether the target was reached. None (default):
+        always run ``renormalisations``.
+    min_renormalisations : int
         Renormalisations before an early stop may happen (default 2000, spec 4.1's minimum).
 
     Returns
@@ -116,8 +123,8 @@ def lyapunov(params: SimParams, *, revolutions: int = 2000, transient_revolution
         last half of the renormalisations), ``stderr`` (batch means over 10 blocks), the
         running-estimate curve and the settings (``stderr`` is nan below 20 renormalisations).
     """
-    discard = _check_arguments(params, revolutions, transient_revolutions, delta0, discard,
-                               target_spread, min_revolutions, margin)
+    discard = _check_arguments(params, renormalisations, transient_revolutions, delta0,
+                               discard, target_spread, min_renormalisations, margin)
     t_wall = time.perf_counter()
     n = params.n_segments
     w0 = params.omega0_rad_s
@@ -128,7 +135,7 @@ def lyapunov(params: SimParams, *, revolutions: int = 2000, transient_revolution
     ref.advance(transient_revolutions * T)
     start_after_impact(ref, horizon, margin * T)
     pert = ref.copy()
-    rng = np.random.default_rng(seed)
+    rng = np.random.default_rng(random_state)
     u = rng.standard_normal(2 * n + (1 if crank else 0))
     u *= delta0 / np.linalg.norm(u)
     _set_from_z(pert, _z(ref, n, w0) + u[:2 * n], n, w0)
@@ -138,7 +145,7 @@ def lyapunov(params: SimParams, *, revolutions: int = 2000, transient_revolution
     th0 = ref.y[0]
     times, logs = [], []
     skipped = 0
-    for k in range(revolutions):
+    for k in range(renormalisations):
         mismatch = _synchronise(ref, pert, horizon, margin * T)
         zr = _z(ref, n, w0)
         dz, mismatch = _separation(ref, pert, zr, n, w0, crank, mismatch)
@@ -160,16 +167,17 @@ def lyapunov(params: SimParams, *, revolutions: int = 2000, transient_revolution
             th0 = ref.y[0]
         _renormalise(ref, pert, zr, dz, delta0 / d, n, w0, crank)
         if progress is not None and k % 10 == 0:
-            progress(k / revolutions)
-        if target_spread is not None and k + 1 >= min_revolutions and (k + 1) % 100 == 0:
+            progress(k / renormalisations)
+        if target_spread is not None and k + 1 >= min_renormalisations and (k + 1) % 100 == 0:
             lam_k, spread_k = _spread(times, logs, t0)
             if spread_k <= target_spread * abs(lam_k):
                 break
     if progress is not None:
         progress(1.0)
-    settings = dict(revolutions=revolutions, transient_revolutions=transient_revolutions,
-                    delta0=delta0, margin=margin, discard=discard, rtol=rtol, atol=atol,
-                    seed=seed, target_spread=target_spread, min_revolutions=min_revolutions,
+    settings = dict(renormalisations=renormalisations,
+                    transient_revolutions=transient_revolutions, delta0=delta0, margin=margin,
+                    discard=discard, rtol=rtol, atol=atol, random_state=random_state,
+                    target_spread=target_spread, min_renormalisations=min_renormalisations,
                     coordinates="z = (theta1..theta_n, thetadot1..thetadot_n / omega0)"
                     + (" + omega0 * sphere release times" if crank else ""))
     t_rev = 2 * math.pi * (ref.t - t0) / (ref.y[0] - th0)
@@ -177,33 +185,36 @@ def lyapunov(params: SimParams, *, revolutions: int = 2000, transient_revolution
                    t_wall)
 
 
-def _check_arguments(params, revolutions, transient_revolutions, delta0, discard, target_spread,
-                     min_revolutions, margin) -> int:
+def _check_arguments(params, renormalisations, transient_revolutions, delta0, discard,
+                     target_spread, min_renormalisations, margin) -> int:
     """Refuse what `lyapunov` cannot do; returns `discard` (its default filled in)."""
     if params.allow_reimpact:
         raise ValueError("lyapunov needs allow_reimpact=False (the sphere states would have to "
                          "be part of the perturbation)")
-    discard = check_renormalisation(revolutions, transient_revolutions, delta0, discard, margin)
+    discard = check_renormalisation(renormalisations, transient_revolutions, delta0, discard,
+                                    margin)
     if target_spread is not None and not (0 < target_spread < 1):
         raise ValueError(f"target_spread = {target_spread!r}; need 0 < target_spread < 1")
-    if not (isinstance(min_revolutions, int) and min_revolutions >= 20):
-        raise ValueError(f"min_revolutions = {min_revolutions!r}; need an integer >= 20")
+    if not (isinstance(min_renormalisations, int) and min_renormalisations >= 20):
+        raise ValueError(f"min_renormalisations = {min_renormalisations!r}; need an integer "
+                         ">= 20")
     return discard
 
 
-def check_renormalisation(revolutions, transient_revolutions, delta0, discard, margin) -> int:
+def check_renormalisation(renormalisations, transient_revolutions, delta0, discard,
+                          margin) -> int:
     """The checks `lyapunov` and `sim.spectrum.lyapunov_spectrum` share; returns `discard`
-    (default min(10, revolutions // 4))."""
-    if not (isinstance(revolutions, int) and revolutions >= 10):
-        raise ValueError(f"revolutions = {revolutions!r}; need an integer >= 10")
+    (default min(10, renormalisations // 4))."""
+    if not (isinstance(renormalisations, int) and renormalisations >= 10):
+        raise ValueError(f"renormalisations = {renormalisations!r}; need an integer >= 10")
     if not (isinstance(transient_revolutions, int) and transient_revolutions >= 0):
         raise ValueError(f"transient_revolutions = {transient_revolutions!r}; need an integer >= 0")
     if not (0 < delta0 < 1e-3):
         raise ValueError(f"delta0 = {delta0!r}; need 0 < delta0 < 1e-3")
     if discard is None:
-        discard = min(10, revolutions // 4)
-    if not (isinstance(discard, int) and 0 <= discard < revolutions // 2):
-        raise ValueError(f"discard = {discard!r}; need an integer in [0, revolutions/2)")
+        discard = min(10, renormalisations // 4)
+    if not (isinstance(discard, int) and 0 <= discard < renormalisations // 2):
+        raise ValueError(f"discard = {discard!r}; need an integer in [0, renormalisations/2)")
     if not (0 < margin < 0.5):
         raise ValueError(f"margin = {margin!r}; need 0 < margin < 0.5 (fraction of a revolution)")
     return discard

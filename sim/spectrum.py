@@ -2,7 +2,7 @@
 
 Index
 -----
-lyapunov_spectrum(params, k, ...)   leading k exponents by k perturbed trajectories + QR
+lyapunov_spectrum(params, k=...)   leading k exponents by k perturbed trajectories + QR
 kaplan_yorke(exponents)             Kaplan-Yorke (Lyapunov) dimension of a spectrum
 flow_divergence(model, q)           -tr(D W(q)): divergence of the smooth flow in (q, p)
 ln_det_impact(w_total, w_sphere, e) ln |det| of the impact saltation matrix, per impact
@@ -54,6 +54,8 @@ from .integrator import Trajectory
 from .lyapunov import _set_from_z, _z, check_renormalisation, start_after_impact
 from .params import SimParams
 from .results import LyapunovSpectrumResult
+
+from nolds_sc.renames import renamed_keywords
 
 __all__ = ["lyapunov_spectrum", "kaplan_yorke", "flow_divergence", "ln_det_impact",
            "ln_det_reduced_mass"]
@@ -111,10 +113,12 @@ def _mgs(D: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return V, r
 
 
-def lyapunov_spectrum(params: SimParams, k: int = 4, *, revolutions: int = 1000,
+@renamed_keywords(formerly_positional=("k",), revolutions="renormalisations",
+                  seed="random_state")
+def lyapunov_spectrum(params: SimParams, *, k: int = 4, renormalisations: int = 1000,
                       transient_revolutions: int = 100, substeps: int = 20,
                       delta0: float = 1e-6, margin: float = 0.05, discard: int | None = None,
-                      rtol: float = 1e-9, atol: float = 1e-11, seed: int = 0,
+                      rtol: float = 1e-9, atol: float = 1e-11, random_state: int = 0,
                       samples_per_revolution: int = 400,
                       progress: Callable[[float], None] | None = None
                       ) -> LyapunovSpectrumResult:
@@ -126,8 +130,9 @@ def lyapunov_spectrum(params: SimParams, k: int = 4, *, revolutions: int = 1000,
         Parameter set; clock schedule (the paper's) and ``allow_reimpact=False``.
     k : int
         Number of exponents, 1 <= k <= 2 n (14 for the paper's 7 segments).
-    revolutions : int
-        Impact-synchronised renormalisations (one per impact, about one per revolution).
+    renormalisations : int
+        Impact-synchronised renormalisations (one per impact, about one per revolution; schema
+        1 called it ``revolutions``).
     transient_revolutions : int
         Nominal revolutions (2 pi/omega0 each) integrated before the perturbations start.
     substeps : int
@@ -142,10 +147,10 @@ def lyapunov_spectrum(params: SimParams, k: int = 4, *, revolutions: int = 1000,
         Renormalise ``margin * T`` seconds after the latest of the k + 1 impacts.
     discard : int, optional
         Impact renormalisations at the start left out of the estimate (frame alignment).
-        Default ``min(10, revolutions // 4)``.
+        Default ``min(10, renormalisations // 4)``.
     rtol, atol : float
         Integrator tolerances of every trajectory.
-    seed : int
+    random_state : int
         Seed of the initial directions (``numpy.random.default_rng``).
     samples_per_revolution : int
         Samples of the reference per T for the flow-divergence integral of the contraction
@@ -175,8 +180,8 @@ def lyapunov_spectrum(params: SimParams, k: int = 4, *, revolutions: int = 1000,
     Müller P. C. (1995), Calculation of Lyapunov exponents for dynamic systems with
     discontinuities, Chaos, Solitons & Fractals 5, 1671-1681 (saltation matrices).
     """
-    k, discard = _check_arguments(params, k, revolutions, transient_revolutions, substeps, delta0,
-                                  discard, margin, samples_per_revolution)
+    k, discard = _check_arguments(params, k, renormalisations, transient_revolutions, substeps,
+                                  delta0, discard, margin, samples_per_revolution)
     n = params.n_segments
     dim = 2 * n
     t_wall = time.perf_counter()
@@ -189,7 +194,7 @@ def lyapunov_spectrum(params: SimParams, k: int = 4, *, revolutions: int = 1000,
     start_after_impact(ref, horizon, margin * T)
     rec = _Recorder(ref.model, T / samples_per_revolution)
     rec.start(ref)
-    rng = np.random.default_rng(seed)
+    rng = np.random.default_rng(random_state)
     U = rng.standard_normal((k, dim))
     zr = _z(ref, n, w0)
     V, r = _mgs(U.T)
@@ -207,7 +212,7 @@ def lyapunov_spectrum(params: SimParams, k: int = 4, *, revolutions: int = 1000,
     n_sub = 0
     skipped = 0
     done = 0
-    while done < revolutions:
+    while done < renormalisations:
         at_impact, first = ens.advance(dt_sub if substeps > 1 else None, margin * T)
         zr = _z(ref, n, w0)
         Dz = np.empty((dim, k))
@@ -245,12 +250,12 @@ def lyapunov_spectrum(params: SimParams, k: int = 4, *, revolutions: int = 1000,
         if at_impact:
             done += 1
             if progress is not None and done % 10 == 0:
-                progress(done / revolutions)
+                progress(done / renormalisations)
     if progress is not None:
         progress(1.0)
-    settings = dict(k=k, revolutions=revolutions, transient_revolutions=transient_revolutions,
-                    substeps=substeps, delta0=delta0, margin=margin, discard=discard,
-                    rtol=rtol, atol=atol, seed=seed,
+    settings = dict(k=k, renormalisations=renormalisations,
+                    transient_revolutions=transient_revolutions, substeps=substeps, delta0=delta0, margin=margin, discard=discard,
+                    rtol=rtol, atol=atol, random_state=random_state,
                     samples_per_revolution=samples_per_revolution,
                     coordinates="z = (theta1..theta_n, thetadot1..thetadot_n / omega0)",
                     orthonormalisation="modified Gram-Schmidt")
@@ -258,8 +263,8 @@ def lyapunov_spectrum(params: SimParams, k: int = 4, *, revolutions: int = 1000,
     return _result(params, k, t_imp, cum, t0, t_rev, rec, n_sub, skipped, delta0, settings, t_wall)
 
 
-def _check_arguments(params, k, revolutions, transient_revolutions, substeps, delta0, discard,
-                     margin, samples_per_revolution):
+def _check_arguments(params, k, renormalisations, transient_revolutions, substeps, delta0,
+                     discard, margin, samples_per_revolution):
     """Refuse what `lyapunov_spectrum` cannot do; returns (k, discard) (its default filled in)."""
     if params.allow_reimpact:
         raise ValueError("lyapunov_spectrum needs allow_reimpact=False (the sphere states would "
@@ -274,7 +279,8 @@ def _check_arguments(params, k, revolutions, transient_revolutions, substeps, de
         raise ValueError(f"k = {k!r}; need an integer in [1, {dim}] (2 n independent "
                          "coordinates)")
     k = int(k)
-    discard = check_renormalisation(revolutions, transient_revolutions, delta0, discard, margin)
+    discard = check_renormalisation(renormalisations, transient_revolutions, delta0, discard,
+                                    margin)
     if not (isinstance(substeps, int) and 1 <= substeps <= 1000):
         raise ValueError(f"substeps = {substeps!r}; need an integer in [1, 1000]")
     if not (isinstance(samples_per_revolution, int) and samples_per_revolution >= 10):

@@ -16,7 +16,7 @@ plot_sweep(rows, path)               ground truth against omega0 (or another par
 A point is a dict of SimParams fields (``omega0_rad_s``, ``kt_rule``, ...) plus ``material`` (the
 preset, default aluminum); short names ``omega0`` and ``M0`` are accepted. Each point's ground
 truth is ``sim.lyapunov`` run until its spread over the last half is at most
-``target_spread`` (5 % by default, the convergence of spec 4.1) or ``revolutions`` is reached.
+``target_spread`` (5 % by default, the convergence of spec 4.1) or ``renormalisations`` is reached.
 
 Engine: ``workers`` local processes (default: all cores), or, given ``scheduler`` (a
 dask.distributed address such as ``tcp://10.0.0.5:8786``), the cluster's workers through
@@ -33,7 +33,7 @@ the CSV contract) into ``records_dir``; the row holds its path. ``sim`` neither 
 the analysis: "simulate then analyse" is orchestrated where both are allowed, by
 ``nolds-sc lyap 'DIR/*.csv' --column y_c5_m --table estimates.csv`` on the records, or by the
 reproduction script (docs/reproduction/reproduce.py). ``sim`` imports only ``nolds_sc``'s
-standard-library executor and file writer.
+standard-library executor, file writer and table of renamed names.
 """
 from __future__ import annotations
 
@@ -48,6 +48,8 @@ import time
 import traceback
 from dataclasses import dataclass
 from typing import Callable, Iterable, Mapping, Sequence
+
+from nolds_sc.renames import renamed_keywords
 
 from .executor import Terminated, as_completed, executing, open_executor  # noqa: F401
 from .params import SimParams
@@ -88,23 +90,25 @@ class SweepSettings:
     """How each point is computed. Every field but `records_dir` enters the point key
     (``point_key``): a point computed with other settings is not reused.
 
-    revolutions, min_revolutions, target_spread : maximum and minimum renormalisations, and the
-        relative spread (half range over the last half) at which a point stops early.
-    transient_revolutions, delta0, rtol, atol, seed : as in ``sim.lyapunov``.
+    renormalisations, min_renormalisations, target_spread : maximum and minimum
+        renormalisations, and the relative spread (half range over the last half) at which a
+        point stops early (schema 1: ``revolutions``, ``min_revolutions``).
+    transient_revolutions, delta0, rtol, atol, random_state : as in ``sim.lyapunov``
+        (schema 1: ``seed``).
     record_columns : record columns written per point into `records_dir` ((): no record).
     record_revolutions, dt_out : length (nominal revolutions after 100 transient ones) and
         sampling interval (s) of the record.
     records_dir : the directory the records are written to (needed with record_columns).
     """
 
-    revolutions: int = 8000
-    min_revolutions: int = 2000
+    renormalisations: int = 8000
+    min_renormalisations: int = 2000
     target_spread: float | None = 0.05
     transient_revolutions: int = 100
     delta0: float = 1e-6
     rtol: float = 1e-9
     atol: float = 1e-11
-    seed: int = 0
+    random_state: int = 0
     record_columns: tuple[str, ...] = ()
     record_revolutions: int = 500
     dt_out: float = 0.008
@@ -122,14 +126,15 @@ class SweepSettings:
             raise ValueError("record_columns needs records_dir, the directory the records are "
                              "written to")
         # the checks sim.lyapunov and the record would make inside every point, made once here
-        for name, low in (("revolutions", 20), ("min_revolutions", 20),
+        for name, low in (("renormalisations", 20), ("min_renormalisations", 20),
                           ("transient_revolutions", 0), ("record_revolutions", 1)):
             v = getattr(self, name)
             if not (isinstance(v, int) and not isinstance(v, bool) and v >= low):
                 raise ValueError(f"{name} = {v!r}; need an integer >= {low}")
-        if self.min_revolutions > self.revolutions:
-            raise ValueError(f"min_revolutions {self.min_revolutions} > revolutions "
-                             f"{self.revolutions}; lower min_revolutions or raise revolutions")
+        if self.min_renormalisations > self.renormalisations:
+            raise ValueError(f"min_renormalisations {self.min_renormalisations} > "
+                             f"renormalisations {self.renormalisations}; lower "
+                             "min_renormalisations or raise renormalisations")
         if self.target_spread is not None and not 0 < self.target_spread < 1:
             raise ValueError(f"target_spread = {self.target_spread!r}; need 0 < target_spread "
                              "< 1 (a fraction of the exponent), or None to run every revolution")
@@ -141,10 +146,21 @@ class SweepSettings:
                 raise ValueError(f"{name} = {v!r}; need a finite number > 0")
 
     def key_fields(self) -> dict:
+        """The fields that enter the point key, under their schema-1 names (``revolutions``,
+        ``min_revolutions``, ``seed``), so that a point computed before the renames keeps
+        its key and is reused."""
         d = dataclasses.asdict(self)
         d.pop("records_dir")
         d["record_columns"] = list(d["record_columns"])
-        return d
+        return {_KEY_NAMES.get(k, k): v for k, v in d.items()}
+
+
+#: SweepSettings fields renamed in schema 2 -> the names the point keys were computed with
+_KEY_NAMES = {"renormalisations": "revolutions", "min_renormalisations": "min_revolutions",
+              "random_state": "seed"}
+# the old keywords still construct the settings (with a DeprecationWarning)
+SweepSettings.__init__ = renamed_keywords(**{v: k for k, v in _KEY_NAMES.items()})(
+    SweepSettings.__init__)
 
 
 _TRUE, _FALSE = ("1", "true", "yes", "on"), ("0", "false", "no", "off")
@@ -220,12 +236,12 @@ def run_point(point: Mapping, settings: SweepSettings) -> dict:
     try:
         row["key"] = point_key(point, settings)
         p = params_of(point)
-        res = lyapunov(p, revolutions=settings.revolutions,
-                       min_revolutions=settings.min_revolutions,
+        res = lyapunov(p, renormalisations=settings.renormalisations,
+                       min_renormalisations=settings.min_renormalisations,
                        target_spread=settings.target_spread,
                        transient_revolutions=settings.transient_revolutions,
                        delta0=settings.delta0, rtol=settings.rtol, atol=settings.atol,
-                       seed=settings.seed)
+                       random_state=settings.random_state)
         row.update(gt_exponent_nats_s=res.exponent, gt_exponent_bits_s=res.exponent_bits,
                    gt_exponent_per_revolution=res.exponent_per_revolution,
                    gt_spread_nats_s=res.spread,

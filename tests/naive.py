@@ -21,7 +21,7 @@ def nearest_neighbors(points, theiler, metric="euclidean"):
     return idx, dist
 
 
-def rosenstein_curve(x, dim, tau, theiler, max_steps, metric="euclidean", statistic="mean",
+def rosenstein_curve(x, dim, tau, theiler, max_steps, metric="euclidean", aggregate="mean",
                      subsample=False):
     """ln-divergence curve as Rosenstein et al. (1993) / nolds define it (mean), or its median.
 
@@ -47,7 +47,7 @@ def rosenstein_curve(x, dim, tau, theiler, max_steps, metric="euclidean", statis
         d = np.sqrt((diff[k] ** 2).sum(1)) if metric == "euclidean" else np.abs(diff[k]).max(1)
         d = d[d > 0]
         counts[k] = d.size
-        stat = np.mean if statistic == "mean" else np.median
+        stat = np.mean if aggregate == "mean" else np.median
         y[k] = stat(np.log(d)) if d.size else np.nan
     return y, counts
 

@@ -156,7 +156,7 @@ CASES = [
     ("--dt 0", ["spectrum", OK, *X, "--dt", "0"], r"dt must be a positive number", True),
     ("--dt nan", ["spectrum", OK, *X, "--dt", "nan"], r"dt must be a positive number", True),
     ("--metric manhattan", ["lyap", OK, *X, "--metric", "manhattan"], r"invalid choice: 'manhattan'", True),
-    ("--statistic with kantz", ["lyap", OK, *X, "--method", "kantz", "--statistic", "mean"], r"--statistic applies to --method rosenstein only", True),
+    ("--aggregate with kantz", ["lyap", OK, *X, "--method", "kantz", "--aggregate", "mean"], r"--aggregate applies to --method rosenstein only", True),
     ("consensus --fit", ["lyap", OK, *X, "--method", "consensus", "--fit", "1:5"], r"--fit does not apply to --method consensus", True),
     ("wolf --curve", ["lyap", OK, *X, "--method", "wolf", "--curve", "{out}/c.csv"], r"--curve does not apply to --method wolf", True),
     ("poincare --plane x=0", ["poincare", OK, "--columns", "x", "--plane", "x=0"], r"J:VALUE", True),

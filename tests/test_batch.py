@@ -38,7 +38,7 @@ def test_rows_equal_the_single_file_results_and_keep_the_order(records, tmp_path
     out = capsys.readouterr()
     assert code == 0, out.err
     d = json.loads(out.out)
-    assert d["schema"] == 1 and d["command"] == "lyap"
+    assert d["schema"] == 2 and d["command"] == "lyap"
     assert d["n_files"] == 2 and d["n_failed"] == 0
     for s, b in zip(singles, d["files"]):
         assert b == s  # each file's entry is the envelope a single-file call prints

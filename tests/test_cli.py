@@ -29,12 +29,12 @@ def test_lyap_json_has_the_documented_keys(capsys):
     assert env["column"] == "x" and env["selection"]["dt"] == pytest.approx(0.01)
     d = env["result"]
     for key in ("exponent", "exponent_per_sample", "exponent_bits", "ci95", "method", "params",
-                "fit", "n_points", "warnings"):
+                "fit", "n_references", "warnings"):
         assert key in d
     for key in ("dim", "tau", "theiler", "dt", "max_steps"):
         assert key in d["params"]
     assert d["params"]["dt"] == pytest.approx(0.01)
-    assert set(d["fit"]) >= {"range", "r2"}
+    assert set(d["fit"]) >= {"fit_range", "r2"}
     assert d["method"] == "rosenstein"
     assert d["exponent"] == pytest.approx(d["exponent_per_sample"] / 0.01)
     assert d["exponent_bits"] == pytest.approx(d["exponent"] / math.log(2))
@@ -190,22 +190,22 @@ def test_lyap_method_kantz(capsys):
     assert abs(d["exponent"] / 0.41922 - 1) < 0.05  # N = 5000
 
 
-def test_lyap_statistic_and_subsample_switches(capsys):
+def test_lyap_aggregate_and_subsample_switches(capsys):
     base = ["lyap", LORENZ, "--column", "x", "--dim", "5", "--tau", "10", "--json"]
     code, out, err = run(base, capsys)
     assert code == 0, err
     auto = json.loads(out)["result"]["params"]
-    assert auto["subsample"] is True and {"statistic", "subsample"} <= set(auto["auto"])
-    code, out, err = run(base + ["--statistic", "median", "--subsample", "off"], capsys)
+    assert auto["subsample"] is True and {"aggregate", "subsample"} <= set(auto["auto"])
+    code, out, err = run(base + ["--aggregate", "median", "--subsample", "off"], capsys)
     assert code == 0, err
     p = json.loads(out)["result"]["params"]
-    assert p["statistic"] == "median" and p["subsample"] is False
-    assert not {"statistic", "subsample"} & set(p["auto"])
-    code, out, _ = run(base[:-1] + ["--statistic", "mean", "--subsample", "on"], capsys)
+    assert p["aggregate"] == "median" and p["subsample"] is False
+    assert not {"aggregate", "subsample"} & set(p["auto"])
+    code, out, _ = run(base[:-1] + ["--aggregate", "mean", "--subsample", "on"], capsys)
     assert code == 0 and "mean of ln d" in out and "closest approach" in out
     for method in ("kantz", "wolf"):
-        code, _, err = run(["lyap", HENON, "--method", method, "--statistic", "mean"], capsys)
-        assert code == 2 and "--statistic applies to --method rosenstein only" in err
+        code, _, err = run(["lyap", HENON, "--method", method, "--aggregate", "mean"], capsys)
+        assert code == 2 and "--aggregate applies to --method rosenstein only" in err
 
 
 def test_lyap_surrogates_json(capsys):

@@ -42,7 +42,7 @@ def _envelope(argv, capsys, command, column="x"):
     assert code == 0, err
     env = json.loads(out)  # strict JSON: no NaN or Infinity
     assert tuple(env) == ENVELOPE_KEYS
-    assert env["schema"] == JSON_SCHEMA == 1 and env["command"] == command
+    assert env["schema"] == JSON_SCHEMA == 2 and env["command"] == command
     assert env["file"] == argv[1] and env["column"] == column
     assert set(env["selection"]) >= {"dt", "dt_source", "n_samples", "embedding"}
     assert isinstance(env["checks"], dict)

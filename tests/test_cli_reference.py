@@ -2,6 +2,7 @@
 ``python -m nolds_sc.cli.reference`` after changing an option)."""
 from __future__ import annotations
 
+import argparse
 from pathlib import Path
 
 from nolds_sc.cli import build_parser
@@ -27,6 +28,8 @@ def test_every_subcommand_and_option_is_on_the_page():
         assert head in page, name
         section = page[page.index(head) + len(head):].split("\n## ")[0]
         for a in p._actions:
+            if a.help == argparse.SUPPRESS:  # a deprecated alias (docs/units.md lists them)
+                continue
             for opt in a.option_strings:
                 if opt not in ("-h", "--help"):
                     assert f"{opt} " in section or f"{opt}<" in section or f"{opt}," in section, \

@@ -225,6 +225,9 @@ POSITIONAL_OK = {
     "executor.executing": "internal",
     # the file writer's (path, write callback), as open(path, mode)
     "atomic.atomic_write": "path, write",
+    # the deprecation helpers (nolds_sc.renames): what was renamed, to what
+    **{f"renames.{f}": "internal" for f in ("take_renamed", "warn_renamed",
+                                              "deprecated_option")},
 }
 
 

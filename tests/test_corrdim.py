@@ -99,14 +99,14 @@ def test_estimator_counts_equal_naive_twin_for_every_dimension():
     x = datasets.lorenz(1500, random_state=5)[:, 0]
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        res = correlation_dimension(x, dims=[1, 2, 4], tau=6, theiler=30, n_ref=10**6)
+        res = correlation_dimension(x, dims=[1, 2, 4], tau=6, theiler=30, n_references=10**6)
     m_min = x.size - 3 * 6
     for q, m in enumerate(res.dims):
         pts = delay_embed(x, dim=int(m), tau=6)
         want, total = naive_counts(pts, res.radii[q], 30, refs=np.arange(m_min))
         np.testing.assert_array_equal(res.pair_counts[q], want)
         np.testing.assert_allclose(res.correlation_sum[q], want / total, rtol=1e-15)
-    assert res.n_ref == m_min and any("exceeds" in w for w in res.warnings)
+    assert res.n_references == m_min and any("exceeds" in w for w in res.warnings)
 
 
 def test_counts_identical_for_any_thread_count():
@@ -163,7 +163,7 @@ def test_circle_series_has_dimension_one():
     x = np.sin(0.05 * np.arange(20000))
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        res = correlation_dimension(x, dims=range(1, 6), n_ref=3000)
+        res = correlation_dimension(x, dims=range(1, 6), n_references=3000)
     assert abs(res.dimension - 1.0) < 0.03
     assert res.ci95[0] <= 1.0 <= res.ci95[1]
     assert abs(res.takens_dimension - 1.0) < 0.03
@@ -177,7 +177,7 @@ def test_quasiperiodic_torus_series_has_dimension_near_two():
     t = 0.5 * np.arange(20000)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        res = correlation_dimension(np.sin(t) + np.sin(np.sqrt(2) * t), dims=range(1, 7), n_ref=3000)
+        res = correlation_dimension(np.sin(t) + np.sin(np.sqrt(2) * t), dims=range(1, 7), n_references=3000)
     assert abs(res.dimension - 2.0) < 0.15
 
 
@@ -193,7 +193,7 @@ def test_henon_correlation_dimension():
     each GP interval holding 1.21. One record is asked for 1.21 within 0.04 (GP) and 0.03
     (Takens-Theiler), the spread over records, and an interval that holds 1.21."""
     x = datasets.henon(20000, random_state=1)[:, 0]
-    res = correlation_dimension(x, dims=range(1, 7), n_ref=5000)
+    res = correlation_dimension(x, dims=range(1, 7), n_references=5000)
     assert abs(res.dimension - 1.21) <= 0.04
     assert res.ci95[0] <= 1.21 <= res.ci95[1]
     assert abs(res.takens_dimension - 1.21) <= 0.03
@@ -234,7 +234,7 @@ def test_white_noise_does_not_saturate(kind):
     rng = np.random.default_rng(1)
     x = rng.normal(size=5000) if kind == "gauss" else rng.uniform(size=5000)
     with pytest.warns(NoSaturationWarning, match="does not saturate"):
-        res = correlation_dimension(x, n_ref=1500)
+        res = correlation_dimension(x, n_references=1500)
     assert math.isnan(res.dimension) and math.isnan(res.takens_dimension)
     assert not res.saturated and res.saturation_dim is None
     assert "does not saturate" in res.reason
@@ -297,9 +297,9 @@ def test_bad_input_is_rejected_with_a_clear_message():
         correlation_dimension(np.sin(np.arange(2000)), radii=[0.5, 0.1])
     with pytest.raises(ValueError, match="geometrically spaced"):  # the fits assume one ln r step
         correlation_dimension(np.sin(np.arange(2000)), radii=np.linspace(0.01, 1.0, 30))
-    with pytest.warns(EstimateWarning, match="n_ref=5000 exceeds"):  # clipped, so it warns
+    with pytest.warns(EstimateWarning, match="n_references=5000 exceeds"):  # clipped, so it warns
         correlation_dimension(datasets.henon(2000, random_state=1)[:, 0], dims=[1, 2, 3], tau=1,
-                              theiler=1, n_ref=5000, n_boot=0)
+                              theiler=1, n_references=5000, n_boot=0)
     with pytest.raises(ValueError, match="dims is empty"):
         correlation_dimension(np.sin(np.arange(2000)), dims=[])
     with pytest.raises(ValueError, match="constant"):
@@ -308,8 +308,8 @@ def test_bad_input_is_rejected_with_a_clear_message():
 
 def test_result_is_frozen_readonly_deterministic_and_serialisable():
     x = datasets.henon(4000, random_state=4)[:, 0]
-    a = correlation_dimension(x, dims=range(1, 5), random_state=3, n_ref=1000)
-    b = correlation_dimension(list(x), dims=range(1, 5), random_state=3, n_ref=1000)
+    a = correlation_dimension(x, dims=range(1, 5), random_state=3, n_references=1000)
+    b = correlation_dimension(list(x), dims=range(1, 5), random_state=3, n_references=1000)
     assert isinstance(a, CorrelationDimensionResult)
     np.testing.assert_array_equal(a.pair_counts, b.pair_counts)
     assert a.dimension == b.dimension and a.ci95 == b.ci95
@@ -320,7 +320,7 @@ def test_result_is_frozen_readonly_deterministic_and_serialisable():
     d = json.loads(json.dumps(a.to_dict(), allow_nan=False))
     assert CorrelationDimensionResult.from_dict(d).to_dict() == a.to_dict()
     assert {"dimension", "ci95", "dims", "slopes", "fit", "warnings"} <= set(d)
-    assert d["dims"] == [1, 2, 3, 4] and len(d["fit"]) == 4 and "range" in d["fit"][1]
+    assert d["dims"] == [1, 2, 3, 4] and len(d["fit"]) == 4 and "fit_range" in d["fit"][1]
     assert set(d["params"]["auto"]) == {"tau", "theiler", "radii"}
     assert len(repr(a)) < 300 and "CorrelationDimensionResult(gp " in repr(a)
 
@@ -334,9 +334,9 @@ def dataclasses_error():
 def test_dimension_invariant_under_scaling():
     """x -> 4 x is exact in floating point: identical counts; an offset changes only rounding."""
     x = datasets.henon(8000, random_state=4)[:, 0]
-    a = correlation_dimension(x, dims=range(1, 5), n_ref=1000)
-    b = correlation_dimension(4.0 * x, dims=range(1, 5), n_ref=1000)
-    c = correlation_dimension(4.0 * x + 10.0, dims=range(1, 5), n_ref=1000)
+    a = correlation_dimension(x, dims=range(1, 5), n_references=1000)
+    b = correlation_dimension(4.0 * x, dims=range(1, 5), n_references=1000)
+    c = correlation_dimension(4.0 * x + 10.0, dims=range(1, 5), n_references=1000)
     assert math.isfinite(a.dimension)
     np.testing.assert_array_equal(a.pair_counts, b.pair_counts)
     np.testing.assert_allclose(b.radii, 4.0 * a.radii, rtol=1e-13)
@@ -347,10 +347,10 @@ def test_dimension_invariant_under_scaling():
 def test_given_tau_theiler_radii_are_used_and_recorded():
     x = datasets.henon(4000, random_state=4)[:, 0]
     r = np.geomspace(1e-3, 0.5, 30)
-    res = correlation_dimension(x, dims=[2, 3, 4], tau=1, theiler=10, radii=r, n_ref=800)
+    res = correlation_dimension(x, dims=[2, 3, 4], tau=1, theiler=10, radii=r, n_references=800)
     assert res.params["tau"] == 1 and res.params["theiler"] == 10 and res.params["auto"] == []
     np.testing.assert_array_equal(res.radii, np.tile(r, (3, 1)))
-    assert res.n_ref == 800
+    assert res.n_references == 800
 
 
 def test_plot_corrdim_draws_without_recomputing():
@@ -360,7 +360,7 @@ def test_plot_corrdim_draws_without_recomputing():
     import matplotlib.pyplot as plt
 
     res = correlation_dimension(datasets.henon(4000, random_state=4)[:, 0], dims=range(1, 5),
-                                n_ref=800)
+                                n_references=800)
     ax = plot_corrdim(res)
     assert len(ax.lines) >= 4
     ax = plot_corrdim(res, kind="sums")

@@ -38,7 +38,7 @@ def test_the_decision_on_a_result_is_the_estimators(henon_x, method):
     res = est(henon_x, dim=2)
     again = fit_divergence(res)
     assert isinstance(again, LyapunovResult) and again.method == method
-    assert again.fit.range == res.fit.range and again.exponent == res.exponent
+    assert again.fit.fit_range == res.fit.fit_range and again.exponent == res.exponent
     assert abs(again.exponent / 0.41922 - 1) < 0.03
     lo, hi = again.ci95
     assert lo < again.exponent < hi
@@ -47,7 +47,7 @@ def test_the_decision_on_a_result_is_the_estimators(henon_x, method):
 def test_a_bare_curve_gives_the_same_fit(henon_x):
     res = lyap_rosenstein(henon_x, dim=2)
     fitted = fit_divergence(divergence_curve(henon_x, dim=2), dim=2, n_samples=henon_x.size)
-    assert fitted.fit.range == res.fit.range and fitted.exponent == res.exponent
+    assert fitted.fit.fit_range == res.fit.fit_range and fitted.exponent == res.exponent
     # no per-block data in a curve: the interval is the window sensitivity plus the systematic
     # term, not the bootstrap; it still holds the reference
     assert fitted.ci95[0] < 0.41922 < fitted.ci95[1]
@@ -57,7 +57,7 @@ def test_a_given_range_is_refit_rosenstein(henon_x):
     res = lyap_rosenstein(henon_x, dim=2)
     a = fit_divergence(res, fit_range=(1, 8))
     b = refit_rosenstein(res, fit_range=(1, 8))
-    assert a.exponent == b.exponent and a.fit.range == (1, 8) and a.fit.chosen == "user"
+    assert a.exponent == b.exponent and a.fit.fit_range == (1, 8) and a.fit.chosen == "user"
     assert a.exponent == pytest.approx(np.polyfit(np.arange(1, 9), res.curve.log_divergence[1:9], 1)[0])
 
 

@@ -142,21 +142,23 @@ def test_one_terminated_class_under_every_old_name():
 
 
 def test_the_shared_modules_import_neither_numpy_nor_numba():
-    out = _python("import sys, nolds_sc.executor, nolds_sc.atomic; "
+    out = _python("import sys, nolds_sc.executor, nolds_sc.atomic, nolds_sc.renames; "
                   "print(sorted(m for m in ('numpy', 'numba') if m in sys.modules))")
     assert out.strip() == "[]"
 
 
 def test_sim_imports_only_the_shared_modules_of_nolds_sc():
-    """sim and nolds_sc keep apart (the CSV is their contract); the one exception is the
-    dependency-free executor and writer (#17 item 5): importing sim.sweep, or running
+    """sim and nolds_sc keep apart (the CSV is their contract); the exceptions are the
+    dependency-free executor and writer (#17 item 5) and the table of renamed names with its
+    deprecation helpers (#17 item 6): importing sim.sweep, or running
     ``sc-sim --help``, loads no estimator and none of nolds_sc's numba kernels."""
     out = _python("import sys, sim, sim.sweep, sim.table, sim.io\n"
                   "from sim.cli import main\n"
                   "try:\n    main(['--help'])\nexcept SystemExit:\n    pass\n"
                   "print('MODULES', sorted(m for m in sys.modules if m.startswith('nolds_sc')))")
     line = out.splitlines()[-1]
-    assert line == "MODULES ['nolds_sc', 'nolds_sc.atomic', 'nolds_sc.executor']", line
+    assert line == ("MODULES ['nolds_sc', 'nolds_sc.atomic', 'nolds_sc.executor', "
+                    "'nolds_sc.renames']"), line
 
 
 # ---- the writer

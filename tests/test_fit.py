@@ -62,7 +62,7 @@ def test_window_sensitivity_on_a_line_is_exact():
 
 def test_combine_interval_adds_half_widths_in_quadrature():
     lo, hi = combine_interval(1.0, boot=np.r_[np.full(50, 0.97), np.full(50, 1.04)],
-                              window=np.array([0.96, 1.0, 1.0]))
+                              window_slopes=np.array([0.96, 1.0, 1.0]))
     assert lo == pytest.approx(1.0 - np.hypot(0.03, 0.04))
     assert hi == pytest.approx(1.0 + 0.04)
 

@@ -78,7 +78,7 @@ def test_hurst_rs_equals_naive_twin_of_nolds(corrected):
     nv = [10, 20, 40, 100, 300]
     r = hurst_rs(x, scales=nv, corrected=corrected)
     assert abs(r.hurst - naive_hurst_rs(x, nv, corrected)) <= 1e-10
-    assert r.fit["range"] == [10, 300] and r.fit["chosen"] == "auto"
+    assert r.fit["fit_range"] == [10, 300] and r.fit["chosen"] == "auto"
 
 
 @pytest.mark.parametrize("order,overlap", [(1, True), (2, True), (1, False), (2, False)])
@@ -124,7 +124,7 @@ def test_dfa_recovers_the_hurst_exponent_of_fgn(h):
         r = dfa(x, order=order)
         assert abs(r.alpha - h) < 0.05
         assert r.ci95[0] < r.alpha < r.ci95[1]
-        assert r.fit["range"][1] <= x.size // 10 and r.fit["r2"] > 0.99
+        assert r.fit["fit_range"][1] <= x.size // 10 and r.fit["r2"] > 0.99
 
 
 def test_dfa_of_white_noise_is_one_half():
@@ -145,7 +145,7 @@ def test_hurst_rs_recovers_the_hurst_exponent_of_fgn(h):
     x = fgn(2 ** 17, hurst=h, random_state=11)
     r = hurst_rs(x)
     assert abs(r.hurst - h) < 0.05
-    assert r.fit["range"][0] >= 64 and r.params["correction"] == "anis-lloyd-peters"
+    assert r.fit["fit_range"][0] >= 64 and r.params["correction"] == "anis-lloyd-peters"
 
 
 def test_invariances_and_input_types():

@@ -29,7 +29,7 @@ def test_knn_within_radius_equals_brute_force(rng, metric, grid):
 def test_curve_equals_naive_twin():
     x = datasets.henon(700, random_state=5)[:, 0]
     res = lyap_kantz(x, dim=2, theiler=3, max_steps=8, radii=[0.05], max_neighbors=5,
-                     n_refs=10_000, n_boot=0)
+                     n_references=10_000, n_boot=0)
     y, cnt = naive.kantz_curve(x, 2, 1, 3, 8, 0.05, 5)
     np.testing.assert_allclose(res.curve.log_divergence, y, rtol=1e-10)
     np.testing.assert_array_equal(res.curve.counts, cnt)
@@ -105,7 +105,7 @@ def test_with_an_even_number_of_radii_the_exponent_is_that_of_the_curve_shown():
     assert len(good) % 2 == 0
     lower_middle = sorted(good, key=lambda b: b["exponent"])[(len(good) - 1) // 2]
     assert res.exponent == lower_middle["exponent"]
-    assert res.fit.range == lower_middle["fit_range"]
+    assert res.fit.fit_range == lower_middle["fit_range"]
     assert res.fit.slope / res.params["dt"] == pytest.approx(res.exponent, rel=1e-12)
 
 
@@ -116,4 +116,4 @@ def test_refitting_a_kantz_result_keeps_its_label_and_radii():
     res = lyap_kantz(datasets.henon(5000, random_state=2)[:, 0], dim=2)
     again = refit_rosenstein(res, fit_range=(1, 6))
     assert again.method == "kantz" and again.by_radius == res.by_radius
-    assert again.fit.range == (1, 6)
+    assert again.fit.fit_range == (1, 6)

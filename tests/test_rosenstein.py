@@ -32,7 +32,7 @@ def henon_x():
 def test_mean_curve_equals_naive_twin(metric):
     x = datasets.henon(1200, random_state=3)[:, 0]
     res = lyap_rosenstein(x, dim=3, tau=2, theiler=5, max_steps=15, metric=metric,
-                          statistic="mean", check_halves=False)
+                          aggregate="mean", check_halves=False)
     y, counts = naive.rosenstein_curve(x, 3, 2, 5, 15, metric)
     np.testing.assert_allclose(res.curve.log_divergence, y, rtol=1e-12, atol=1e-12)
     np.testing.assert_array_equal(res.curve.counts, counts)
@@ -44,9 +44,9 @@ def test_median_curve_equals_naive_twin_within_a_bin(metric):
 
     x = datasets.henon(1200, random_state=3)[:, 0]
     res = lyap_rosenstein(x, dim=3, tau=2, theiler=5, max_steps=15, metric=metric,
-                          statistic="median", check_halves=False)
-    assert res.curve.statistic == "median"
-    y = naive.rosenstein_curve(x, 3, 2, 5, 15, metric, statistic="median")[0]
+                          aggregate="median", check_halves=False)
+    assert res.curve.aggregate == "median"
+    y = naive.rosenstein_curve(x, 3, 2, 5, 15, metric, aggregate="median")[0]
     # the histogram spans ln(min distance) - 2 .. ln(diameter) + 0.5 in MEDIAN_BINS bins; the
     # interpolated median is within one bin of the exact one
     span = np.log(np.ptp(x) * (np.sqrt(3) if metric == "euclidean" else 1.0))
@@ -112,7 +112,7 @@ def test_distance_polynomial_is_the_interpolated_distance(rng):
 def test_subsample_curve_equals_naive_twin(coarse_lorenz_x, metric):
     x = coarse_lorenz_x
     res = lyap_rosenstein(x, dim=3, tau=2, theiler=10, max_steps=15, metric=metric,
-                          statistic="mean", subsample=True, check_halves=False)
+                          aggregate="mean", subsample=True, check_halves=False)
     assert res.params["subsample"] is True and "subsample" not in res.params["auto"]
     y, counts = naive.rosenstein_curve(x, 3, 2, 10, 15, metric, subsample=True)
     np.testing.assert_allclose(res.curve.log_divergence, y, rtol=0, atol=1e-6)
@@ -144,8 +144,8 @@ def test_delay_series_path_equals_row_interpolation(metric):
                                   _kernels.divergence_histograms(*args, np.empty(0), 15, 0))
 
 
-@pytest.mark.parametrize("statistic,subsample", [("mean", True), ("median", True), ("mean", False)])
-def test_half_curves_over_the_fit_range_only_are_the_same_numbers(statistic, subsample):
+@pytest.mark.parametrize("aggregate,subsample", [("mean", True), ("median", True), ("mean", False)])
+def test_half_curves_over_the_fit_range_only_are_the_same_numbers(aggregate, subsample):
     """The half-record curves are computed only over the fit range k = a..b (the pair at step
     k is the pair shifted by a at step k - a): bit for bit the values of the whole curves."""
     from nolds_sc.embed import embed_record
@@ -155,8 +155,8 @@ def test_half_curves_over_the_fit_range_only_are_the_same_numbers(statistic, sub
     _, pts, _, xs = embed_record(x, dim=4, tau=10)
     a, b = 37, 160
     for channels in (xs, np.empty(0)):
-        whole = _half_curves(pts, 40, b, 0, statistic, subsample, channels, 10)
-        part = _half_curves(pts, 40, b, 0, statistic, subsample, channels, 10, k_first=a)
+        whole = _half_curves(pts, 40, b, 0, aggregate, subsample, channels, 10)
+        part = _half_curves(pts, 40, b, 0, aggregate, subsample, channels, 10, k_first=a)
         for w, p in zip(whole, part):
             np.testing.assert_array_equal(p[a : b + 1], w[a : b + 1])
             assert np.all(np.isnan(p[:a])) and np.all(np.isfinite(w))
@@ -210,7 +210,7 @@ def test_affine_invariance(henon_x):
     a = lyap_rosenstein(henon_x, dim=2, random_state=1)
     b = lyap_rosenstein(3.7 * henon_x - 12.0, dim=2, random_state=1)
     assert b.exponent == pytest.approx(a.exponent, rel=1e-9)
-    assert b.fit.range == a.fit.range
+    assert b.fit.fit_range == a.fit.fit_range
 
 
 @pytest.mark.parametrize("scale", [1e-25, 1e19, 1e25])
@@ -219,7 +219,7 @@ def test_mean_curve_at_extreme_scales(henon_x, scale):
     whose product could under- or overflow (squared distances outside 1e-37..1e37, all of them
     at 1e-25 and 1e25, some at 1e19) are taken one at a time. Scaling the data by c shifts the
     curve by ln c exactly (here to rounding)."""
-    kw = dict(dim=2, statistic="mean", check_halves=False, n_boot=0)
+    kw = dict(dim=2, aggregate="mean", check_halves=False, n_boot=0)
     a = lyap_rosenstein(henon_x, **kw).curve.log_divergence
     b = lyap_rosenstein(scale * henon_x, **kw).curve.log_divergence
     np.testing.assert_allclose(b - math.log(scale), a, rtol=0, atol=1e-12 * abs(math.log(scale)))
@@ -276,14 +276,14 @@ def test_result_is_frozen_and_round_trips(henon_x):
         res.exponent = 1.0
     assert not res.curve.log_divergence.flags.writeable
     back = LyapunovResult.from_dict(res.to_dict())
-    assert back.exponent == res.exponent and back.fit.range == res.fit.range
+    assert back.exponent == res.exponent and back.fit.fit_range == res.fit.fit_range
     np.testing.assert_array_equal(back.curve.log_divergence, res.curve.log_divergence)
     assert back.to_dict() == res.to_dict()
 
 
 def test_user_fit_range_and_refit(henon_x):
     auto = lyap_rosenstein(henon_x, dim=2, max_steps=20)
-    user = lyap_rosenstein(henon_x, dim=2, max_steps=20, fit_range=auto.fit.range)
+    user = lyap_rosenstein(henon_x, dim=2, max_steps=20, fit_range=auto.fit.fit_range)
     assert user.exponent == pytest.approx(auto.exponent, rel=1e-12)
     assert user.fit.chosen == "user"
     bad = refit_rosenstein(auto, fit_range=(0, 20))  # includes saturation: not a scaling region
@@ -335,19 +335,19 @@ def test_lorenz():
 
     With Rosenstein's mean of ln d the existing tools reach -5 % at this N (reference notes);
     here the mean gives -2.4 % over 5 records (-1.6 to -3.8 %) and the median of ln d, which
-    early-saturating pairs do not bend, +1.0 % (-0.6 to +4.6 %). statistic="auto" takes the
+    early-saturating pairs do not bend, +1.0 % (-0.6 to +4.6 %). aggregate="auto" takes the
     mean on this noise-free record (noise estimate below 1 %; the median wins only on noisy
     records, see the docstring). Tolerance 5 % (the issue's).
     """
     x = datasets.lorenz(100_000, random_state=1)[:, 0]
     res = lyap_rosenstein(x, dim=5, tau=10, dt=0.01)
-    assert res.params["statistic"] == "mean" and "statistic" in res.params["auto"]
+    assert res.params["aggregate"] == "mean" and "aggregate" in res.params["auto"]
     assert res.divergence == "exponential"
     assert -0.05 < res.exponent / 0.9056 - 1 < 0.0  # the known bias of the mean, from below
     assert res.ci95[0] <= 0.9056 <= res.ci95[1]
     # the fit must avoid the steep alignment transient of the first ~0.5 time units
-    assert res.fit.range[0] * 0.01 >= 0.5
-    med = lyap_rosenstein(x, dim=5, tau=10, dt=0.01, statistic="median")
+    assert res.fit.fit_range[0] * 0.01 >= 0.5
+    med = lyap_rosenstein(x, dim=5, tau=10, dt=0.01, aggregate="median")
     assert abs(med.exponent / 0.9056 - 1) < 0.05 and med.ci95[0] <= 0.9056 <= med.ci95[1]
 
 
@@ -417,8 +417,8 @@ def test_quasi_periodic_signal_is_not_chaos():
     assert not (res.exponent > 0.02)  # NaN or about 0
 
 
-@pytest.mark.parametrize("fit_range, statistic", [(None, "auto"), ((1, 8), "median")])
-def test_halves_that_disagree_are_warned_about(fit_range, statistic):
+@pytest.mark.parametrize("fit_range, aggregate", [(None, "auto"), ((1, 8), "median")])
+def test_halves_that_disagree_are_warned_about(fit_range, aggregate):
     """A record whose halves are two different maps (logistic r = 4, exponent ln 2; tent map of
     slope 1.5, exponent ln 1.5, both analytic): the halves' exponents differ by 0.29 per step,
     more than the interval is wide, with an automatic or a given fit range. (The rule compares
@@ -432,7 +432,7 @@ def test_halves_that_disagree_are_warned_about(fit_range, statistic):
     for i in range(b.size):
         v = 1.5 * min(v, 1.0 - v) + 0.25 * (1.0 - 1.5 / 2.0)  # tent map of slope 1.5 on [0.125, 0.875]
         b[i] = v
-    res = lyap_rosenstein(np.concatenate([a, b]), dim=1, fit_range=fit_range, statistic=statistic)
+    res = lyap_rosenstein(np.concatenate([a, b]), dim=1, fit_range=fit_range, aggregate=aggregate)
     h1, h2 = res.half_exponents
     assert h1 > h2 + 0.2
     assert any("the two halves of the record give different exponents" in w for w in res.warnings)
@@ -502,7 +502,7 @@ def _curve_result(y, sat):
 
     return assemble_result(np.asarray(y, float), np.full(len(y), 1000), sat, dt=0.01,
                            fit_range=None, n_boot=0, rng=np.random.default_rng(0), detector=None,
-                           params=dict(dim=1, tau=1, dt=0.01), n_points=1000, n_samples=100_000,
+                           params=dict(dim=1, tau=1, dt=0.01), n_references=1000, n_samples=100_000,
                            notes=(), blocks=None)
 
 
@@ -514,7 +514,7 @@ def test_curve_that_stalls_far_below_saturation_is_not_determined():
     # steps, in which its slope would have covered those 4 nats 3.75 times over
     y = np.where(k <= 200, -8.0 + 0.015 * k, -5.0 + 1e-4 * (k - 200))
     res = _curve_result(y, sat=-1.0)
-    assert res.divergence == "exponential" and 150 <= res.fit.range[1] <= 205
+    assert res.divergence == "exponential" and 150 <= res.fit.fit_range[1] <= 205
     with pytest.warns(NoScalingRegionWarning, match="stalls after its straight part"):
         out = stalled(res)
     assert out.divergence == "stalled" and np.isnan(out.exponent) and np.isnan(out.ci95[0])
@@ -539,7 +539,7 @@ def test_uniform_motion_gives_a_flat_curve_at_the_theiler_distance(metric):
     distance for ever, so ln d(k) = ln((w + 1)|b|) at every step."""
     w, b = 5, 0.003
     x = 0.1 + b * np.arange(2000)
-    res = lyap_rosenstein(x, dim=1, tau=1, theiler=w, max_steps=50, statistic="mean",
+    res = lyap_rosenstein(x, dim=1, tau=1, theiler=w, max_steps=50, aggregate="mean",
                           fit_range=(5, 40), metric=metric)
     np.testing.assert_allclose(res.curve.log_divergence, math.log((w + 1) * b), atol=1e-12)
     assert res.exponent == pytest.approx(0.0, abs=1e-12)
@@ -551,7 +551,7 @@ def test_a_uniformly_stretching_series_gives_its_stretching_rate():
     exponent is ln a per sample (here per unit time with dt = 1)."""
     a = 1.001
     x = a ** np.arange(2000.0)
-    res = lyap_rosenstein(x, dim=1, tau=1, theiler=5, max_steps=50, statistic="mean",
+    res = lyap_rosenstein(x, dim=1, tau=1, theiler=5, max_steps=50, aggregate="mean",
                           fit_range=(5, 40))
     np.testing.assert_allclose(np.diff(res.curve.log_divergence), math.log(a), rtol=1e-9)
     assert res.exponent == pytest.approx(math.log(a), rel=1e-9)

@@ -17,7 +17,7 @@ def test_henon():
     assert isinstance(res, WolfResult) and res.method == "wolf"
     assert abs(res.exponent / 0.41922 - 1) < 0.05
     assert res.exponent_bits == pytest.approx(res.exponent / math.log(2))
-    assert res.n_replacements > 0.8 * res.n_points and res.memory > 0.5
+    assert res.n_replacements > 0.8 * res.n_evolutions and res.memory > 0.5
 
 
 def test_lorenz():
@@ -25,7 +25,7 @@ def test_lorenz():
     often (docs/performance.md: +8 to +11 % at one mean period of evolution); tolerance 15 %."""
     res = lyap_wolf(datasets.lorenz(100_000, random_state=2)[:, 0], dim=3, tau=17, dt=0.01)
     assert abs(res.exponent / 0.9056 - 1) < 0.15
-    assert res.running.size == res.times.size == res.n_points
+    assert res.running.size == res.times.size == res.n_evolutions
     assert abs(res.running[-1] - res.exponent) < 1e-12
 
 
@@ -64,9 +64,9 @@ def test_the_run_is_a_divergence_curve_with_its_fit():
     # exponent, by the algorithm's definition (Wolf et al. 1985: total stretching / time)
     res = lyap_wolf(datasets.henon(10_000, random_state=3)[:, 0], dim=2)
     c, f = res.curve, res.fit
-    assert c.statistic == "sum" and c.steps[0] == 0 and c.log_divergence[0] == 0.0
-    assert np.all(np.diff(c.steps) == res.params["evolve"]) and c.steps.size == res.n_points + 1
-    assert f.chosen == "run" and f.range == (0, int(c.steps[-1])) and f.intercept == 0.0
+    assert c.aggregate == "sum" and c.steps[0] == 0 and c.log_divergence[0] == 0.0
+    assert np.all(np.diff(c.steps) == res.params["evolve"]) and c.steps.size == res.n_evolutions + 1
+    assert f.chosen == "run" and f.fit_range == (0, int(c.steps[-1])) and f.intercept == 0.0
     assert f.slope == pytest.approx(res.exponent_per_sample, rel=1e-12)
     assert c.log_divergence[-1] / c.time[-1] == pytest.approx(res.exponent, rel=1e-12)
     assert f.r2 > 0.99 and f.scaling_region  # a chaotic map stretches steadily

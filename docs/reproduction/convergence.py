@@ -80,7 +80,7 @@ def main(cache=None):
         defl = _deflection(x[:n], th[:n])
         rows.append(dict(revolutions=revs, samples=n, exponent=r["exponent"], ci95=r["ci95"],
                          divergence=r["divergence"], dim=dim, tau=r["params"]["tau"],
-                         statistic=r["params"].get("statistic"), nn_distance_m=nn,
+                         aggregate=r["params"].get("aggregate"), nn_distance_m=nn,
                          deflection_m=defl, room_nats=math.log(defl / nn), seconds=round(secs, 1),
                          warnings=[w[:200] for w in env.get("warnings", [])][:3]))
         print(json.dumps(rows[-1])[:300], flush=True)

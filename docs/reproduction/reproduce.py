@@ -123,8 +123,8 @@ def switches() -> None:
               f"{row.get('gt_exponent_nats_s')} ({time.perf_counter() - t0:.0f} s)", flush=True)
 
     with tempfile.TemporaryDirectory(prefix="switches-") as records:
-        settings = SweepSettings(revolutions=3000, min_revolutions=2000, rtol=1e-8, atol=1e-10,
-                                 delta0=1e-5, record_columns=COLUMNS, record_revolutions=1000,
+        settings = SweepSettings(renormalisations=3000, min_renormalisations=2000, rtol=1e-8,
+                                 atol=1e-10, delta0=1e-5, record_columns=COLUMNS, record_revolutions=1000,
                                  records_dir=records)
         rows = sweep(points, out, settings, progress=progress)
         for row in rows:
@@ -140,7 +140,7 @@ def switches() -> None:
 
 def analyse_record(csv_path: str, column: str, method: str, surrogates: int = 0) -> dict:
     """Columns ``<column>_<method>_*`` from ``nolds-sc lyap --json`` on a record (the --json
-    envelope, schema 1, docs/cli.md): exponent, interval, embedding, verdict, warnings."""
+    envelope, schema 2, docs/cli.md): exponent, interval, embedding, verdict, warnings."""
     import subprocess
 
     pre = f"{column}_{method}_"
@@ -483,6 +483,12 @@ FULL_POINTS = (("aluminum", 30.0), ("steel", 35.0))
 FULL_REVOLUTIONS = 400
 
 
+def _renormalisations(settings: dict) -> int:
+    """The renormalisations of a stored run (``revolutions`` in the rows written before the
+    schema-2 renames, nolds_sc.renames)."""
+    return settings.get("renormalisations", settings.get("revolutions"))
+
+
 def spectrum() -> None:
     """sim.lyapunov_spectrum at the six points (k = SPECTRUM_K) and k = 14 at FULL_POINTS,
     and sim.lyapunov with the same revolutions at the six points (the leading exponent on
@@ -500,21 +506,22 @@ def spectrum() -> None:
     jobs += [(m, w, 0, SPECTRUM_REVOLUTIONS) for m in MATERIALS for w in OMEGAS]  # 0: lyapunov
     for material, omega, k, revs in jobs:
         if any(d["params"]["material"] == material and d["params"]["omega0_rad_s"] == omega
-               and d.get("k", 0) == k and d["settings"]["revolutions"] == revs for d in done):
+               and d.get("k", 0) == k and _renormalisations(d["settings"]) == revs
+               for d in done):
             continue
         p = sim.preset(material, omega)
         if k == 0:
-            res = sim.lyapunov(p, revolutions=revs)
+            res = sim.lyapunov(p, renormalisations=revs)
             row = res.to_dict()
             row["k"] = 0
             row["command"] = (f"sc-sim lyap --material {material} --omega0 {omega:g} "
-                              f"--revolutions {revs} --json")
+                              f"--renormalisations {revs} --json")
             msg = f"lambda1 {res.exponent:.3f} +- {res.stderr:.3f}"
         else:
-            res = sim.lyapunov_spectrum(p, k, revolutions=revs)
+            res = sim.lyapunov_spectrum(p, k=k, renormalisations=revs)
             row = res.to_dict()
             row["command"] = (f"sc-sim lyap --material {material} --omega0 {omega:g} "
-                              f"--spectrum {k} --revolutions {revs} --json")
+                              f"--spectrum {k} --renormalisations {revs} --json")
             msg = f"lambda1 {res.exponents[0]:.3f}, KY {res.kaplan_yorke:.3f}"
         done.append(row)
         _write_json("spectrum.json", done)

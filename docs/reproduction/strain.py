@@ -88,7 +88,7 @@ def _lyap(values, dt, label):
     ex = r.get("exponent")
     return dict(record=label, n=len(values), dt=dt, exponent=ex, ci95=r.get("ci95"),
                 divergence=r.get("divergence"), dim=r["params"].get("dim"),
-                tau=r["params"].get("tau"), statistic=r["params"].get("statistic"),
+                tau=r["params"].get("tau"), aggregate=r["params"].get("aggregate"),
                 noise=r["params"].get("noise_fraction"),
                 warnings=[w[:200] for w in env.get("warnings", [])][:3], seconds=round(secs, 1))
 

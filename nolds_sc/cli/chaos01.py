@@ -4,6 +4,7 @@ from __future__ import annotations
 import argparse
 import warnings
 
+from ..renames import deprecated_option
 from .args import _add_input, _add_output
 from .common import _fmt, _read
 from .output import _check_outputs, _emit, _render_fn, envelope
@@ -32,7 +33,9 @@ def register(sub) -> None:
     p.add_argument("--subsample", type=_subsample, default="check", metavar="K|check|auto",
                    help="use every K-th sample; check (default): every sample, warn if "
                         "oversampled; auto: subsample as the diagnosis suggests")
-    p.add_argument("--seed", type=int, default=0, help="seed of the frequencies (default 0)")
+    p.add_argument("--random-state", type=int, default=0,
+                   help="seed of the frequencies (default 0)")
+    deprecated_option(p, "--seed", "--random-state", type=int)
     _add_output(p, "write a figure of K_c against c")
     p.set_defaults(func=_cmd_chaos01)
 
@@ -46,7 +49,7 @@ def _cmd_chaos01(args) -> int:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", EstimateWarning)
         res = chaos01(ts.data, n_freq=args.n_freq, n_cut=args.n_cut, subsample=args.subsample,
-                      random_state=args.seed)
+                      random_state=args.random_state)
     payload = envelope(args, ts, res, warnings=list(ts.notes) + list(res.warnings))
     verdict = "chaotic" if res.K > 0.9 else "regular" if res.K < 0.1 else "undecided"
     lines = [f"0-1 test for chaos of column {ts.columns[0]!r} in {ts.path}",

@@ -8,6 +8,7 @@ import argparse
 import math
 import warnings
 
+from ..renames import deprecated_option
 from .args import _add_embedding, _add_input, _add_output
 from .common import _read
 from .output import _check_outputs, _emit, _render_fn, envelope
@@ -55,9 +56,10 @@ def register(sub) -> None:
                         "(default) or the Takens-Theiler maximum-likelihood estimate")
     p.add_argument("--metric", choices=("euclidean", "chebyshev"), default="euclidean",
                    help="distance between delay vectors: euclidean (default) or chebyshev (maximum norm)")
-    p.add_argument("--n-ref", type=int, default=None, metavar="N",
+    p.add_argument("--n-references", type=int, default=None, metavar="N",
                    help="reference points (default: all, or a seeded random subset that keeps the "
                         "pair counts near 1e7 per dimension)")
+    deprecated_option(p, "--n-ref", "--n-references", type=int)
     _add_output(p, "write a figure of the local slopes d ln C / d ln r with the fits")
     p.set_defaults(func=_cmd_corrdim)
 
@@ -76,7 +78,7 @@ def _cmd_corrdim(args) -> int:
         warnings.simplefilter("ignore", EstimateWarning)
         res = correlation_dimension(ts.data, dims=args.dims, tau=args.tau, theiler=args.theiler,
                                     dt=ts.dt, method=args.method, metric=args.metric,
-                                    n_ref=args.n_ref)
+                                    n_references=args.n_references)
     payload = envelope(args, ts, res, warnings=list(ts.notes) + list(res.warnings))
     pr = res.params
     auto = set(pr["auto"])
@@ -84,7 +86,7 @@ def _cmd_corrdim(args) -> int:
     lines = [f"Correlation dimension of column {ts.columns[0]!r} in {ts.path} ({name}; dims "
              f"{', '.join(map(str, pr['dims']))}; tau={pr['tau']}{' (auto)' if 'tau' in auto else ''}, "
              f"theiler={pr['theiler']}{' (auto)' if 'theiler' in auto else ''}; "
-             f"{res.n_ref:,} reference points)"]
+             f"{res.n_references:,} reference points)"]
     if math.isfinite(res.dimension):
         lo, hi = res.ci95
         lines.append(f"  dimension  {_f(res.dimension)}  95 % [{_f(lo)}, {_f(hi)}]  saturates from "

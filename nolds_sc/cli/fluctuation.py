@@ -66,7 +66,7 @@ def _cmd_fluctuation(args) -> int:
     what = "Hurst exponent (R/S)" if key == "hurst" else f"DFA-{res.params['order']} exponent"
     lines = [f"{what} of column {ts.columns[0]!r} in {ts.path}",
              f"  {label:<10} {_fmt(value)}   95 % interval [{_fmt(lo)}, {_fmt(hi)}]",
-             f"  fit        n = {f['range'][0]}..{f['range'][1]} samples ({f['chosen']}), "
+             f"  fit        n = {f['fit_range'][0]}..{f['fit_range'][1]} samples ({f['chosen']}), "
              f"{f['n_scales']} scales, r2 {_fmt(f['r2'])}, halves {_fmt(f['halves'][0], 3)} / "
              f"{_fmt(f['halves'][1], 3)}"]
     lines += [f"  warning    {w}" for w in payload["warnings"]]

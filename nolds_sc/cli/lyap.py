@@ -46,8 +46,8 @@ def _lyap_text(res, ts, emb, extra=(), surr_line=None) -> str:
     else:
         lines.append("  exponent   none: the divergence curve has no scaling region "
                      f"({res.divergence} divergence); see the warnings")
-    if res.fit.range is not None:
-        a, b = res.fit.range
+    if res.fit.fit_range is not None:
+        a, b = res.fit.fit_range
         lines.append(f"  fit        k = {a}..{b} (t = {_fmt(a * p['dt'])}..{_fmt(b * p['dt'])}), "
                      f"r2 = {res.fit.r2:.4f}, chosen {res.fit.chosen}, "
                      f"scaling region {'yes' if res.fit.scaling_region else 'NO'}")
@@ -60,10 +60,10 @@ def _lyap_text(res, ts, emb, extra=(), surr_line=None) -> str:
                  f"dt={_fmt(p['dt'], 6)} ({ts.dt_source}) max_steps={p['max_steps']}{tag('max_steps')} "
                  f"metric={p['metric']}")
     if "subsample" in p:  # Rosenstein: how ln d is averaged, where neighbours are followed from
-        lines.append(f"  curve      {p['statistic']} of ln d{tag('statistic')}; neighbours followed "
+        lines.append(f"  curve      {p['aggregate']} of ln d{tag('aggregate')}; neighbours followed "
                      f"from {'their closest approach' if p['subsample'] else 'the nearest sample'}"
                      f"{tag('subsample')}")
-    lines.append(f"  points     {res.n_points:,} reference points from {res.n_samples:,} samples")
+    lines.append(f"  points     {res.n_references:,} reference points from {res.n_samples:,} samples")
     for r in res.by_radius:
         lines.append(f"  radius     {r['radius']:.4g}: {_fmt(r['exponent'])} per time unit"
                      f"{'' if r['scaling_region'] else ' (no scaling region)'}")
@@ -87,7 +87,7 @@ def _cmd_lyap(args) -> int:
 
     _check_outputs(args, [args.file])
     options = {}  # Rosenstein's own switches
-    for opt in ("statistic", "subsample"):
+    for opt in ("aggregate", "subsample"):
         if getattr(args, opt) != "auto":
             if args.method != "rosenstein":
                 raise CLIError(f"--{opt} applies to --method rosenstein only, not "
@@ -317,7 +317,7 @@ def _cmd_wolf(args, ts) -> int:
     else:
         lines.append("  exponent   none: no exponential divergence or too short a record (see the "
                      "warnings)")
-    lines.append(f"  steps      {res.n_points:,} evolutions of {p['evolve']} samples: "
+    lines.append(f"  steps      {res.n_evolutions:,} evolutions of {p['evolve']} samples: "
                  f"{res.n_replacements:,} replaced, {res.n_kept:,} kept, {res.n_failed:,} failed; "
                  f"memory {res.memory:.2f}")
     lines.append(f"  fit        cumulative stretching over the run (t = 0..{_fmt(res.curve.time[-1])}): "

@@ -9,6 +9,7 @@ import os
 import tempfile
 
 from ..atomic import write_all
+from ..renames import SCHEMA
 from .common import CLIError, _column_param
 from .interrupts import check_interrupt as _check_interrupt
 
@@ -16,7 +17,7 @@ from .interrupts import check_interrupt as _check_interrupt
 def _curve_csv(res) -> bytes:
     buf = _io.StringIO()
     buf.write("k,t,log_divergence,n_pairs,in_fit\n")
-    a, b = res.fit.range if res.fit.range is not None else (-1, -2)
+    a, b = res.fit.fit_range if res.fit.fit_range is not None else (-1, -2)
     c = res.curve
     for k, t, y, n in zip(c.steps, c.time, c.log_divergence, c.counts):
         ys = "" if not math.isfinite(y) else repr(float(y))
@@ -149,7 +150,7 @@ def _check_outputs(args, inputs):
 
 #: The version of the --json envelope (docs/cli.md). Raise it when a key of the envelope changes
 #: meaning or goes away; a new key inside `result` or `selection` does not change it.
-JSON_SCHEMA = 1
+JSON_SCHEMA = SCHEMA
 
 #: The keys of every command's --json object, in order.
 ENVELOPE_KEYS = ("schema", "command", "file", "column", "selection", "result", "checks",

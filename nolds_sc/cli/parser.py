@@ -4,6 +4,7 @@ from __future__ import annotations
 import argparse
 import importlib
 
+from ..renames import deprecated_option
 from .args import (_add_batch, _add_embedding, _add_input, _add_output, _column, _fit_range,
                    _int_at_least, _positive_float)
 # the commands by module attribute, looked up each time the parser is built (a test or a
@@ -79,13 +80,14 @@ def _add_lyap(sub) -> None:
                         "evolution time with replacement, the paper's method) or consensus "
                         "(Rosenstein, Kantz and the spectrum's lambda_1, checked one dimension "
                         "higher too: a number only where they agree; see docs/validation.md)")
-    p.add_argument("--statistic", choices=("auto", "mean", "median"), default="auto",
+    p.add_argument("--aggregate", choices=("auto", "mean", "median"), default="auto",
                    help="Rosenstein: the curve as the mean of ln d (Rosenstein 1993, nolds, "
                         "TISEAN) or its median (not bent by the pairs that saturate first); "
                         "auto (default): the mean, or the median on a noisy record (noise "
                         "estimate at least 1 %%) with at least 500 reference points per Theiler "
                         "window; a mean curve whose straight part lies within the embedding "
                         "window is tried again as the median")
+    deprecated_option(p, "--statistic", "--aggregate", choices=("auto", "mean", "median"))
     p.add_argument("--subsample", choices=("auto", "on", "off"), default="auto",
                    help="Rosenstein: follow each neighbour from its closest approach between "
                         "samples (on) or from the nearest sample (off, as nolds and TISEAN); "

@@ -45,8 +45,8 @@ def no_compute(monkeypatch):
 
 
 RUN = ["run", "--t-end", "0.3", "--transient", "0.1", "--quiet"]
-LYAP = ["lyap", "--revolutions", "12", "--transient-revolutions", "2", "--quiet"]
-SWEEP = ["sweep", "--revolutions", "30", "--min-revolutions", "20", "--transient-revolutions",
+LYAP = ["lyap", "--renormalisations", "12", "--transient-revolutions", "2", "--quiet"]
+SWEEP = ["sweep", "--renormalisations", "30", "--min-renormalisations", "20", "--transient-revolutions",
          "2", "--workers", "1", "--quiet"]
 
 # (id, argv with {out} = an output path in tmp_path, {dir} = tmp_path, {ro} = an unwritable
@@ -87,14 +87,14 @@ CASES = [
     ("grid bad material", SWEEP + ["-o", "{out}", "--grid", "material=gold"],
      r"unknown material 'gold'"),
     ("grid impossible value", SWEEP + ["-o", "{out}", "--grid", "e=0.5,1.5"], r"e_restitution"),
-    # sweep settings (a bad --min-revolutions was a failed point, exit 1)
-    ("sweep --min-revolutions 5", SWEEP + ["-o", "{out}", "--min-revolutions", "5"],
-     r"--min-revolutions 5: need an integer >= 20"),
-    ("sweep --min > --revolutions", ["sweep", "--revolutions", "30", "--min-revolutions", "40",
+    # sweep settings (a bad --min-renormalisations was a failed point, exit 1)
+    ("sweep --min-renormalisations 5", SWEEP + ["-o", "{out}", "--min-renormalisations", "5"],
+     r"--min-renormalisations 5: need an integer >= 20"),
+    ("sweep --min > --revolutions", ["sweep", "--renormalisations", "30", "--min-renormalisations", "40",
                                      "-o", "{out}", "--quiet"],
-     r"--min-revolutions 40 exceeds --revolutions 30"),
-    ("sweep --revolutions 10", ["sweep", "--revolutions", "10", "-o", "{out}", "--quiet"],
-     r"--revolutions 10: need an integer >= 20"),
+     r"--min-renormalisations 40 exceeds --renormalisations 30"),
+    ("sweep --renormalisations 10", ["sweep", "--renormalisations", "10", "-o", "{out}", "--quiet"],
+     r"--renormalisations 10: need an integer >= 20"),
     ("sweep --target-spread 2", SWEEP + ["-o", "{out}", "--target-spread", "2"],
      r"--target-spread 2.0: need a fraction below 1"),
     ("sweep --delta0 1", SWEEP + ["-o", "{out}", "--delta0", "1"], r"--delta0 1.0: need 0 < delta0"),
@@ -127,7 +127,7 @@ CASES = [
      r"misses the rod"),
     ("run --E -1", RUN + ["-o", "{out}", "--E", "-1"], r"E_Pa"),
     ("lyap --rho 0", LYAP + ["--rho", "0"], r"rho_kg_m3"),
-    ("lyap --revolutions 5", LYAP + ["--revolutions", "5"], r"--revolutions 5: need an integer >= 10"),
+    ("lyap --renormalisations 5", LYAP + ["--renormalisations", "5"], r"--renormalisations 5: need an integer >= 10"),
     ("lyap --delta0 1", LYAP + ["--delta0", "1"], r"delta0"),
     ("lyap --reimpact", LYAP + ["--reimpact"], r"--reimpact does not apply"),
     ("bad --material", RUN + ["-o", "{out}", "--material", "gold"], r"invalid choice: 'gold'"),
@@ -182,7 +182,7 @@ def test_run_with_E_and_rho(tmp_path, capsys):
 
 def test_lyap_json_reports_the_given_E(capsys):
     assert main(["lyap", "--material", "steel", "--E", "190e9", "--rho", "7800",
-                 "--revolutions", "12", "--transient-revolutions", "2", "--json", "--quiet"]) == 0
+                 "--renormalisations", "12", "--transient-revolutions", "2", "--json", "--quiet"]) == 0
     d = json.loads(capsys.readouterr().out)
     assert d["params"]["E_Pa"] == 190e9 and d["params"]["rho_kg_m3"] == 7800.0
 
@@ -277,14 +277,14 @@ def test_signal_stops_a_sweep_and_its_workers(tmp_path, sig, code, word):
 
     out = tmp_path / "s.csv"
     journal = tmp_path / "s.csv.journal.jsonl"
-    settings = SweepSettings(revolutions=100000, min_revolutions=100000, transient_revolutions=2)
+    settings = SweepSettings(renormalisations=100000, min_renormalisations=100000, transient_revolutions=2)
     # one point finished by an earlier run: the journal must keep it
     done = {"key": point_key({"material": "aluminum", "omega0_rad_s": 25.0}, settings),
             "material": "aluminum", "omega0_rad_s": 25.0, "status": "ok", "error": "",
             "gt_exponent_nats_s": 1.0}
     journal.write_text(json.dumps(done) + "\n")
     cmd = [sys.executable, "-c", "import sys; from sim.cli import main; sys.exit(main())",
-           "sweep", "--grid", "omega0=25,30,35", "--revolutions", "100000", "--min-revolutions",
+           "sweep", "--grid", "omega0=25,30,35", "--renormalisations", "100000", "--min-renormalisations",
            "100000", "--transient-revolutions", "2", "--workers", "2", "-o", str(out), "--quiet"]
     proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             text=True)

@@ -8,7 +8,7 @@ import sim
 
 
 def test_lyapunov_units_and_curve():
-    r = sim.lyapunov(sim.aluminum(30.0), revolutions=40, transient_revolutions=5)
+    r = sim.lyapunov(sim.aluminum(30.0), renormalisations=40, transient_revolutions=5)
     assert r.exponent_bits == pytest.approx(r.exponent / math.log(2))
     assert r.exponent_per_revolution == pytest.approx(r.exponent * r.mean_revolution_s)
     # mean revolution within 20 % of the nominal 2 pi/omega0 (the motor holds the speed)
@@ -29,14 +29,14 @@ def test_lyapunov_units_and_curve():
 def test_crank_schedule_is_not_chaotic():
     # spec 6: schedule B phase-locks onto a periodic soft-impact orbit (no chaos); its
     # exponent is ~0 (flow direction), far below the clock schedule's positive exponent
-    r = sim.lyapunov(sim.aluminum(30.0, schedule="crank"), revolutions=60,
+    r = sim.lyapunov(sim.aluminum(30.0, schedule="crank"), renormalisations=60,
                      transient_revolutions=20)
     assert abs(r.exponent) < 0.3
 
 
 def test_lyapunov_rejects_reimpacts():
     with pytest.raises(ValueError, match="allow_reimpact"):
-        sim.lyapunov(sim.aluminum(allow_reimpact=True), revolutions=20)
+        sim.lyapunov(sim.aluminum(allow_reimpact=True), renormalisations=20)
 
 
 def test_stretches_do_not_depend_on_delta0_in_the_linear_regime():
@@ -45,8 +45,8 @@ def test_stretches_do_not_depend_on_delta0_in_the_linear_regime():
     # 16 renormalisations); integrator noise (a few 1e-8 per revolution at rtol 1e-9) would make
     # them differ by O(1) at delta0 = 1e-8, which is why the default is 1e-6.
     p = sim.aluminum(30.0)
-    a = sim.lyapunov(p, revolutions=22, transient_revolutions=20, delta0=1e-6, discard=10)
-    b = sim.lyapunov(p, revolutions=22, transient_revolutions=20, delta0=1e-5, discard=10)
+    a = sim.lyapunov(p, renormalisations=22, transient_revolutions=20, delta0=1e-6, discard=10)
+    b = sim.lyapunov(p, renormalisations=22, transient_revolutions=20, delta0=1e-5, discard=10)
     np.testing.assert_allclose(a.log_stretch[:10], b.log_stretch[:10], atol=0.05)
 
 
@@ -57,7 +57,7 @@ def test_sweep_tolerances_keep_the_stretches_of_the_default_ones():
     # delta0 = 1e-5 and 1e-4 give the same stretches, so 1e-5 is neither noise- nor
     # nonlinearity-dominated at rtol 1e-8.
     p = sim.aluminum(30.0)
-    kw = dict(revolutions=22, transient_revolutions=20, discard=10, rtol=1e-8, atol=1e-10)
+    kw = dict(renormalisations=22, transient_revolutions=20, discard=10, rtol=1e-8, atol=1e-10)
     a = sim.lyapunov(p, delta0=1e-5, **kw)
     b = sim.lyapunov(p, delta0=1e-4, **kw)
     np.testing.assert_allclose(a.log_stretch[:10], b.log_stretch[:10], atol=0.05)
@@ -65,13 +65,13 @@ def test_sweep_tolerances_keep_the_stretches_of_the_default_ones():
 
 def test_target_spread_stops_early_and_reports_it():
     p = sim.steel(30.0)
-    r = sim.lyapunov(p, revolutions=400, min_revolutions=100, target_spread=0.99,
+    r = sim.lyapunov(p, renormalisations=400, min_renormalisations=100, target_spread=0.99,
                      transient_revolutions=5)
-    # checked every 100 renormalisations from min_revolutions on: stops at the first check
+    # checked every 100 renormalisations from min_renormalisations on: stops at the first check
     # whose spread is within the (loose) target
     assert r.n_renormalisations + r.settings["discard"] + r.skipped in (100, 200, 300)
     assert r.converged == (r.spread <= 0.99 * abs(r.exponent))
     assert r.converged
     assert r.settings["target_spread"] == 0.99
     with pytest.raises(ValueError, match="target_spread"):
-        sim.lyapunov(p, revolutions=40, target_spread=1.5)
+        sim.lyapunov(p, renormalisations=40, target_spread=1.5)

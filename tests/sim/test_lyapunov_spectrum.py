@@ -21,8 +21,8 @@ from sim.spectrum import (_mgs, flow_divergence, kaplan_yorke, ln_det_impact,
 
 def test_k1_without_substeps_is_sim_lyapunov_exactly():
     p = sim.aluminum(30.0)
-    a = sim.lyapunov(p, revolutions=30, transient_revolutions=5)
-    b = lyapunov_spectrum(p, 1, revolutions=30, transient_revolutions=5, substeps=1)
+    a = sim.lyapunov(p, renormalisations=30, transient_revolutions=5)
+    b = lyapunov_spectrum(p, k=1, renormalisations=30, transient_revolutions=5, substeps=1)
     # same calls in the same order: the same floating-point numbers
     assert b.exponents[0] == a.exponent
     np.testing.assert_array_equal(b.running[:, 0], a.running)
@@ -201,7 +201,7 @@ def test_sum_of_all_14_exponents_equals_the_contraction_along_the_reference():
     # between renormalisations); these settings (10 revolutions): -330.10 against -330.95;
     # 400 revolutions: -334.27 against -334.32, and steel 35 rad/s -128.21 against -128.81.
     # Tolerance 1 %: a few times the measured discrepancy, 1/17 of the failure at 5.
-    r = lyapunov_spectrum(sim.aluminum(30.0), 14, revolutions=10, transient_revolutions=2)
+    r = lyapunov_spectrum(sim.aluminum(30.0), k=14, renormalisations=10, transient_revolutions=2)
     assert r.k == 14 and r.exponents.shape == (14,)
     assert r.contraction_rate < -50  # strongly dissipative (motor slope, e = 0.5)
     assert r.sum_exponents == pytest.approx(r.contraction_rate, rel=0.01)
@@ -222,7 +222,7 @@ def test_sum_of_all_14_exponents_equals_the_contraction_along_the_reference():
 def test_too_few_renormalisations_miss_the_contraction():
     # the negative control of the test above: with 5 renormalisations per revolution the sum
     # of exponents misses the contraction by more than 5 %
-    r = lyapunov_spectrum(sim.aluminum(30.0), 14, revolutions=10, transient_revolutions=2,
+    r = lyapunov_spectrum(sim.aluminum(30.0), k=14, renormalisations=10, transient_revolutions=2,
                           substeps=5)
     assert abs(r.sum_exponents - r.contraction_rate) > 0.05 * abs(r.contraction_rate)
 
@@ -232,8 +232,8 @@ def test_leading_exponent_agrees_with_sim_lyapunov():
     # k = 3 with the default renormalisation between impacts: lambda1 within 3 combined
     # standard errors of sim.lyapunov on the same settings
     p = sim.steel(30.0)
-    a = sim.lyapunov(p, revolutions=300)
-    b = lyapunov_spectrum(p, 3, revolutions=300)
+    a = sim.lyapunov(p, renormalisations=300)
+    b = lyapunov_spectrum(p, k=3, renormalisations=300)
     se = math.hypot(a.stderr, b.stderr[0])
     assert abs(b.exponents[0] - a.exponent) < 3 * se
 
@@ -243,31 +243,31 @@ def test_leading_exponent_agrees_with_sim_lyapunov():
 def test_rejects_bad_settings():
     p = sim.aluminum(30.0)
     with pytest.raises(ValueError, match="k = 15"):
-        lyapunov_spectrum(p, 15)
+        lyapunov_spectrum(p, k=15)
     with pytest.raises(ValueError, match="k = 0"):
-        lyapunov_spectrum(p, 0)
+        lyapunov_spectrum(p, k=0)
     with pytest.raises(ValueError, match="clock schedule"):
-        lyapunov_spectrum(sim.aluminum(30.0, schedule="crank"), 2)
+        lyapunov_spectrum(sim.aluminum(30.0, schedule="crank"), k=2)
     with pytest.raises(ValueError, match="allow_reimpact"):
-        lyapunov_spectrum(sim.aluminum(allow_reimpact=True), 2)
+        lyapunov_spectrum(sim.aluminum(allow_reimpact=True), k=2)
     with pytest.raises(ValueError, match="substeps"):
-        lyapunov_spectrum(p, 2, substeps=0)
+        lyapunov_spectrum(p, k=2, substeps=0)
 
 
 def test_cli_spectrum_json_and_text(capsys, tmp_path):
     curve = tmp_path / "c.csv"
     rc = main(["lyap", "--material", "steel", "--omega0", "30", "--spectrum", "2",
-               "--revolutions", "10", "--transient-revolutions", "2", "--json", "--quiet",
+               "--renormalisations", "10", "--transient-revolutions", "2", "--json", "--quiet",
                "--curve", str(curve)])
     assert rc == 0
     d = json.loads(capsys.readouterr().out)
     assert d["k"] == 2 and len(d["exponents"]) == 2 and len(d["stderr"]) == 2
-    assert d["settings"]["revolutions"] == 10
+    assert d["settings"]["renormalisations"] == 10
     assert "kaplan_yorke" in d and "contraction_rate" in d
     lines = curve.read_text().splitlines()
     assert lines[0] == "t_s,running_lambda1_nats_s,running_lambda2_nats_s"
     assert len(lines) == 1 + d["n_renormalisations"]
-    rc = main(["lyap", "--spectrum", "1", "--revolutions", "10", "--transient-revolutions",
+    rc = main(["lyap", "--spectrum", "1", "--renormalisations", "10", "--transient-revolutions",
                "2", "--quiet"])
     out = capsys.readouterr().out
     assert rc == 0 and "lambda1" in out and "Kaplan-Yorke dimension" in out
@@ -275,6 +275,6 @@ def test_cli_spectrum_json_and_text(capsys, tmp_path):
 
 @pytest.mark.parametrize("k", ["0", "15"])
 def test_cli_spectrum_out_of_range_exits_2(k, capsys):
-    assert main(["lyap", "--spectrum", k, "--revolutions", "10"]) == 2
+    assert main(["lyap", "--spectrum", k, "--renormalisations", "10"]) == 2
     err = capsys.readouterr().err
     assert f"--spectrum {k}" in err and "[1, 14]" in err and "Traceback" not in err

@@ -10,7 +10,7 @@ import pytest
 
 from sim import sweep as sw
 
-FAST = sw.SweepSettings(revolutions=30, min_revolutions=20, transient_revolutions=2)
+FAST = sw.SweepSettings(renormalisations=30, min_renormalisations=20, transient_revolutions=2)
 
 
 def test_expand_grid_is_the_cartesian_product_with_canonical_names():
@@ -29,9 +29,9 @@ def test_point_key_depends_on_parameters_and_ground_truth_settings_only():
     k = sw.point_key(p, FAST)
     assert k == sw.point_key({"omega0_rad_s": 30.0, "material": "steel"}, FAST)
     assert k != sw.point_key({"material": "steel", "omega0": 31.0}, FAST)
-    assert k != sw.point_key(p, sw.SweepSettings(revolutions=31, min_revolutions=20,
+    assert k != sw.point_key(p, sw.SweepSettings(renormalisations=31, min_renormalisations=20,
                                                  transient_revolutions=2))
-    assert k == sw.point_key(p, sw.SweepSettings(revolutions=30, min_revolutions=20,
+    assert k == sw.point_key(p, sw.SweepSettings(renormalisations=30, min_renormalisations=20,
                                                  transient_revolutions=2, records_dir="/tmp"))
 
 
@@ -108,8 +108,8 @@ def test_cli_sweep_writes_the_table_and_the_figure(tmp_path):
     from sim.cli import main
 
     out, png = tmp_path / "s.csv", tmp_path / "s.png"
-    rc = main(["sweep", "--grid", "omega0=25:35:2", "--revolutions", "30",
-               "--min-revolutions", "20", "--transient-revolutions", "2", "--workers", "1",
+    rc = main(["sweep", "--grid", "omega0=25:35:2", "--renormalisations", "30",
+               "--min-renormalisations", "20", "--transient-revolutions", "2", "--workers", "1",
                "--quiet", "-o", str(out), "--plot", str(png)])
     assert rc == 0
     rows = sw.read_table(str(out))
@@ -173,7 +173,7 @@ def test_records_are_written_for_the_analysis_outside_sim(tmp_path):
     `nolds-sc lyap 'DIR/*.csv' --table` (or the reproduction script) analyses them."""
     import csv
 
-    settings = sw.SweepSettings(revolutions=30, min_revolutions=20, transient_revolutions=2,
+    settings = sw.SweepSettings(renormalisations=30, min_renormalisations=20, transient_revolutions=2,
                                 record_columns=("x_c5_m", "y_c5_m"), record_revolutions=2,
                                 records_dir=str(tmp_path))
     rows = sw.sweep([{"material": "aluminum", "omega0": 30.0}], str(tmp_path / "t.csv"), settings,
