@@ -13,7 +13,7 @@ Run by hand (2 worker processes; the machine has 2 cores):
                                                   # only the records whose embedding changed (~14 min)
     python benchmarks/bench_corpus.py rerun --noise-below 0.01 --lengths 10000 40000
                                                   # after a change that acts only on records with a
-                                                  # noise estimate below 1 % (Rosenstein's statistic)
+                                                  # noise estimate below 1 % (Rosenstein's aggregate)
     python benchmarks/bench_corpus.py rerun --errors
                                                   # after a change that acts only where an
                                                   # estimator raised (a row "error")
@@ -299,7 +299,7 @@ def cmd_rerun(args):
         print(f"{len(changed)} of {len(stored)} records have a row that raised", flush=True)
     elif args.noise_below is not None:
         # a change that acts only on records whose noise estimate is below a level (Rosenstein's
-        # statistic="auto"): the estimate stored with the rows is the one the estimators compute
+        # aggregate="auto"): the estimate stored with the rows is the one the estimators compute
         est = {(r["system"], r["n"], r["spp"], r["noise"], r["seed"]): r["noise_est"] for r in rows}
         changed = [k for k in sorted(stored) if not est[k] >= args.noise_below]
         print(f"{len(changed)} of {len(stored)} records have a noise estimate below "

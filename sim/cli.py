@@ -333,6 +333,12 @@ def _build() -> argparse.ArgumentParser:
     ly.add_argument("--curve", default=None, metavar="PATH",
                     help="write the convergence curve (running estimate) as CSV")
     ly.set_defaults(func=_cmd_lyap)
+    _add_sweep_parser(sub)
+    return ap
+
+
+def _add_sweep_parser(sub) -> None:
+    """The ``sc-sim sweep`` subcommand and its options."""
     sw = sub.add_parser(
         "sweep", help="ground truth (and estimates from the records) over a parameter grid",
         description="Run sim.lyapunov (and optionally nolds-sc on each point's record) over a "
@@ -388,7 +394,6 @@ def _build() -> argparse.ArgumentParser:
     for gone in ("--analyze", "--analyze-columns", "--surrogates"):
         sw.add_argument(gone, default=None, help=argparse.SUPPRESS)
     sw.set_defaults(func=_cmd_sweep)
-    return ap
 
 
 def main(argv=None) -> int:
