@@ -116,6 +116,12 @@ def check_tau(tau, channels: int):
 
     A sequence of equal delays, or of one delay for one channel, comes back as that int."""
     if np.ndim(tau) == 0:
+        if (isinstance(tau, numbers.Real) and not isinstance(tau, bool)
+                and not float(tau).is_integer()):
+            # the one trap of a nolds user: nolds' `tau` is the sampling interval (dt here)
+            raise TypeError(f"tau is the delay in samples, an integer; got {tau!r}. A sampling "
+                            f"interval goes in dt (dt={tau!r}): nolds' `tau` is what dt is here "
+                            "(docs/units.md)")
         return check_int(tau, "tau", minimum=1)
     taus = tuple(check_int(t, "tau", minimum=1) for t in np.asarray(tau, dtype=object).ravel())
     if len(taus) != channels:

@@ -146,6 +146,9 @@ CASES = [
     ("report --surrogates -1", ["report", OK, *X, "-o", "{out}/r", "--surrogates", "-1"], r"--surrogates: expected an integer >= 0", True),
     ("--dim 0", ["lyap", OK, *X, "--dim", "0"], r"--dim: expected an integer >= 1 or 'auto'", True),
     ("--tau 0", ["lyapspec", OK, *X, "--tau", "0"], r"--tau: expected an integer >= 1", True),
+    # nolds' tau is the sampling interval: the message says it goes in --dt
+    ("--tau 0.01 (nolds' tau)", ["lyap", OK, *X, "--tau", "0.01"],
+     r"--tau: expected a delay in samples .*a sampling interval goes in --dt 0.01", True),
     ("--theiler -1", ["lyap", OK, *X, "--theiler", "-1"], r"--theiler: expected an integer >= 0", True),
     ("--dim abc", ["lyap", OK, *X, "--dim", "abc"], r"expected an integer or 'auto', got 'abc'", True),
     ("--max-steps 1", ["lyap", OK, *X, "--max-steps", "1"], r"--max-steps: expected an integer >= 2", True),

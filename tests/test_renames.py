@@ -186,6 +186,15 @@ def test_take_renamed_on_its_own():
         take_renamed("f", {"zz": 1}, {"old": "new"}, new=(1, 1))
 
 
+def test_a_sampling_interval_passed_as_nolds_tau_is_pointed_to_dt(henon):
+    """nolds' `tau` is the sampling interval (docs/units.md): a non-integral tau here says
+    where it goes instead of only "must be an integer"."""
+    with pytest.raises(TypeError, match=r"tau is the delay in samples.*goes in dt \(dt=0.01\)"):
+        lyap_rosenstein(henon, dim=2, tau=0.01)
+    with pytest.raises(TypeError, match="tau must be an integer"):  # not a number at all
+        lyap_rosenstein(henon, dim=2, tau="a")
+
+
 # ---- the command line
 
 def test_old_options_still_work_with_a_note(capsys):

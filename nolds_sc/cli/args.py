@@ -75,10 +75,27 @@ def _add_input(p, many=False, several=False):
                    help="sampling interval in time units (default: from the time column, else 1)")
 
 
+def _auto_tau(text: str):
+    """--tau: a delay in samples or auto; a non-integral number is most likely a sampling
+    interval given as nolds' `tau`, and the message says where it goes."""
+    try:
+        return _auto_int(text, 1)
+    except argparse.ArgumentTypeError:
+        try:
+            value = float(text)
+        except ValueError:
+            value = None
+        if value is not None and value > 0 and not value.is_integer():
+            raise argparse.ArgumentTypeError(
+                f"expected a delay in samples (an integer) or 'auto', got {text!r}; a sampling "
+                f"interval goes in --dt {text} (nolds' `tau` is --dt here)") from None
+        raise
+
+
 def _auto_taus(text: str):
     """--tau of a command that embeds several channels: T, T1,T2,... (one per channel) or auto."""
     if "," not in text:
-        return _auto_int(text, 1)
+        return _auto_tau(text)
     parts = [_auto_int(t.strip(), 1) for t in text.split(",")]
     if None in parts:
         raise argparse.ArgumentTypeError(f"expected integers >= 1 (one per channel), got {text!r}")
@@ -100,7 +117,7 @@ def _add_embedding(p, names=("dim", "tau", "theiler"), several=False):
     minimum = {"dim": 1, "tau": 1, "theiler": 0}
     for name in names:
         metavar, text = helps[name]
-        kind = (_auto_taus if several and name == "tau"
+        kind = (_auto_taus if several and name == "tau" else _auto_tau if name == "tau"
                 else (lambda v, m=minimum[name]: _auto_int(v, m)))
         p.add_argument(f"--{name}", type=kind, default=None, metavar=metavar, help=text)
 
