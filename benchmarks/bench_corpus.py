@@ -14,6 +14,9 @@ Run by hand (2 worker processes; the machine has 2 cores):
     python benchmarks/bench_corpus.py rerun --noise-below 0.01 --lengths 10000 40000
                                                   # after a change that acts only on records with a
                                                   # noise estimate below 1 % (Rosenstein's aggregate)
+    python benchmarks/bench_corpus.py merge --from other.csv
+                                                  # add a run of the methods a condition lacked
+                                                  # (compared where the results hold a row)
     python benchmarks/bench_corpus.py rerun --errors
                                                   # after a change that acts only where an
                                                   # estimator raised (a row "error")
@@ -335,6 +338,59 @@ def cmd_rerun(args):
     print(f"{len(changed)} records re-run: {len(old)} rows kept, {len(new)} new -> {args.results}")
 
 
+def cmd_merge(args):
+    """Add the rows of another run (`--from`, e.g. the methods a condition lacked, run into a
+    file of their own) to the results: a (record, method) row the results lack is added; one
+    they hold is kept, and compared with the new run's: any difference in the estimate, the
+    interval or the verdict is listed (the same code on the same record must give the same
+    row, so a difference is drift)."""
+    rows = read_results(args.results)
+    new = read_results(args.source)
+
+    def key(r):
+        return (r["system"], r["n"], r["noise"], r["seed"], r["method"])
+
+    def differ(a, b, rtol):
+        if isinstance(a, float) and isinstance(b, float):
+            if math.isnan(a) or math.isnan(b):
+                return not (math.isnan(a) and math.isnan(b))
+            return abs(a - b) > rtol * max(abs(a), abs(b))
+        return a != b
+
+    have = {key(r): r for r in rows}
+    added, same, rounding, drift = [], 0, 0, []
+    fields = ("exponent", "lo", "hi", "divergence", "dim", "tau", "theiler")
+    for r in new:
+        old = have.get(key(r))
+        if old is None:
+            added.append(r)
+        elif not any(differ(old[f], r[f], 0.0) for f in fields):
+            same += 1
+        elif not any(differ(old[f], r[f], 1e-9) for f in fields):
+            rounding += 1  # the last digits of a floating-point sum (BLAS threads, order)
+        else:
+            drift.append((key(r), {f: (old[f], r[f]) for f in fields if differ(old[f], r[f], 1e-9)}))
+    print(f"{len(new)} rows in {args.source}: {len(added)} added; of those already held, {same} "
+          f"identical, {rounding} within 1e-9 relative (rounding), {len(drift)} different")
+    for k, d in drift:
+        print("  differs:", k, d)
+    if args.dry_run:
+        return
+    with open(args.results) as fh:
+        old_text = list(csv.DictReader(fh))
+    with open(args.source) as fh:
+        add_keys = {key(r) for r in added}
+        add_text = [r for r, parsed in zip(csv.DictReader(fh), new) if key(parsed) in add_keys]
+    tmp = Path(args.results).with_suffix(".tmp")
+    with open(tmp, "w", newline="") as fh:
+        w = csv.DictWriter(fh, FIELDS, extrasaction="ignore")
+        w.writeheader()
+        w.writerows(old_text)
+        w.writerows(add_text)
+    os.replace(tmp, args.results)
+    print(f"-> {args.results}: {len(old_text)} rows kept, {len(add_text)} added")
+
+
 def read_results(path=RESULTS):
     rows = []
     with open(path) as fh:
@@ -390,12 +446,17 @@ def main(argv=None):
     f.add_argument("--errors", action="store_true",
                    help="re-run the records with a row that raised (divergence 'error') instead "
                    "of those with a new embedding")
+    g = sub.add_parser("merge", help="add another run's rows (methods a condition lacked) to "
+                       "the results; rows already held are compared, not replaced")
+    g.add_argument("--results", default=str(RESULTS))
+    g.add_argument("--from", dest="source", required=True, help="the other run's table")
+    g.add_argument("--dry-run", action="store_true", help="compare and count, write nothing")
     args = ap.parse_args(argv)
     from benchmarks.corpus import page  # the tables and the page
 
     {"reference": cmd_reference, "run": cmd_run, "page": page.cmd_page,
      "calibrate": page.cmd_calibrate, "escapes": cmd_escapes, "annotate": cmd_annotate,
-     "rerun": cmd_rerun}[args.cmd](args)
+     "rerun": cmd_rerun, "merge": cmd_merge}[args.cmd](args)
 
 
 if __name__ == "__main__":
