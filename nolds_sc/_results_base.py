@@ -24,7 +24,8 @@ Subclasses declare fields and, where needed, `_int_arrays`, `_bool_arrays`, `_ro
 they write no __post_init__, to_dict or from_dict of their own unless a field needs more.
 A field renamed since schema 1 (`nolds_sc.renames`) is named in `_renamed` (old -> new):
 ``result.old`` still reads the field (with a DeprecationWarning) and ``from_dict`` accepts the
-old key.
+old key; keys renamed inside a dict field (``params``, a ``fit`` dict) are named in
+`_renamed_keys`, and ``from_dict`` renames them too.
 """
 from __future__ import annotations
 
@@ -116,6 +117,9 @@ class Result:
     _row_floats: tuple[str, ...] = ()
     #: old field name -> new (renamed since schema 1; see nolds_sc.renames)
     _renamed: dict[str, str] = {}
+    #: dict field -> {old key -> new key} inside it (``params``, a ``fit`` dict); the names
+    #: listed in ``params["auto"]`` are renamed with the keys
+    _renamed_keys: dict[str, dict[str, str]] = {}
 
     def __init_subclass__(cls, **kwargs):
         super().__init_subclass__(**kwargs)
@@ -174,8 +178,20 @@ class Result:
         fields they were renamed to)."""
         d = dict(d)
         for old, new in cls._renamed.items():
-            if old in d and new not in d:
-                d[new] = d.pop(old)
+            if old in d:
+                value = d.pop(old)
+                d.setdefault(new, value)
+        for name, keys in cls._renamed_keys.items():
+            inner = d.get(name)
+            if isinstance(inner, dict):
+                inner = dict(inner)
+                for old, new in keys.items():
+                    if old in inner:
+                        value = inner.pop(old)
+                        inner.setdefault(new, value)
+                if isinstance(inner.get("auto"), list):
+                    inner["auto"] = [keys.get(a, a) for a in inner["auto"]]
+                d[name] = inner
         for name, kind, nested, optional in cls._kinds():
             if name not in d or (d[name] is None and optional):
                 continue

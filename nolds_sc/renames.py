@@ -96,8 +96,9 @@ def take_renamed(fn: str, deprecated: dict, renames: dict[str, str], **given):
     wrapper's extra frame would shift). `renames` maps old names to new; `given` maps each new
     name to ``(value, default)``; an old keyword in `deprecated` replaces the default with a
     DeprecationWarning. Returns the new names' values, in `given`'s order (one value alone if
-    there is one). TypeError for an unknown keyword, or for an old and a new name given
-    together."""
+    there is one). TypeError for an unknown keyword, or for an old name given with the new one
+    set to another value than its default (the new one given at its default value cannot be
+    told from not given: the old one's value is taken)."""
     out = {}
     for new, (value, default) in given.items():
         olds = [o for o, n in renames.items() if n == new and o in deprecated]
@@ -157,6 +158,10 @@ class _DeprecatedOption(argparse.Action):
         super().__init__(option_strings, dest, **kwargs)
 
     def __call__(self, parser, namespace, values, option_string=None):
+        current, default = getattr(namespace, self.dest, None), parser.get_default(self.dest)
+        if current is not None and current != default and current != values:
+            parser.error(f"{option_string} is the old name of {self.new_option}; give only "
+                         f"{self.new_option}")
         print(f"{parser.prog}: note: {option_string} is now called {self.new_option}; the "
               "old name still works but will be removed", file=sys.stderr)
         setattr(namespace, self.dest, values)
@@ -164,7 +169,9 @@ class _DeprecatedOption(argparse.Action):
 
 def deprecated_option(parser, old: str, new: str, **kwargs) -> None:
     """Add `old` to `parser` as a hidden alias of the option `new` (same destination, same
-    `type`/`choices` given in kwargs); using it prints a note on stderr."""
+    `type`/`choices` given in kwargs); using it prints a note on stderr, and giving it after
+    `new` set to another value is a usage error (as take_renamed: `new` at its default, or
+    given after `old`, cannot be told apart from the alias alone)."""
     dest = new.lstrip("-").replace("-", "_")
     parser.add_argument(old, dest=dest, action=_DeprecatedOption, new_option=new,
                         help=argparse.SUPPRESS, default=argparse.SUPPRESS, **kwargs)

@@ -199,6 +199,7 @@ class LyapunovResult(Result):
 
     _row_floats = ("exponent", "ci95")  # of the by_radius rows
     _renamed = {"n_points": "n_references"}
+    _renamed_keys = {"params": {"statistic": "aggregate", "n_refs": "n_references"}}
 
     @property
     def ci95_per_sample(self) -> tuple[float, float]:
@@ -309,6 +310,7 @@ class WolfResult(Result):
     warnings: tuple[str, ...] = ()
 
     _renamed = {"n_points": "n_evolutions"}
+    _renamed_keys = {"params": {"n_candidates": "n_neighbors"}}
 
 
 @dataclass(frozen=True, slots=True, kw_only=True, eq=False, repr=False)

@@ -141,6 +141,7 @@ class CorrelationDimensionResult(Result):
 
     _int_arrays = ("dims", "plateau_dims", "pair_counts")
     _renamed = {"n_points": "n_samples", "n_ref": "n_references"}
+    _renamed_keys = {"params": {"n_ref": "n_references"}}
 
     def __repr__(self):  # the curves are (n_dims, n_radii) arrays: a summary, not 20k characters
         state = (f"{self.dimension:.4g} [{self.ci95[0]:.4g}, {self.ci95[1]:.4g}]"

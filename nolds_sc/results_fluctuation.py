@@ -31,7 +31,7 @@ _DOC_ATTRS = """
     n_windows : ndarray of int
         Windows behind each point.
     fit : dict
-        ``range`` (first and last n fitted), ``n_scales``, ``slope``, ``intercept``, ``r2``,
+        ``fit_range`` (first and last n fitted; schema 1: ``range``), ``n_scales``, ``slope``, ``intercept``, ``r2``,
         ``se`` (jackknife standard error of the slope), ``halves`` (slopes of the lower and
         upper halves of the range), ``chosen`` (``"auto"`` or ``"user"``).
     jackknife : ndarray
@@ -68,6 +68,7 @@ class HurstResult(Result):
     warnings: tuple[str, ...] = ()
 
     _int_arrays = ("scales", "n_windows")
+    _renamed_keys = {"fit": {"range": "fit_range"}}
 
 
 
@@ -94,3 +95,4 @@ class DFAResult(Result):
     warnings: tuple[str, ...] = ()
 
     _int_arrays = ("scales", "n_windows")
+    _renamed_keys = {"fit": {"range": "fit_range"}}

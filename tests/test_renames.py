@@ -20,11 +20,13 @@ import pytest
 
 import nolds_sc
 import sim
-from nolds_sc import (correlation_dimension, datasets, lyap_kantz, lyap_rosenstein, lyap_wolf)
+from nolds_sc import (correlation_dimension, datasets, fit_divergence, hurst_rs, lyap_kantz,
+                      lyap_rosenstein, lyap_wolf)
 from nolds_sc._results_base import _REGISTRY
 from nolds_sc.cli import main
 from nolds_sc.renames import RENAMED, SCHEMA, take_renamed
 from nolds_sc.results import LyapunovResult, WolfResult
+from nolds_sc.results_fluctuation import HurstResult
 from nolds_sc.results_corrdim import CorrelationDimensionResult
 from sim import sweep as sw
 from tests.package_modules import package_modules
@@ -121,14 +123,37 @@ def test_schema_1_results_are_read_back_as_the_same_objects(henon):
     old = _to_schema_1(d, {"n_references": "n_points"})
     old["fit"] = _to_schema_1(d["fit"], {"fit_range": "range"})
     old["curve"] = _to_schema_1(d["curve"], {"aggregate": "statistic"})
+    old["params"] = _to_schema_1(d["params"], {"aggregate": "statistic"})
+    old["params"]["auto"] = ["statistic" if a == "aggregate" else a for a in d["params"]["auto"]]
     assert "n_references" not in old and "range" in old["fit"]
+    assert "statistic" in old["params"] and "statistic" in old["params"]["auto"]
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # reading stored data is not deprecated use of code
-        _same(LyapunovResult.from_dict(old), res)
+        back = LyapunovResult.from_dict(old)
+    _same(back, res)
+    # refitting a result read back from schema 1 keeps its curve's aggregate
+    med = lyap_rosenstein(henon, dim=2, aggregate="median", n_boot=20, check_halves=False)
+    d = med.to_dict()
+    old = dict(d, params=_to_schema_1(d["params"], {"aggregate": "statistic"}))
+    assert fit_divergence(LyapunovResult.from_dict(old)).curve.aggregate == "median"
+    # both names in one dict (hand-edited): the new one wins, the old one is dropped
+    both = dict(res.to_dict(), n_points=-1)
+    assert LyapunovResult.from_dict(both).n_references == res.n_references
+
+    kz = lyap_kantz(henon, dim=2, n_boot=20, n_references=600)
+    d = kz.to_dict()
+    old = dict(d, params=_to_schema_1(d["params"], {"n_references": "n_refs"}))
+    _same(LyapunovResult.from_dict(old), kz)
+
+    h = hurst_rs(np.random.default_rng(0).normal(size=4096))
+    d = h.to_dict()
+    old = dict(d, fit=_to_schema_1(d["fit"], {"fit_range": "range"}))
+    _same(HurstResult.from_dict(old), h)
 
     wolf = lyap_wolf(henon, dim=2)
     d = wolf.to_dict()
     old = _to_schema_1(d, {"n_evolutions": "n_points"})
+    old["params"] = _to_schema_1(d["params"], {"n_neighbors": "n_candidates"})
     old["fit"] = _to_schema_1(d["fit"], {"fit_range": "range"})
     old["curve"] = _to_schema_1(d["curve"], {"aggregate": "statistic"})
     _same(WolfResult.from_dict(old), wolf)
@@ -136,6 +161,7 @@ def test_schema_1_results_are_read_back_as_the_same_objects(henon):
     cd = correlation_dimension(henon, dims=range(1, 4), n_references=500, n_boot=10)
     d = cd.to_dict()
     old = _to_schema_1(d, {"n_samples": "n_points", "n_references": "n_ref"})
+    old["params"] = _to_schema_1(d["params"], {"n_references": "n_ref"})
     old["fit"] = [_to_schema_1(f, {"fit_range": "range"}) for f in d["fit"]]
     _same(CorrelationDimensionResult.from_dict(old), cd)
 
@@ -207,6 +233,10 @@ def test_old_options_still_work_with_a_note(capsys):
     old = json.loads(out)
     assert old["schema"] == new["schema"] == SCHEMA == 2
     assert old["result"] == new["result"] and new["result"]["params"]["aggregate"] == "median"
+
+    # the old and the new name set to different values: a usage error, as in Python
+    assert main(base + ["--aggregate", "mean", "--statistic", "median"]) == 2
+    assert "give only --aggregate" in capsys.readouterr().err
 
     assert main(["chaos01", HENON, "--seed", "3", "--json"]) == 0
     out, err = capsys.readouterr()

@@ -31,7 +31,8 @@ def _lyap_row(path, env) -> dict:
            "exponent_per_sample": r.get("exponent_per_sample"), "dim": emb.get("dim"),
            "tau": _tau_text(emb.get("tau")), "theiler": emb.get("theiler"), "dt": sel.get("dt"),
            "divergence": curve.get("divergence"), "r2": (curve.get("fit") or {}).get("r2"),
-           "n_references": curve.get("n_references"), "n_warnings": len(env["warnings"]),
+           "n_references": curve.get("n_references"), "n_evolutions": curve.get("n_evolutions"),
+           "n_warnings": len(env["warnings"]),
            "warnings": " | ".join(env["warnings"])}
     if "surrogates" in env["checks"]:
         row["surrogate_p"] = env["checks"]["surrogates"]["p_value"]

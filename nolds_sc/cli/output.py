@@ -148,8 +148,9 @@ def _check_outputs(args, inputs):
                                "give each output its own path")
 
 
-#: The version of the --json envelope (docs/cli.md). Raise it when a key of the envelope changes
-#: meaning or goes away; a new key inside `result` or `selection` does not change it.
+#: The version of the --json envelope (docs/cli.md; nolds_sc.renames). Raise it when a key of
+#: the envelope or of a `result` changes meaning or goes away (2: the renames of version 0.2); a
+#: new key does not change it.
 JSON_SCHEMA = SCHEMA
 
 #: The keys of every command's --json object, in order.
