@@ -10,6 +10,9 @@ Run by hand (not part of the tests):
     python benchmarks/bench_toolbox.py fluct     # hurst_rs and dfa at N = 1e6
     python benchmarks/bench_toolbox.py coverage  # 95 % interval coverage on 30 seeded fGn per H
     python benchmarks/bench_toolbox.py fitmin    # local slopes against n (the FIT_MIN table)
+    python benchmarks/bench_toolbox.py rsbias    # mean bias of corrected R/S on exact fGn per
+                                                 # (H, N): the table of nolds_sc/rs_bias.py
+    python benchmarks/bench_toolbox.py rscoverage  # R/S interval coverage with and without it
 
 Wall and CPU seconds are both reported (CPU = all threads of the process: on a loaded machine,
 CPU seconds / cores approximates the wall time on an idle one). Every timing runs in its own
@@ -223,13 +226,80 @@ def bench_fitmin(n=2**16, seeds=8):
                               "local_slope": {int(k): round(float(s), 3) for k, s in zip(v[0][0], m)}}))
 
 
+#: the grid of the R/S bias table (nolds_sc.rs_bias): Hurst exponents, record lengths, seeds
+RS_BIAS_H = (0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9)
+RS_BIAS_N = (2560, 2**12, 2**13, 2**14, 2**15, 2**16, 2**17, 2**18, 2**19, 2**20)
+RS_BIAS_SEEDS = range(50_000, 50_024)  # disjoint from every test's and `coverage`'s seeds
+
+
+def bench_rsbias():
+    """Mean of hurst_rs (corrected, default scales and fit range) on exact fGn over 24 seeds at
+    each (H, N) of the grid: the table of nolds_sc/rs_bias.py (printed as Python)."""
+    import warnings
+
+    import numpy as np
+
+    from nolds_sc.datasets import fgn
+    from nolds_sc.fluctuation import hurst_rs
+
+    warnings.simplefilter("ignore")
+    t0 = time.perf_counter()
+    rows = {}
+    for h in RS_BIAS_H:
+        means, ses = [], []
+        for n in RS_BIAS_N:
+            est = np.array([hurst_rs(fgn(n, hurst=h, random_state=s)).hurst
+                            for s in RS_BIAS_SEEDS])
+            means.append(round(float(est.mean()) - h, 4))
+            ses.append(round(float(est.std(ddof=1) / np.sqrt(est.size)), 4))
+        rows[h] = (means, ses)
+        print(f"# H = {h}: bias {means}, standard error {ses}", flush=True)
+    print(f"# {time.perf_counter() - t0:.0f} s")
+    print("BIAS = {")
+    for h, (means, _) in rows.items():
+        print(f"    {h}: ({', '.join(f'{m:+.4f}' for m in means)}),")
+    print("}")
+
+
+def bench_rscoverage(seeds=30):
+    """Coverage of hurst_rs's 95 % interval with and without its fGn bias term
+    (nolds_sc.rs_bias) on exact fGn, seeds 1000-1029 (not the table's), per (N, H)."""
+    import warnings
+
+    import numpy as np
+
+    import nolds_sc.fluctuation as fl
+    from nolds_sc.datasets import fgn
+
+    warnings.simplefilter("ignore")
+    with_term = fl.widen_for_bias
+    for n in (2**12, 2**14, 2**16):
+        for h in (0.2, 0.3, 0.5, 0.65, 0.8, 0.9):
+            out = {}
+            for label, widen in (("without", lambda e, lo, hi, m: (lo, hi, float("nan"))),
+                                 ("with", with_term)):
+                fl.widen_for_bias = widen
+                try:
+                    rs = [fl.hurst_rs(fgn(n, hurst=h, random_state=1000 + s)) for s in range(seeds)]
+                finally:
+                    fl.widen_for_bias = with_term
+                out[label] = (np.mean([r.ci95[0] <= h <= r.ci95[1] for r in rs]),
+                              np.mean([r.ci95[1] - r.ci95[0] for r in rs]))
+            print(json.dumps({"N": n, "H": h, "mean": round(float(np.mean([r.hurst for r in rs])), 3),
+                              "coverage_without": round(out["without"][0], 2),
+                              "coverage_with": round(out["with"][0], 2),
+                              "width_without": round(out["without"][1], 3),
+                              "width_with": round(out["with"][1], 3)}), flush=True)
+
+
 def main(argv):
     if argv and argv[0] == "_worker":
         worker(argv[1], argv[2], int(argv[3]), int(argv[4]))
         return
     what = argv[0] if argv else "all"
     table = {"chaos01": bench_chaos01, "sampen": bench_sampen, "entropies": bench_entropies,
-             "fluct": bench_fluct, "coverage": bench_coverage, "fitmin": bench_fitmin}
+             "fluct": bench_fluct, "coverage": bench_coverage, "fitmin": bench_fitmin,
+             "rsbias": bench_rsbias, "rscoverage": bench_rscoverage}
     if what == "all":
         for fn in table.values():
             fn()

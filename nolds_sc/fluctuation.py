@@ -42,10 +42,12 @@ remaining windows and the line refitted. The jackknife standard error
 sqrt((G-1)/G sum (h_b - h_mean)^2) accounts for the correlation between scales (they share the
 data) and between neighbouring windows; the 95 % interval is the estimate +- the quadrature sum
 of t(0.975, G-1) times it and the spread of the slopes with either end of the fit range moved
-by one scale. Coverage on 30 seeded fGn records of 2^14 samples per H (benchmarks/
-bench_toolbox.py coverage): DFA-1 and DFA-2 0.93 at H = 0.3, 0.5 and 0.8; R/S 0.93 at H = 0.5
-but 0.77 and 0.67 at H = 0.3 and 0.8, where its bias (above) exceeds the interval. Deleting
-only the windows centred in the block gave 0.87-0.90 for DFA.
+by one scale. R/S's interval (default scales and fit range, corrected) also holds its bias on
+fGn (above), measured and added on the side of the truth (`nolds_sc.rs_bias`). Coverage on 30
+seeded fGn records of 2^14 samples per H (benchmarks/bench_toolbox.py coverage): DFA-1 and
+DFA-2 0.93 at H = 0.3, 0.5 and 0.8; R/S 1.00, 0.93 and 0.90 (0.77, 0.93 and 0.67 without the
+bias term, which exceeded the interval). Deleting only the windows centred in the block gave
+0.87-0.90 for DFA.
 
 References
 ----------
@@ -71,6 +73,7 @@ import numpy as np
 from ._kernels import fluctuation as _kf
 from ._validation import as_series, check_int, check_min_length
 from .results_fluctuation import CrossoverWarning, DFAResult, HurstResult
+from .rs_bias import widen_for_bias
 
 __all__ = [
     "hurst_rs",
@@ -310,6 +313,9 @@ def hurst_rs(x, *, scales=None, fit_range=None, corrected: bool = True) -> Hurst
     -----
     With ``scales=nvals, fit_range=None, corrected=True`` the value equals nolds'
     ``hurst_rs(x, nvals=nvals, fit="poly", corrected=True, unbiased=True)`` (tests: 1e-10).
+    With the default scales and fit range (and the correction) the interval also holds the
+    bias of corrected R/S on fGn at this length, `params["fgn_bias"]` (`nolds_sc.rs_bias`;
+    NaN, and no term, otherwise).
     """
     x = as_series(x)
     if np.ptp(x) == 0:
@@ -343,12 +349,19 @@ def hurst_rs(x, *, scales=None, fit_range=None, corrected: bool = True) -> Hurst
     fit = _fit_info(lx, y, inside, slope, intercept, se, halves, chosen, scales)
     h = slope + shift
     fit["window_slopes"] = (_window_slopes(lx, y, inside) + shift).tolist()
+    lo, hi = _interval(h, se, np.asarray(fit["window_slopes"]))
+    interval = "jackknife over 10 blocks (t, 9 dof) + fit-window spread"
+    bias = float("nan")
+    if corrected and scales_rule == "auto" and chosen == "auto":
+        # the bias of the default analysis on fGn, on the side of the truth (nolds_sc.rs_bias)
+        lo, hi, bias = widen_for_bias(h, lo, hi, int(x.size))
+        interval += " + the bias of corrected R/S on fGn (nolds_sc.rs_bias)"
     return HurstResult(
-        hurst=h, ci95=_interval(h, se, np.asarray(fit["window_slopes"])), scales=scales, log_scales=lx,
+        hurst=h, ci95=(lo, hi), scales=scales, log_scales=lx,
         log_fluctuation=y, expected=expected, n_windows=n_windows, fit=fit, jackknife=jk + shift,
         params=dict(corrected=bool(corrected), correction="anis-lloyd-peters" if corrected else "none",
-                    scales=scales_rule,
-                    n_samples=int(x.size), blocks=G, interval="jackknife over 10 blocks (t, 9 dof) + fit-window spread"),
+                    scales=scales_rule, n_samples=int(x.size), blocks=G, interval=interval,
+                    fgn_bias=bias),
         warnings=tuple(msgs))
 
 

@@ -225,6 +225,8 @@ POSITIONAL_OK = {
     "executor.executing": "internal",
     # the file writer's (path, write callback), as open(path, mode)
     "atomic.atomic_write": "path, write",
+    # R/S's bias term, beside calibration's (an estimate, its interval, the record length)
+    "rs_bias.rs_bias": "internal", "rs_bias.widen_for_bias": "internal",
     # the deprecation helpers (nolds_sc.renames): what was renamed, to what
     **{f"renames.{f}": "internal" for f in ("take_renamed", "warn_renamed",
                                               "deprecated_option")},

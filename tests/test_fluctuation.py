@@ -203,15 +203,38 @@ def test_results_round_trip_and_plot():
 
 @pytest.mark.slow
 def test_interval_coverage_on_fgn():
-    """95 % interval coverage of DFA-1 over 30 seeded fGn records of 2^14 samples per H.
-    Measured: 0.93 at H = 0.3, 0.5, 0.8 (binomial SE 0.04); R/S covers 0.93 at H = 0.5 but only
-    0.77 / 0.67 at 0.3 / 0.8 because of its bias (module notes), so it is not asserted."""
+    """95 % interval coverage of DFA-1 and of R/S over 30 seeded fGn records of 2^14 samples per
+    H. Measured: DFA-1 0.93 at H = 0.3, 0.5, 0.8 (binomial SE 0.04); R/S 1.00 / 0.93 / 0.90 with
+    its bias term (nolds_sc.rs_bias, measured on seeds 50000-50023, not these), 0.77 / 0.93 /
+    0.67 without it."""
     for h in (0.3, 0.5, 0.8):
-        hits = 0
+        hits = {"dfa": 0, "rs": 0}
         for s in range(30):
-            lo, hi = dfa(fgn(2 ** 14, hurst=h, random_state=1000 + s)).ci95
-            hits += lo <= h <= hi
-        assert hits >= 24  # 0.8: more than 3 binomial SE below 0.95 would fail
+            x = fgn(2 ** 14, hurst=h, random_state=1000 + s)
+            for key, r in (("dfa", dfa(x)), ("rs", hurst_rs(x))):
+                hits[key] += r.ci95[0] <= h <= r.ci95[1]
+        assert min(hits.values()) >= 24, (h, hits)  # more than 3 binomial SE below 0.95 fails
+
+
+def test_rs_interval_holds_its_fgn_bias_on_the_side_of_the_truth():
+    """The default R/S interval is the jackknife interval widened by the bias of corrected R/S
+    on fGn (nolds_sc.rs_bias): upwards for a persistent estimate (R/S reads H = 0.8 low), down
+    for an anti-persistent one; no term with scales or a fit range of one's own."""
+    from nolds_sc.rs_bias import BIAS, BIAS_H, rs_bias
+
+    up = hurst_rs(fgn(2 ** 14, hurst=0.8, random_state=5))
+    raw = hurst_rs(fgn(2 ** 14, hurst=0.8, random_state=5), fit_range=(64, 2 ** 14 // 10))
+    assert up.hurst == raw.hurst and math.isnan(raw.params["fgn_bias"])  # same estimate
+    b = up.params["fgn_bias"]
+    assert b < -0.02 and up.ci95[0] == raw.ci95[0] and up.ci95[1] == pytest.approx(raw.ci95[1] - b)
+    down = hurst_rs(fgn(2 ** 14, hurst=0.2, random_state=5))
+    assert down.params["fgn_bias"] > 0.02 and down.ci95[0] < down.hurst - 0.05
+    # the table: zero within its scatter at H = 0.5, of opposite signs either side, and the
+    # inverse map hits the table's own points
+    assert all(abs(v) < 0.01 for v in BIAS[0.5])
+    assert all(BIAS[0.2][i] > 0 > BIAS[0.8][i] for i in range(len(BIAS[0.2])))
+    assert rs_bias(0.8 + BIAS[0.8][3], 2 ** 14) == pytest.approx(BIAS[0.8][3])
+    assert BIAS_H == tuple(sorted(BIAS))
 
 
 # ---------------------------------------------------------------- CLI
