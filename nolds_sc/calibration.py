@@ -20,8 +20,8 @@ How. The systematic term is a relative 1-sigma error that may shrink with the re
 (in samples): sigma(n)^2 = floor^2 + per_sample / n. `widen` adds 1.96 x sigma(n) x |estimate|
 in quadrature to each side of the interval, so that the 95 % interval is meant for the exponent
 of the system, not only for the estimator's expectation. The two numbers of each estimator are
-measured on the noise-free records of 10^4, 4x10^4 and 10^5 samples (Kantz: 10^4 and 4x10^4) of
-all the corpus systems the project holds (the corpus itself is the even half of the dysts
+measured on the noise-free records of 10^4, 4x10^4 and 10^5 samples (for Kantz the 10^5 ones
+since 2026-12-21) of all the corpus systems the project holds (the corpus itself is the even half of the dysts
 collection; the odd half is kept for an independent check), so the coverage on the page is
 in-sample for these conditions. At each length the needed term is the smallest with which the
 widened intervals hold the reference exponent on COVERAGE_TARGET (90 %, the coverage the
@@ -62,10 +62,13 @@ COVERAGE_TARGET = 0.90
 #: 4x10^4 noise-free records (2026-12-17), of the 10^4-sample records and of the 4x10^4-sample
 #: records with 1 % and 5 % noise (2026-12-18): every row of results.csv but the 10^5 ones;
 #: measured again after Rosenstein's automatic statistic became the mean on noise-free records
-#: (2026-12-20, those records and the 10^5 Rosenstein rows re-run): no term moved.
+#: (2026-12-20, those records and the 10^5 Rosenstein rows re-run): no term moved. Kantz's
+#: measured again on 2026-12-21 with its first 10^5-sample rows (the consensus run of that
+#: length): (0.0949, 77.3, 3.313) -> (0.1007, 97.1, 3.193); with the old term those 10^5
+#: records, out of sample, had held the reference on 94 % of 49 numbers.
 SYSTEMATIC = {
     "rosenstein": (0.0775, 2.8, 2.506),
-    "kantz": (0.0949, 77.3, 3.313),
+    "kantz": (0.1007, 97.1, 3.193),
     "wolf": (0.2319, 0.0, 1.073),
     "spectrum": (0.2595, 178.5, 4.754),
 }

@@ -178,8 +178,7 @@ def test_shipped_systematic_terms_are_those_the_stored_run_gives():
         for n, noise in conditions:
             sel = [r for r in decided if r["method"] == method and r["n"] == n and r["chaotic"]
                    and r["noise"] == noise and math.isfinite(r["exponent"])]
-            if not sel:  # Kantz was not run on 10^5 samples
-                continue
+            assert sel, (method, n, noise)  # every calibration condition has every method
             hit = sum(r["lo"] <= r["truth"] <= r["hi"] for r in sel)
             assert hit / len(sel) >= COVERAGE_TARGET, (method, n, noise, hit, len(sel))
 

@@ -171,8 +171,7 @@ and with 1 % and 5 % Gaussian white measurement noise (of the record's standard 
 **The methods**: `consensus` (`nolds-sc lyap --method consensus`, `nolds_sc.lyap_consensus`);
 `default` (what `nolds-sc lyap` reports: Rosenstein's number, "not determined" when the
 cross-check's Kantz or spectrum interval excludes Rosenstein's, `consensus.contradiction`;
-replayed from the members' rows; at 10^5 samples, where Kantz was not run, the spectrum alone
-is the check); and the consensus's members, each as it runs alone: `rosenstein` (the `nolds-sc lyap` default), `kantz`,
+replayed from the members' rows); and the consensus's members, each as it runs alone: `rosenstein` (the `nolds-sc lyap` default), `kantz`,
 `spectrum` (lambda_1 of `nolds-sc lyapspec`, NaN when flagged spurious), `rosenstein_d1` and
 `kantz_d1` (the same one embedding dimension higher); `wolf` (`--method wolf`). "n.d." means
 the estimator reported NaN (not determined) and says why. The systematic terms of
@@ -184,8 +183,12 @@ noise-free record, noise estimate 0): {systematic}; on a 4x10^4-sample record wi
 MOVED_TEXT = """Before: `benchmarks/corpus/results_before.csv`, the stored run before the latest change
 to the estimators (now: records too short for their automatic windows, 2026-12-21, "not
 determined" instead of an error; `bench_corpus.py rerun --errors` re-ran the 7 records with a row
-that raised); after: `results.csv`. Both with the systematic terms now shipped, so an
-interval that moved here moved through its estimate or through the term's new values.
+that raised); after: `results.csv`. Both as the package reports them, with the systematic terms
+now shipped (and the consensus and the default's cross-check decided again from the members),
+on the (record, method) rows both hold; so an interval that moved here moved through its
+estimate, or a decision through a member the other run did not have (the 10^5-sample Kantz
+and dim+1 rows, added on 2026-12-21 after the before-run: the default's cross-check at 10^5
+now has Kantz).
 """
 
 PER_SYSTEM_TEXT = """Each cell: estimate [95 % interval] and its error against the reference;
@@ -489,7 +492,7 @@ def cmd_page(args):
         for r in before:
             r["chaotic"] = chaotic(ref[r["system"]])
         parts += ["\n## What moved\n", MOVED_TEXT,
-                  moved_table(before, recalibrate(raw, {}), methods)]
+                  moved_table(recalibrate(before, SYSTEMATIC), rows, methods)]
     for n in lengths:
         for nz in noises:
             if any(r["n"] == n and r["noise"] == nz for r in rows):
