@@ -262,34 +262,30 @@ def bench_rsbias():
 
 
 def bench_rscoverage(seeds=30):
-    """Coverage of hurst_rs's 95 % interval with and without its fGn bias term
-    (nolds_sc.rs_bias) on exact fGn, seeds 1000-1029 (not the table's), per (N, H)."""
+    """Mean estimate and coverage of hurst_rs's 95 % interval in each of its fgn_bias modes
+    ("none": the fit alone; "widen": the interval widened by the fGn bias of nolds_sc.rs_bias;
+    "subtract", the default: estimate and interval moved by it) on exact fGn, seeds 1000-1029
+    (not the table's 50000-50023), per (N, H)."""
     import warnings
 
     import numpy as np
 
-    import nolds_sc.fluctuation as fl
     from nolds_sc.datasets import fgn
+    from nolds_sc.fluctuation import FGN_BIAS_MODES, hurst_rs
 
     warnings.simplefilter("ignore")
-    with_term = fl.widen_for_bias
     for n in (2**12, 2**14, 2**16):
         for h in (0.2, 0.3, 0.5, 0.65, 0.8, 0.9):
-            out = {}
-            for label, widen in (("without", lambda e, lo, hi, m: (lo, hi, float("nan"))),
-                                 ("with", with_term)):
-                fl.widen_for_bias = widen
-                try:
-                    rs = [fl.hurst_rs(fgn(n, hurst=h, random_state=1000 + s)) for s in range(seeds)]
-                finally:
-                    fl.widen_for_bias = with_term
-                out[label] = (np.mean([r.ci95[0] <= h <= r.ci95[1] for r in rs]),
-                              np.mean([r.ci95[1] - r.ci95[0] for r in rs]))
-            print(json.dumps({"N": n, "H": h, "mean": round(float(np.mean([r.hurst for r in rs])), 3),
-                              "coverage_without": round(out["without"][0], 2),
-                              "coverage_with": round(out["with"][0], 2),
-                              "width_without": round(out["without"][1], 3),
-                              "width_with": round(out["with"][1], 3)}), flush=True)
+            xs = [fgn(n, hurst=h, random_state=1000 + s) for s in range(seeds)]
+            row = {"N": n, "H": h}
+            for mode in FGN_BIAS_MODES:
+                rs = [hurst_rs(x, fgn_bias=mode) for x in xs]
+                est = np.array([r.hurst for r in rs])
+                row[mode] = {"mean": round(float(est.mean()), 3),
+                             "within_0.05": round(float(np.mean(abs(est - h) <= 0.05)), 2),
+                             "coverage": round(float(np.mean([r.ci95[0] <= h <= r.ci95[1] for r in rs])), 2),
+                             "width": round(float(np.mean([r.ci95[1] - r.ci95[0] for r in rs])), 3)}
+            print(json.dumps(row), flush=True)
 
 
 def main(argv):

@@ -28,8 +28,9 @@ estimator is biased to N / 10 (larger windows leave fewer than 10 per record; Ha
 H = 0.3, 0.5, 0.8 at N = 2^16 (8 seeds): the local slope of DFA-1 is within 0.025 of H from
 n = 16 on (0.01 from 32), DFA-2 from n = 32 (0.01 from 64). Corrected R/S converges slowly for
 persistent series: at H = 0.8 its local slope is 0.67 at n = 16, 0.73 at 64 and 0.76 at 256
-(Weron 2002 reports the same downward bias), so its fit starts at n = 64 and it still
-under-estimates H = 0.8 by about 0.04 at N = 2^16; prefer DFA for persistent records.
+(Weron 2002 reports the same downward bias), so its fit starts at n = 64 and the fit still
+under-estimates H = 0.8 by about 0.04 at N = 2^16: the default analysis subtracts that bias,
+measured on exact fGn (`nolds_sc.rs_bias`); DFA needs no such term.
 The curve itself is computed
 from smaller n and shown. If the slopes of the lower and upper halves of the fit range differ by
 more than twice their jackknife standard error and by more than 0.05, the result warns of a
@@ -42,11 +43,12 @@ remaining windows and the line refitted. The jackknife standard error
 sqrt((G-1)/G sum (h_b - h_mean)^2) accounts for the correlation between scales (they share the
 data) and between neighbouring windows; the 95 % interval is the estimate +- the quadrature sum
 of t(0.975, G-1) times it and the spread of the slopes with either end of the fit range moved
-by one scale. R/S's interval (default scales and fit range, corrected) also holds its bias on
-fGn (above), measured and added on the side of the truth (`nolds_sc.rs_bias`). Coverage on 30
-seeded fGn records of 2^14 samples per H (benchmarks/bench_toolbox.py coverage): DFA-1 and
-DFA-2 0.93 at H = 0.3, 0.5 and 0.8; R/S 1.00, 0.93 and 0.90 (0.77, 0.93 and 0.67 without the
-bias term, which exceeded the interval). Deleting only the windows centred in the block gave
+by one scale. R/S (default scales and fit range, corrected) subtracts its bias on fGn (above)
+from the estimate and the interval (`nolds_sc.rs_bias`; `fgn_bias="widen"` only widens the
+interval on the side of the truth). Coverage on 30 seeded fGn records of 2^14 samples per H
+(benchmarks/bench_toolbox.py coverage, rscoverage): DFA-1 and DFA-2 0.93 at H = 0.3, 0.5 and
+0.8; R/S 0.90, 0.87 and 0.90 (the fit alone 0.77, 0.93 and 0.67; widened 1.00, 0.93, 0.90).
+Deleting only the windows centred in the block gave
 0.87-0.90 for DFA.
 
 References
@@ -73,7 +75,7 @@ import numpy as np
 from ._kernels import fluctuation as _kf
 from ._validation import as_series, check_int, check_min_length
 from .results_fluctuation import CrossoverWarning, DFAResult, HurstResult
-from .rs_bias import widen_for_bias
+from .rs_bias import rs_bias, widen_for_bias
 
 __all__ = [
     "hurst_rs",
@@ -290,7 +292,12 @@ def _block_sums(starts, n, values, n_samples):
     return np.cumsum(s)[:G], np.cumsum(c)[:G]
 
 
-def hurst_rs(x, *, scales=None, fit_range=None, corrected: bool = True) -> HurstResult:
+#: how hurst_rs's default analysis treats the bias of corrected R/S on fGn (nolds_sc.rs_bias)
+FGN_BIAS_MODES = ("subtract", "widen", "none")
+
+
+def hurst_rs(x, *, scales=None, fit_range=None, corrected: bool = True,
+             fgn_bias: str = "subtract") -> HurstResult:
     """Hurst exponent by rescaled range (R/S) -> HurstResult.
 
     Parameters
@@ -304,19 +311,27 @@ def hurst_rs(x, *, scales=None, fit_range=None, corrected: bool = True) -> Hurst
         them).
     corrected : bool
         Anis-Lloyd-Peters correction (H = 0.5 + slope of ln (R/S)_n - ln E(R/S)_n).
+    fgn_bias : {"subtract", "widen", "none"}
+        What the default analysis (default scales and fit range, corrected) does with the
+        bias b of corrected R/S on fGn at this length (`nolds_sc.rs_bias`): "subtract" (the
+        default) reports H = slope + 0.5 - b with the interval moved by -b; "widen" keeps the
+        fitted value and widens the interval by b on the side of the truth; "none" reports the
+        fit alone. With scales or a fit range of one's own, or uncorrected, no term in any mode.
 
     Returns
     -------
     HurstResult
+        `params["fgn_bias_value"]` is b (NaN where no term applies), `params["hurst_fitted"]` the
+        value before it (slope + 0.5, what `fit` and the plotted line describe).
 
     Notes
     -----
     With ``scales=nvals, fit_range=None, corrected=True`` the value equals nolds'
-    ``hurst_rs(x, nvals=nvals, fit="poly", corrected=True, unbiased=True)`` (tests: 1e-10).
-    With the default scales and fit range (and the correction) the interval also holds the
-    bias of corrected R/S on fGn at this length, `params["fgn_bias"]` (`nolds_sc.rs_bias`;
-    NaN, and no term, otherwise).
+    ``hurst_rs(x, nvals=nvals, fit="poly", corrected=True, unbiased=True)`` (tests: 1e-10):
+    explicit scales add no bias term.
     """
+    if fgn_bias not in FGN_BIAS_MODES:
+        raise ValueError(f"fgn_bias must be one of {', '.join(FGN_BIAS_MODES)}, got {fgn_bias!r}")
     x = as_series(x)
     if np.ptp(x) == 0:
         raise ValueError("the series is constant: its Hurst exponent is undefined; check the column")
@@ -347,21 +362,27 @@ def hurst_rs(x, *, scales=None, fit_range=None, corrected: bool = True) -> Hurst
     shift = 0.5 if corrected else 0.0
     halves = _crossover(_halves(lx, y, inside, tot_num, tot_den, num, den, transform, shift), msgs)
     fit = _fit_info(lx, y, inside, slope, intercept, se, halves, chosen, scales)
-    h = slope + shift
+    fitted = slope + shift
     fit["window_slopes"] = (_window_slopes(lx, y, inside) + shift).tolist()
-    lo, hi = _interval(h, se, np.asarray(fit["window_slopes"]))
+    lo, hi = _interval(fitted, se, np.asarray(fit["window_slopes"]))
     interval = "jackknife over 10 blocks (t, 9 dof) + fit-window spread"
-    bias = float("nan")
-    if corrected and scales_rule == "auto" and chosen == "auto":
-        # the bias of the default analysis on fGn, on the side of the truth (nolds_sc.rs_bias)
-        lo, hi, bias = widen_for_bias(h, lo, hi, int(x.size))
-        interval += " + the bias of corrected R/S on fGn (nolds_sc.rs_bias)"
+    h, bias, jk = fitted, float("nan"), jk + shift
+    if corrected and scales_rule == "auto" and chosen == "auto" and fgn_bias != "none":
+        # the bias of the default analysis on fGn (nolds_sc.rs_bias)
+        if fgn_bias == "subtract":
+            bias = rs_bias(fitted, int(x.size))
+            if math.isfinite(bias):
+                h, lo, hi, jk = fitted - bias, lo - bias, hi - bias, jk - bias
+            interval += ", moved by the bias of corrected R/S on fGn (nolds_sc.rs_bias)"
+        else:
+            lo, hi, bias = widen_for_bias(fitted, lo, hi, int(x.size))
+            interval += " + the bias of corrected R/S on fGn (nolds_sc.rs_bias)"
     return HurstResult(
         hurst=h, ci95=(lo, hi), scales=scales, log_scales=lx,
-        log_fluctuation=y, expected=expected, n_windows=n_windows, fit=fit, jackknife=jk + shift,
+        log_fluctuation=y, expected=expected, n_windows=n_windows, fit=fit, jackknife=jk,
         params=dict(corrected=bool(corrected), correction="anis-lloyd-peters" if corrected else "none",
                     scales=scales_rule, n_samples=int(x.size), blocks=G, interval=interval,
-                    fgn_bias=bias),
+                    fgn_bias=fgn_bias, fgn_bias_value=bias, hurst_fitted=fitted),
         warnings=tuple(msgs))
 
 
@@ -454,8 +475,11 @@ def plot_fluctuation(result, ax=None):
     xs = lx[sel][[0, -1]]
     est = result.hurst if is_rs else result.alpha
     lo, hi = result.ci95
-    ax.plot(xs, result.fit["intercept"] + result.fit["slope"] * xs, "-", color="C3",
-            label=f"{'H' if is_rs else 'alpha'} = {est:.3f} [{lo:.3f}, {hi:.3f}]")
+    label = f"{'H' if is_rs else 'alpha'} = {est:.3f} [{lo:.3f}, {hi:.3f}]"
+    b = result.params.get("fgn_bias_value", float("nan")) if is_rs else float("nan")
+    if math.isfinite(b) and result.params.get("fgn_bias") == "subtract":
+        label += f"\n(line: slope + 0.5 = {result.params['hurst_fitted']:.3f}, fGn bias {b:+.3f} subtracted)"
+    ax.plot(xs, result.fit["intercept"] + result.fit["slope"] * xs, "-", color="C3", label=label)
     ax.set_xlabel("ln n (window size in samples)")
     if is_rs:
         ax.set_ylabel("ln (R/S)_n - ln E(R/S)_n" if result.params["corrected"] else "ln (R/S)_n")

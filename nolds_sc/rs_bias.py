@@ -2,7 +2,9 @@
 of `nolds_sc.fluctuation.hurst_rs`.
 
 rs_bias(h, n_samples)             the mean bias E[H_est] - H of the H whose mean estimate is `h`
+                                  (hurst_rs subtracts it by default: fgn_bias="subtract")
 widen_for_bias(h, lo, hi, n)      the interval widened by that bias, and the bias
+                                  (hurst_rs(..., fgn_bias="widen"))
 BIAS, BIAS_H, BIAS_N              the measured table
 
 The Anis-Lloyd-Peters correction removes the small-window bias of R/S for white noise only. For
@@ -18,12 +20,15 @@ disjoint from those of the tests and of the coverage benchmark; `python
 benchmarks/bench_toolbox.py rsbias` prints the table again). It is interpolated linearly in H
 and in log2 N (clamped at the ends of the grid: beyond 2^20 the 2^20 value, which overstates a
 bias that shrinks with N), evaluated at the H whose mean estimate is the one observed, and the
-interval is widened on the side the truth lies: [min(lo, lo - b), max(hi, hi - b)]. The point
-estimate is left as it is (the value nolds' `hurst_rs` gives on equal parameters).
+estimate and its interval are moved by -b (the default), or, with `fgn_bias="widen"`, the
+estimate is left as fitted and the interval widened on the side the truth lies:
+[min(lo, lo - b), max(hi, hi - b)]. On 30 other seeds per cell (1000-1029, `bench_toolbox.py
+rscoverage`) subtracting brings the mean estimate within 0.02 of H from 2^14 samples on (the
+fit alone: up to 0.08 off) with the interval holding H on 87-97 %.
 
 Only the default analysis is covered (corrected, default scales and fit range): with other
 scales, another fit range or without the correction, the bias is another one and
-`hurst_rs` adds no term. The term is the bias of fGn; a series whose correlations are not those
+`hurst_rs` adds no term (so with nolds' scales it gives nolds' value). The term is the bias of fGn; a series whose correlations are not those
 of fGn (short-range structure, trends, a crossover) has its own.
 
 References

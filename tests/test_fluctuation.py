@@ -136,16 +136,18 @@ def test_dfa_of_white_noise_is_one_half():
     assert abs(dfa(np.cumsum(x)).alpha - 1.5) < 0.05
 
 
+@pytest.mark.parametrize("n", [2 ** 14, 2 ** 17])
 @pytest.mark.parametrize("h", [0.3, 0.5, 0.8])
-def test_hurst_rs_recovers_the_hurst_exponent_of_fgn(h):
-    """Anis-Lloyd-Peters corrected R/S on exact fGn, N = 2^17: within +-0.05 (the issue).
-    Corrected R/S is biased low for persistent series (Weron 2002, Table 1): at H = 0.8 and
-    N = 2^17 it gives 0.76-0.78 over seeds (measured), inside the tolerance but only just; H =
-    0.3 comes out 0.32-0.33."""
-    x = fgn(2 ** 17, hurst=h, random_state=11)
+def test_hurst_rs_recovers_the_hurst_exponent_of_fgn(h, n):
+    """Anis-Lloyd-Peters corrected R/S on exact fGn: within +-0.05 (the issue). The fit alone is
+    biased towards 0.5 (Weron 2002, Table 1): at H = 0.8 it gives 0.75-0.77 at 2^14 and
+    0.76-0.78 at 2^17 over seeds (measured), outside or at the edge of the tolerance; the
+    default subtracts the fGn bias measured on other seeds (50000-50023, nolds_sc.rs_bias)."""
+    x = fgn(n, hurst=h, random_state=11)
     r = hurst_rs(x)
     assert abs(r.hurst - h) < 0.05
     assert r.fit["fit_range"][0] >= 64 and r.params["correction"] == "anis-lloyd-peters"
+    assert r.hurst == pytest.approx(r.params["hurst_fitted"] - r.params["fgn_bias_value"])
 
 
 def test_invariances_and_input_types():
@@ -204,9 +206,9 @@ def test_results_round_trip_and_plot():
 @pytest.mark.slow
 def test_interval_coverage_on_fgn():
     """95 % interval coverage of DFA-1 and of R/S over 30 seeded fGn records of 2^14 samples per
-    H. Measured: DFA-1 0.93 at H = 0.3, 0.5, 0.8 (binomial SE 0.04); R/S 1.00 / 0.93 / 0.90 with
-    its bias term (nolds_sc.rs_bias, measured on seeds 50000-50023, not these), 0.77 / 0.93 /
-    0.67 without it."""
+    H. Measured: DFA-1 0.93 at H = 0.3, 0.5, 0.8 (binomial SE 0.04); R/S 0.90 / 0.87 / 0.90 with
+    its fGn bias subtracted (nolds_sc.rs_bias, measured on seeds 50000-50023, not these; the
+    default), 0.77 / 0.93 / 0.67 for the fit alone."""
     for h in (0.3, 0.5, 0.8):
         hits = {"dfa": 0, "rs": 0}
         for s in range(30):
@@ -216,19 +218,31 @@ def test_interval_coverage_on_fgn():
         assert min(hits.values()) >= 24, (h, hits)  # more than 3 binomial SE below 0.95 fails
 
 
-def test_rs_interval_holds_its_fgn_bias_on_the_side_of_the_truth():
-    """The default R/S interval is the jackknife interval widened by the bias of corrected R/S
-    on fGn (nolds_sc.rs_bias): upwards for a persistent estimate (R/S reads H = 0.8 low), down
-    for an anti-persistent one; no term with scales or a fit range of one's own."""
+def test_rs_fgn_bias_modes():
+    """The default R/S analysis subtracts the bias of corrected R/S on fGn (nolds_sc.rs_bias)
+    from the estimate and its interval; "widen" keeps the fitted value and widens the interval
+    on the side of the truth (up for a persistent estimate: R/S reads H = 0.8 low; down for an
+    anti-persistent one); "none", scales or a fit range of one's own: the fit alone."""
     from nolds_sc.rs_bias import BIAS, BIAS_H, rs_bias
 
-    up = hurst_rs(fgn(2 ** 14, hurst=0.8, random_state=5))
-    raw = hurst_rs(fgn(2 ** 14, hurst=0.8, random_state=5), fit_range=(64, 2 ** 14 // 10))
-    assert up.hurst == raw.hurst and math.isnan(raw.params["fgn_bias"])  # same estimate
-    b = up.params["fgn_bias"]
-    assert b < -0.02 and up.ci95[0] == raw.ci95[0] and up.ci95[1] == pytest.approx(raw.ci95[1] - b)
-    down = hurst_rs(fgn(2 ** 14, hurst=0.2, random_state=5))
-    assert down.params["fgn_bias"] > 0.02 and down.ci95[0] < down.hurst - 0.05
+    x = fgn(2 ** 14, hurst=0.8, random_state=5)
+    raw = hurst_rs(x, fit_range=(64, 2 ** 14 // 10))
+    assert math.isnan(raw.params["fgn_bias_value"]) and raw.hurst == raw.params["hurst_fitted"]
+    none = hurst_rs(x, fgn_bias="none")
+    assert none.hurst == raw.hurst and none.ci95 == raw.ci95 and math.isnan(none.params["fgn_bias_value"])
+    up = hurst_rs(x, fgn_bias="widen")
+    b = up.params["fgn_bias_value"]
+    assert up.hurst == raw.hurst and b < -0.02  # same estimate
+    assert up.ci95[0] == raw.ci95[0] and up.ci95[1] == pytest.approx(raw.ci95[1] - b)
+    moved = hurst_rs(x)
+    assert moved.params["fgn_bias"] == "subtract" and moved.params["fgn_bias_value"] == b
+    assert moved.hurst == pytest.approx(raw.hurst - b)
+    assert moved.ci95 == pytest.approx((raw.ci95[0] - b, raw.ci95[1] - b))
+    assert np.asarray(moved.jackknife) == pytest.approx(np.asarray(raw.jackknife) - b)
+    down = hurst_rs(fgn(2 ** 14, hurst=0.2, random_state=5), fgn_bias="widen")
+    assert down.params["fgn_bias_value"] > 0.02 and down.ci95[0] < down.hurst - 0.05
+    with pytest.raises(ValueError, match="fgn_bias must be one of subtract, widen, none"):
+        hurst_rs(x, fgn_bias="yes")
     # the table: zero within its scatter at H = 0.5, of opposite signs either side, and the
     # inverse map hits the table's own points
     assert all(abs(v) < 0.01 for v in BIAS[0.5])

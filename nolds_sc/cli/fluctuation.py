@@ -17,6 +17,18 @@ def _scales(text: str):
     return vals
 
 
+def _bias_note(res) -> str:
+    """What the fGn bias term did to an R/S estimate, for the headline ('' if nothing)."""
+    import math
+
+    b = res.params.get("fgn_bias_value", float("nan"))
+    if not math.isfinite(b):
+        return ""
+    if res.params["fgn_bias"] == "subtract":
+        return f"   (fitted {_fmt(res.params['hurst_fitted'])}, fGn bias {b:+.3f} subtracted)"
+    return f"   (widened by the fGn bias {b:+.3f})"
+
+
 def register(sub) -> None:
     for name, helptext, desc in (
         ("hurst", "Hurst exponent by rescaled range (Anis-Lloyd-Peters corrected)",
@@ -36,6 +48,11 @@ def register(sub) -> None:
         if name == "hurst":
             p.add_argument("--no-correction", action="store_true",
                            help="plain R/S slope, without the Anis-Lloyd-Peters correction")
+            p.add_argument("--fgn-bias", choices=("subtract", "widen", "none"), default="subtract",
+                           help="the measured bias of corrected R/S on fGn at this length, for "
+                                "the default scales and fit range: subtract it from the "
+                                "estimate and its interval (default), only widen the interval "
+                                "by it, or ignore it (the fitted value)")
         else:
             p.add_argument("--order", type=int, default=1, help="detrending order, 1 or 2")
             p.add_argument("--no-overlap", action="store_true",
@@ -54,7 +71,7 @@ def _cmd_fluctuation(args) -> int:
         warnings.simplefilter("ignore", EstimateWarning)
         if args.estimator == "hurst":
             res = hurst_rs(ts.data, scales=args.scales, fit_range=args.fit,
-                           corrected=not args.no_correction)
+                           corrected=not args.no_correction, fgn_bias=args.fgn_bias)
             key, value, label = "hurst", res.hurst, "H"
         else:
             res = dfa(ts.data, order=args.order, scales=args.scales, fit_range=args.fit,
@@ -65,7 +82,8 @@ def _cmd_fluctuation(args) -> int:
     f = res.fit
     what = "Hurst exponent (R/S)" if key == "hurst" else f"DFA-{res.params['order']} exponent"
     lines = [f"{what} of column {ts.columns[0]!r} in {ts.path}",
-             f"  {label:<10} {_fmt(value)}   95 % interval [{_fmt(lo)}, {_fmt(hi)}]",
+             f"  {label:<10} {_fmt(value)}   95 % interval [{_fmt(lo)}, {_fmt(hi)}]"
+             + _bias_note(res),
              f"  fit        n = {f['fit_range'][0]}..{f['fit_range'][1]} samples ({f['chosen']}), "
              f"{f['n_scales']} scales, r2 {_fmt(f['r2'])}, halves {_fmt(f['halves'][0], 3)} / "
              f"{_fmt(f['halves'][1], 3)}"]
