@@ -151,7 +151,9 @@ def contradiction(members, name: str = "rosenstein", others=CONTRADICTING) -> st
     exponent, ci95). Contradicted: another member of `others` has a number whose 95 % interval
     (with its calibrated systematic term) does not overlap this one's. Two intervals that
     exclude each other cannot both hold the exponent, and nothing in one record says which
-    does. On the validation corpus (docs/validation.md) this happens to none of the noise-free
+    does. A member whose curve is "bounded" (its row's `status`) is contradicted by any other
+    member of `others` whose interval lies above zero: its own interval reaches only the rate
+    the flat curve cannot exclude, and the other's says the curve should have risen. On the validation corpus (docs/validation.md) this happens to none of the noise-free
     Rosenstein numbers at 10^4 and 4x10^4 samples and to one at 1 % noise, whose interval
     missed the reference; on the simulator's shipped link-5 records (docs/reproduction.md) it
     declines two of the three default numbers that missed the model's exponent (the third is
@@ -161,6 +163,21 @@ def contradiction(members, name: str = "rosenstein", others=CONTRADICTING) -> st
     if not _finite(me) or not all(math.isfinite(v) for v in me["ci95"]):
         return None
     lo, hi = me["ci95"]
+    if me.get("status") == "bounded":
+        # a flat curve's interval reaches the rate it cannot exclude (divergence.
+        # bounded_resolution), so overlap says little; another method's exponent whose interval
+        # lies above zero is evidence of chaos that "bounded" cannot stand against
+        chaos = [rows[o] for o in others if _finite(rows.get(o)) and rows[o]["exponent"] > 0
+                 and math.isfinite(rows[o]["ci95"][0]) and rows[o]["ci95"][0] > 0]
+        if chaos:
+            listing = " and ".join(f"{_LABEL.get(r['name'], r['name'])}'s {r['exponent']:.4g} "
+                                   f"[{r['ci95'][0]:.4g}, {r['ci95'][1]:.4g}]" for r in chaos)
+            return (f"not determined: {_LABEL.get(name, name)}'s curve stays flat (bounded, "
+                    f"{me['exponent']:.4g} [{lo:.4g}, {hi:.4g}]) while {listing} shows "
+                    f"exponential divergence, so the record does not determine the exponent at "
+                    f"this embedding (dim={me['dim']}). A longer record (the neighbours followed "
+                    "further), more channels recorded together or a higher dimension may; "
+                    "`--method consensus` shows every method's estimate")
     against = [rows[o] for o in others if _finite(rows.get(o))
                and all(math.isfinite(v) for v in rows[o]["ci95"])
                and (rows[o]["ci95"][1] < lo or rows[o]["ci95"][0] > hi)]

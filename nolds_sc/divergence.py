@@ -60,6 +60,7 @@ STILL_RISING_NATS = 0.1
 
 __all__ = ["divergence_curve", "fit_divergence", "saturation_level", "still_rising",
            "classify_curve", "half_slopes", "assemble_result", "bounded_min_steps",
+           "bounded_resolution",
            "BOUNDED_MIN_PERIODS"]
 
 
@@ -132,6 +133,45 @@ def classify_curve(y, sat, embedding_window):
     return "non-exponential"
 
 
+def bounded_resolution(y, *, embedding_window):
+    """The largest exponent (per step) that a curve called "bounded" cannot exclude.
+
+    A curve that rises by a factor e (the detector's `min_rise`, 1 nat) or more above its value
+    at k = 1 by some step k past the embedding window (`embedding_window` = w steps, after which
+    the delay vectors of a pair share no sample), without a straight part, is consistent with
+    any rate up to the steepest such average rise, max over those k of (y_k - y_1) / (k - 1).
+    One that never rises that much over its K steps bounds the rate by min_rise / (K - w): an
+    exponential divergence after the window at a faster rate would have risen by a factor e and
+    given the detector its straight part. The rise is
+    measured from k = 1, not 0: a nearest neighbour is picked partly for noise that happens to
+    bring it close, and that part of the distance decorrelates in one step, so a noisy
+    record's curve jumps at k = 1 without any divergence. A "bounded" result's interval reaches at least this far
+    up, so that a slowly diverging chaotic record (IsothermalChemical, 10^4 samples, on the
+    validation corpus: a curve that rises 1.5 nats and falls back) is not reported as
+    confidently non-chaotic, and following the neighbours longer (a longer record) lowers the
+    bound of a truly flat one. `y` is the ln-divergence curve (k = 0..K); NaN when it has no
+    steps after the window.
+    """
+    return _bounded_bound(y, embedding_window)[0]
+
+
+def _bounded_bound(y, embedding_window):
+    """(bounded_resolution, whether it is the steepest e-fold rise rather than the flat bound)."""
+    k = np.arange(y.size)
+    w = max(int(embedding_window), 1)
+    after = (k > w) & np.isfinite(y)
+    if not after.any() or not np.isfinite(y[1]):
+        return float("nan"), False
+    # from k = 1: a noisy record's jump at the first step is not a divergence
+    rise = y[after] - y[1]
+    steps = k[after] - 1
+    min_rise = DETECTOR_DEFAULTS["min_rise"]
+    efold = rise >= min_rise
+    slowest = min_rise / float(y.size - 1 - embedding_window)
+    steepest = float(np.max(rise[efold] / steps[efold])) if efold.any() else 0.0
+    return (steepest, True) if steepest > slowest else (slowest, False)
+
+
 _NO_REGION_MESSAGES = {
     "bounded": (
         "no exponential divergence: the neighbour distances stay bounded (the exponent shown is "
@@ -160,6 +200,16 @@ _EARLY_MESSAGE = (
     "{a}..{b}, lies within the first (dim-1)*tau = {w} steps, while the delay vectors of a pair "
     "still share samples; such a slope is not the exponent (NaN). A smaller delay, a lower "
     "dimension or a finer sampling moves the window earlier; --fit forces a range")
+
+
+_BOUNDED_BOUND_MESSAGE = {
+    False: ("; but over the {k} steps the neighbours were followed, a positive exponent below "
+            "{bound:.3g} per time unit would look as flat, so the interval reaches that far up "
+            "(a longer record lowers the bound)"),
+    True: ("; but the curve does rise by a factor e or more on its way (not along a straight "
+           "line), as fast as {bound:.3g} per time unit, so a positive exponent up to that is "
+           "not excluded and the interval reaches that far up"),
+}
 
 
 _SHORT_FLAT_MESSAGE = (
@@ -250,6 +300,7 @@ def assemble_result(y, cnt, sat, *, dt, fit_range, n_boot, rng, detector, params
     cfg = dict(DETECTOR_DEFAULTS)
     cfg.update(detector or {})
     warn = list(notes)
+    resolution = float("nan")
     # 1. the fit range
     if fit_range is not None:
         a, b = int(fit_range[0]), int(fit_range[1])
@@ -271,6 +322,11 @@ def assemble_result(y, cnt, sat, *, dt, fit_range, n_boot, rng, detector, params
                 divergence = "flat-short"
                 warn[-1] = _SHORT_FLAT_MESSAGE.format(k=y.size - 1, need=bounded_steps,
                                                       periods=BOUNDED_MIN_PERIODS)
+            elif divergence == "bounded":
+                resolution, efold = _bounded_bound(y, window)
+                if np.isfinite(resolution):
+                    warn[-1] += _BOUNDED_BOUND_MESSAGE[efold].format(bound=resolution / dt,
+                                                                     k=y.size - 1)
             chosen = "none"
             a, b = (1, y.size - 1) if divergence == "bounded" else (None, None)
             _warnings.warn(warn[-1], NoScalingRegionWarning, stacklevel=4)
@@ -301,6 +357,8 @@ def assemble_result(y, cnt, sat, *, dt, fit_range, n_boot, rng, detector, params
                     f"and {half[1] / dt:.4g} per time unit, further apart than the interval is "
                     "wide): the record may be non-stationary"
                 )
+        if divergence == "bounded" and np.isfinite(resolution):
+            hi = max(hi, resolution)  # bounded_resolution: what the flat curve cannot exclude
         if chosen == "auto" and method == "rosenstein":
             # the estimator's bias, measured on the validation corpus (Kantz widens the
             # interval of its median over radii, in lyap_kantz)
@@ -308,7 +366,8 @@ def assemble_result(y, cnt, sat, *, dt, fit_range, n_boot, rng, detector, params
     if divergence == "bounded" and np.isfinite(lo) and lo > 0:
         # a slow rise that the interval says is real, but not straight: not "bounded" after all
         divergence = "non-exponential"
-        warn[warn.index(_NO_REGION_MESSAGES["bounded"])] = _NO_REGION_MESSAGES["non-exponential"]
+        at = next(i for i, w in enumerate(warn) if w.startswith(_NO_REGION_MESSAGES["bounded"]))
+        warn[at] = _NO_REGION_MESSAGES["non-exponential"]
         slope = lo = hi = float("nan")
         region = False
     # 3. warnings about the quality of what was fitted

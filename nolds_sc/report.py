@@ -122,7 +122,7 @@ def verdict(exponents, spectrum) -> str:
     if lam is None:
         why = ros["warnings"][0] if ros["warnings"] else ros.get("divergence", "")
         return f"Largest Lyapunov exponent: not determined from this record ({why})."
-    members = [dict(name="rosenstein", dim=0, exponent=lam, ci95=(lo, hi))]
+    members = [dict(name="rosenstein", dim=0, exponent=lam, ci95=(lo, hi), status=ros.get("divergence"))]
     kan = exponents.get("kantz")
     if kan and kan["exponent"] is not None and None not in kan["ci95"]:
         members.append(dict(name="kantz", dim=0, exponent=kan["exponent"], ci95=tuple(kan["ci95"])))

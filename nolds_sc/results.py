@@ -148,7 +148,9 @@ class LyapunovResult(Result):
         ``"rosenstein"`` or ``"kantz"``.
     divergence : str
         What the curve shows: ``"exponential"`` (a scaling region was found), ``"bounded"`` (the
-        distances stay small: periodic motion, exponent <= 0), ``"immediate"`` (neighbours separate
+        distances stay small: periodic motion, exponent <= 0; the exponent is the curve's
+        overall slope and the interval reaches up to the rate the flat curve cannot exclude,
+        `divergence.bounded_resolution`), ``"immediate"`` (neighbours separate
         to the attractor size within one step: noise or undersampling), ``"non-exponential"``
         (growth that is not exponential: red noise, quasi-periodic drift), ``"early"`` (the
         only straight part lies within the embedding window (dim-1)*tau, where the slope is not

@@ -46,6 +46,19 @@ def test_contradiction_needs_intervals_that_do_not_overlap():
     assert "Kantz's 0.5" in both and "lambda_1's 0.9" in both
 
 
+def test_a_bounded_number_is_contradicted_by_a_positive_interval_elsewhere():
+    """A "bounded" Rosenstein curve has an interval that reaches the rate the flat curve cannot
+    exclude (divergence.bounded_resolution), so it overlaps most things; what contradicts it is
+    another method whose interval lies above zero (the record's other evidence says chaos)."""
+    flat = _row("rosenstein", 0.02, -0.01, 0.3, status="bounded")
+    why = contradiction([flat, _row("kantz", 0.14, 0.10, 0.18)])  # overlaps, but above zero
+    assert why.startswith("not determined") and "stays flat" in why and "Kantz's 0.14" in why
+    assert contradiction([flat, _row("kantz", 0.14, -0.02, 0.30)]) is None  # not above zero
+    assert contradiction([flat, _row("kantz", -0.01, -0.03, 0.01, status="bounded")]) is None
+    # the same intervals without the label: overlap, no contradiction
+    assert contradiction([dict(flat, status="exponential"), _row("kantz", 0.14, 0.10, 0.18)]) is None
+
+
 def test_agreeing_members_give_their_median_and_the_hull_of_their_intervals():
     """Three members within 25 %: the median of the three; the interval spans the members."""
     est, (lo, hi), reason, trusted = _decide(_rows(1.0, 1.1, 0.95, 1.02, 1.08), CONSENSUS_RTOL)

@@ -397,6 +397,40 @@ def test_sine_has_no_divergence():
         res = lyap_rosenstein(x, dim=3, tau=15, dt=0.05)
     assert res.divergence == "bounded"
     assert abs(res.exponent) < 0.01  # per time unit; the sine's exponent is 0
+    # a flat curve bounds the exponent only as far as it was followed: its interval reaches
+    # the rate that would have looked as flat (divergence.bounded_resolution)
+    from nolds_sc.divergence import bounded_resolution
+
+    y = np.asarray(res.curve.log_divergence)
+    bound = bounded_resolution(y, embedding_window=2 * 15) / 0.05
+    # the curve never rises by 1 nat: 1 nat over the K - 30 steps after the window
+    assert bound == pytest.approx(1.0 / (y.size - 1 - 30) / 0.05)
+    assert 0 < bound < 0.05 and res.ci95[1] >= bound * (1 - 1e-12)
+    assert any("would look as flat" in w and f"{bound:.3g}" in w for w in res.warnings)
+
+
+def test_bounded_resolution_is_the_steepest_e_fold_rise_or_one_nat_over_the_curve():
+    """A flat curve of K steps cannot exclude a rate below 1 nat (the detector's min_rise) over
+    the K - window steps after the embedding window; a curve that rises by 1 nat or more above
+    its first step by a step past the window, without a straight part, any rate up to its
+    steepest such average rise."""
+    from nolds_sc.divergence import bounded_resolution
+
+    y = np.full(1001, -6.0)
+    assert bounded_resolution(y, embedding_window=100) == pytest.approx(1.0 / 900)
+    assert math.isnan(bounded_resolution(y[:50], embedding_window=100))
+    bump = y.copy()
+    bump[300:] += 1.5  # 1.5 nats from step 300 on: at most 1.5 nats over 299 steps
+    assert bounded_resolution(bump, embedding_window=100) == pytest.approx(1.5 / 299)
+    jump = y.copy()
+    jump[1:] += 2.0  # a noisy record's jump at the first step: not counted
+    assert bounded_resolution(jump, embedding_window=100) == pytest.approx(1.0 / 900)
+    early = y.copy()
+    early[50:] += 1.5  # a rise within the window, seen from the first step after it
+    assert bounded_resolution(early, embedding_window=100) == pytest.approx(1.5 / 100)
+    small = y.copy()
+    small[300:] += 0.5  # never an e-fold rise: the flat bound
+    assert bounded_resolution(small, embedding_window=100) == pytest.approx(1.0 / 900)
 
 
 def test_exactly_repeating_record_is_flagged():
