@@ -293,13 +293,18 @@ def cmd_rerun(args):
         methods.setdefault((r["n"], r["noise"]), set()).add(r["method"])
     if args.lengths:
         stored = {k: v for k, v in stored.items() if k[1] in args.lengths}
-    if args.errors:
+    if args.noise:
+        stored = {k: v for k, v in stored.items() if k[3] in args.noise}
+    if args.errors or args.divergence:
         # a change that acts only where an estimator raised before (the record's rows say
-        # "error"): every other record's rows stand
+        # "error"), or only on curves of one verdict (e.g. "bounded"): every other record's rows
+        # stand
+        labels = set(args.divergence or ()) | ({"error"} if args.errors else set())
         bad = {(r["system"], r["n"], r["spp"], r["noise"], r["seed"]) for r in rows
-               if r["divergence"] == "error"}
+               if r["divergence"] in labels}
         changed = [k for k in sorted(stored) if k in bad]
-        print(f"{len(changed)} of {len(stored)} records have a row that raised", flush=True)
+        print(f"{len(changed)} of {len(stored)} records have a row with divergence "
+              f"{' or '.join(sorted(labels))}", flush=True)
     elif args.noise_below is not None:
         # a change that acts only on records whose noise estimate is below a level (Rosenstein's
         # aggregate="auto"): the estimate stored with the rows is the one the estimators compute
@@ -440,12 +445,18 @@ def main(argv=None):
     f.add_argument("--workers", type=int, default=2)
     f.add_argument("--lengths", nargs="*", type=int, default=None,
                    help="only records of these lengths")
+    f.add_argument("--noise", nargs="*", type=float, default=None,
+                   help="only records of these noise levels")
     f.add_argument("--noise-below", type=float, default=None,
                    help="re-run the records whose stored noise estimate is below this (or "
                    "missing) instead of those with a new embedding")
     f.add_argument("--errors", action="store_true",
                    help="re-run the records with a row that raised (divergence 'error') instead "
                    "of those with a new embedding")
+    f.add_argument("--divergence", nargs="*", default=None, metavar="LABEL",
+                   help="re-run the records with a row of one of these verdicts (e.g. bounded: "
+                   "after a change to what a bounded curve reports) instead of those with a new "
+                   "embedding")
     g = sub.add_parser("merge", help="add another run's rows (methods a condition lacked) to "
                        "the results; rows already held are compared, not replaced")
     g.add_argument("--results", default=str(RESULTS))

@@ -65,9 +65,14 @@ COVERAGE_TARGET = 0.90
 #: (2026-12-20, those records and the 10^5 Rosenstein rows re-run): no term moved. Kantz's
 #: measured again on 2026-12-21 with its first 10^5-sample rows (the consensus run of that
 #: length): (0.0949, 77.3, 3.313) -> (0.1007, 97.1, 3.193); with the old term those 10^5
-#: records, out of sample, had held the reference on 94 % of 49 numbers.
+#: records, out of sample, had held the reference on 94 % of 49 numbers. Rosenstein's measured
+#: again on 2026-12-24 after a "bounded" curve's interval came to reach the rate the flat curve
+#: cannot exclude (`divergence.bounded_resolution`; the 53 records with a bounded row re-run):
+#: IsothermalChemical's bounded 10^4-sample number now holds its reference, so the term the
+#: others need shrinks, (0.0775, 2.8, 2.506) -> (0.0777, 0.0, 2.510): sigma at 10^4 samples
+#: 0.0793 -> 0.0777, at 10^5 unchanged.
 SYSTEMATIC = {
-    "rosenstein": (0.0775, 2.8, 2.506),
+    "rosenstein": (0.0777, 0.0, 2.510),
     "kantz": (0.1007, 97.1, 3.193),
     "wolf": (0.2319, 0.0, 1.073),
     "spectrum": (0.2595, 178.5, 4.754),

@@ -181,14 +181,14 @@ noise-free record, noise estimate 0): {systematic}; on a 4x10^4-sample record wi
 """
 
 MOVED_TEXT = """Before: `benchmarks/corpus/results_before.csv`, the stored run before the latest change
-to the estimators (now: records too short for their automatic windows, 2026-12-21, "not
-determined" instead of an error; `bench_corpus.py rerun --errors` re-ran the 7 records with a row
-that raised); after: `results.csv`. Both as the package reports them, with the systematic terms
-now shipped (and the consensus and the default's cross-check decided again from the members),
-on the (record, method) rows both hold; so an interval that moved here moved through its
-estimate, or a decision through a member the other run did not have (the 10^5-sample Kantz
-and dim+1 rows, added on 2026-12-21 after the before-run: the default's cross-check at 10^5
-now has Kantz).
+to the estimators (now: a "bounded" curve's interval reaches the rate the flat curve cannot
+exclude, `divergence.bounded_resolution`, 2026-12-24; `bench_corpus.py rerun --divergence
+bounded` re-ran the 53 records with a bounded row); after: `results.csv`. Both as the package
+reports them now, with the systematic terms now shipped and the consensus and the default's
+cross-check decided again from the members with today's rules, on the (record, method) rows
+both hold; so what moved here moved through the rows (the change touched only the upper end
+of bounded intervals: no estimate, no lower end, no verdict) and through the term the change
+moved. What the cross-check's new "bounded" rule moved is in the section on this change below.
 """
 
 PER_SYSTEM_TEXT = """Each cell: estimate [95 % interval] and its error against the reference;
@@ -388,8 +388,8 @@ def recalibrate(rows, terms, rules=True):
             # `nolds-sc lyap` (default): Rosenstein, "not determined" when the cross-check's
             # Kantz or spectrum interval excludes its interval (consensus.contradiction)
             ros = m["rosenstein"]
-            rows_ = [dict(name=inv[k], dim=v["dim"], exponent=v["exponent"], ci95=(v["lo"], v["hi"]))
-                     for k, v in m.items() if k in inv]
+            rows_ = [dict(name=inv[k], dim=v["dim"], exponent=v["exponent"], ci95=(v["lo"], v["hi"]),
+                          status=v["divergence"]) for k, v in m.items() if k in inv]
             why = contradiction(rows_)
             out.append(dict(ros, method="default", **(dict(exponent=math.nan, lo=math.nan, hi=math.nan,
                                                           divergence="contradicted",
@@ -478,8 +478,8 @@ def cmd_page(args):
              "shipped systematic terms (measured on the noise-free records of 10^4, 4x10^4 and 10^5 "
              "samples and the 4x10^4-sample records with 1 % and 5 % noise of all the systems "
              "here, see nolds_sc/calibration.py; so in-sample for those five conditions, and out of "
-             "sample for the 10^4-sample records with 1 % and 5 % noise, which the noise part "
-             "was not measured on):\n",
+             "sample for the 10^4 and 10^5-sample records with 1 % and 5 % noise, which the "
+             "noise part was not measured on):\n",
              calibration_table(rows, methods),
              "\nOut of sample (the systems split alternately in alphabetical order; each half "
              "scored with the terms measured on the other half's records of the same five "
