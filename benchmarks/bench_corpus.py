@@ -276,6 +276,18 @@ def _embedding_of(key):
     return key, (tau, e.dim)
 
 
+def _write_results(path, *parts):
+    """Write the row lists `parts` (dicts of FIELDS, in order) to the results table `path`, whole
+    or not at all (a temporary file beside it, then a rename)."""
+    tmp = Path(path).with_suffix(".tmp")
+    with open(tmp, "w", newline="") as fh:
+        w = csv.DictWriter(fh, FIELDS, extrasaction="ignore")
+        w.writeheader()
+        for rows in parts:
+            w.writerows(rows)
+    os.replace(tmp, path)
+
+
 def cmd_rerun(args):
     """Re-run the records whose automatic embedding is no longer the one their rows in the table
     were computed with, and replace those rows (every other row stands: the estimators get the
@@ -333,13 +345,7 @@ def cmd_rerun(args):
     with open(args.results) as fh:
         old = [r for r in csv.DictReader(fh)
                if (r["system"], int(r["n"]), float(r["noise"])) not in done]
-    tmp = Path(args.results).with_suffix(".tmp")
-    with open(tmp, "w", newline="") as fh:
-        w = csv.DictWriter(fh, FIELDS, extrasaction="ignore")
-        w.writeheader()
-        w.writerows(old)
-        w.writerows(new)
-    os.replace(tmp, args.results)
+    _write_results(args.results, old, new)
     print(f"{len(changed)} records re-run: {len(old)} rows kept, {len(new)} new -> {args.results}")
 
 
@@ -386,13 +392,7 @@ def cmd_merge(args):
     with open(args.source) as fh:
         add_keys = {key(r) for r in added}
         add_text = [r for r, parsed in zip(csv.DictReader(fh), new) if key(parsed) in add_keys]
-    tmp = Path(args.results).with_suffix(".tmp")
-    with open(tmp, "w", newline="") as fh:
-        w = csv.DictWriter(fh, FIELDS, extrasaction="ignore")
-        w.writeheader()
-        w.writerows(old_text)
-        w.writerows(add_text)
-    os.replace(tmp, args.results)
+    _write_results(args.results, old_text, add_text)
     print(f"-> {args.results}: {len(old_text)} rows kept, {len(add_text)} added")
 
 
