@@ -153,8 +153,9 @@ def contradiction(members, name: str = "rosenstein", others=CONTRADICTING) -> st
     exclude each other cannot both hold the exponent, and nothing in one record says which
     does. A member whose curve is "bounded" (its row's `status`) is contradicted by any other
     member of `others` whose interval lies above zero: its own interval reaches only the rate
-    the flat curve cannot exclude, and the other's says the curve should have risen. On the validation corpus (docs/validation.md) this happens to none of the noise-free
-    Rosenstein numbers at 10^4 and 4x10^4 samples and to one at 1 % noise, whose interval
+    the flat curve cannot exclude, and the other's says the curve should have risen. On the
+    validation corpus (docs/validation.md) the overlap rule declines none of the noise-free
+    Rosenstein numbers at 10^4 and 4x10^4 samples and one at 1 % noise, whose interval
     missed the reference; on the simulator's shipped link-5 records (docs/reproduction.md) it
     declines two of the three default numbers that missed the model's exponent (the third is
     confirmed by Kantz and one dimension higher, and no cross-check catches it)."""
@@ -170,10 +171,8 @@ def contradiction(members, name: str = "rosenstein", others=CONTRADICTING) -> st
         chaos = [rows[o] for o in others if _finite(rows.get(o)) and rows[o]["exponent"] > 0
                  and math.isfinite(rows[o]["ci95"][0]) and rows[o]["ci95"][0] > 0]
         if chaos:
-            listing = " and ".join(f"{_LABEL.get(r['name'], r['name'])}'s {r['exponent']:.4g} "
-                                   f"[{r['ci95'][0]:.4g}, {r['ci95'][1]:.4g}]" for r in chaos)
             return (f"not determined: {_LABEL.get(name, name)}'s curve stays flat (bounded, "
-                    f"{me['exponent']:.4g} [{lo:.4g}, {hi:.4g}]) while {listing} shows "
+                    f"{me['exponent']:.4g} [{lo:.4g}, {hi:.4g}]) while {_listing(chaos)} shows "
                     f"exponential divergence, so the record does not determine the exponent at "
                     f"this embedding (dim={me['dim']}). A longer record (the neighbours followed "
                     "further), more channels recorded together or a higher dimension may; "
@@ -183,14 +182,18 @@ def contradiction(members, name: str = "rosenstein", others=CONTRADICTING) -> st
                and (rows[o]["ci95"][1] < lo or rows[o]["ci95"][0] > hi)]
     if not against:
         return None
-    listing = " and ".join(f"{_LABEL.get(r['name'], r['name'])}'s {r['exponent']:.4g} "
-                           f"[{r['ci95'][0]:.4g}, {r['ci95'][1]:.4g}]" for r in against)
     return (f"not determined: the 95 % intervals of {_LABEL.get(name, name)}'s {me['exponent']:.4g} "
-            f"[{lo:.4g}, {hi:.4g}] and of {listing} do not overlap, so the record does not "
+            f"[{lo:.4g}, {hi:.4g}] and of {_listing(against)} do not overlap, so the record does not "
             f"determine the exponent at this embedding (dim={me['dim']}). A longer record, more "
             "channels recorded together (the library's multichannel embedding: an (n, c) array) "
             "or a record with less noise may; "
             "`--method consensus` shows every method's estimate")
+
+
+def _listing(rows):
+    """The members `rows` as "Kantz's 0.5 [0.4, 0.6] and the spectrum's lambda_1's ..."."""
+    return " and ".join(f"{_LABEL.get(r['name'], r['name'])}'s {r['exponent']:.4g} "
+                        f"[{r['ci95'][0]:.4g}, {r['ci95'][1]:.4g}]" for r in rows)
 
 
 def _agreeing(main, rtol):

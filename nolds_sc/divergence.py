@@ -13,7 +13,8 @@ How far and from how many reference points a curve is followed (the shortest rec
 automatic max_steps and Theiler window, a user's fit range) is `nolds_sc.curve_windows`.
 
 The rules that turn an estimate into "not determined" (short_record, stalled, not_determined,
-too_short_for_windows) are in `nolds_sc.verdicts`, importable from here too.
+too_short_for_windows) and what a flat curve earns (earn_bounded: "bounded" or "flat-short",
+bounded_resolution) are in `nolds_sc.verdicts`, importable from here too.
 
 The interval of `assemble_result` combines (in quadrature, per side) the block bootstrap over
 reference points and the spread of slopes when the ends of the fit window move by about 10 %;
@@ -51,9 +52,10 @@ from .results import (
 from .curve_windows import (MAX_AUTO_STEPS, MIN_AUTO_STEPS, MIN_REFERENCES,  # noqa: F401
                             auto_steps_cap, check_fit_range, curve_min_length, default_windows,
                             fit_windows)
-from .verdicts import (MIN_LYAPUNOV_TIMES, STALL_FRACTION, STALL_MIN_GAP,  # noqa: F401
-                       lyapunov_times, not_determined, short_record, short_record_message,
-                       stall_message, stalled, too_short_for_windows)
+from .verdicts import (BOUNDED_MIN_PERIODS, MIN_LYAPUNOV_TIMES,  # noqa: F401
+                       STALL_FRACTION, STALL_MIN_GAP, bounded_min_steps, bounded_resolution,
+                       earn_bounded, lyapunov_times, not_determined, short_record,
+                       short_record_message, stall_message, stalled, too_short_for_windows)
 
 #: A curve whose second half still rises by this much (nats) is followed further.
 STILL_RISING_NATS = 0.1
@@ -133,45 +135,6 @@ def classify_curve(y, sat, embedding_window):
     return "non-exponential"
 
 
-def bounded_resolution(y, *, embedding_window):
-    """The largest exponent (per step) that a curve called "bounded" cannot exclude.
-
-    A curve that rises by a factor e (the detector's `min_rise`, 1 nat) or more above its value
-    at k = 1 by some step k past the embedding window (`embedding_window` = w steps, after which
-    the delay vectors of a pair share no sample), without a straight part, is consistent with
-    any rate up to the steepest such average rise, max over those k of (y_k - y_1) / (k - 1).
-    One that never rises that much over its K steps bounds the rate by min_rise / (K - w): an
-    exponential divergence after the window at a faster rate would have risen by a factor e and
-    given the detector its straight part. The rise is
-    measured from k = 1, not 0: a nearest neighbour is picked partly for noise that happens to
-    bring it close, and that part of the distance decorrelates in one step, so a noisy
-    record's curve jumps at k = 1 without any divergence. A "bounded" result's interval reaches at least this far
-    up, so that a slowly diverging chaotic record (IsothermalChemical, 10^4 samples, on the
-    validation corpus: a curve that rises 1.5 nats and falls back) is not reported as
-    confidently non-chaotic, and following the neighbours longer (a longer record) lowers the
-    bound of a truly flat one. `y` is the ln-divergence curve (k = 0..K); NaN when it has no
-    steps after the window.
-    """
-    return _bounded_bound(y, embedding_window)[0]
-
-
-def _bounded_bound(y, embedding_window):
-    """(bounded_resolution, whether it is the steepest e-fold rise rather than the flat bound)."""
-    k = np.arange(y.size)
-    w = max(int(embedding_window), 1)
-    after = (k > w) & np.isfinite(y)
-    if not after.any() or not np.isfinite(y[1]):
-        return float("nan"), False
-    # from k = 1: a noisy record's jump at the first step is not a divergence
-    rise = y[after] - y[1]
-    steps = k[after] - 1
-    min_rise = DETECTOR_DEFAULTS["min_rise"]
-    efold = rise >= min_rise
-    slowest = min_rise / float(y.size - 1 - embedding_window)
-    steepest = float(np.max(rise[efold] / steps[efold])) if efold.any() else 0.0
-    return (steepest, True) if steepest > slowest else (slowest, False)
-
-
 _NO_REGION_MESSAGES = {
     "bounded": (
         "no exponential divergence: the neighbour distances stay bounded (the exponent shown is "
@@ -202,22 +165,6 @@ _EARLY_MESSAGE = (
     "dimension or a finer sampling moves the window earlier; --fit forces a range")
 
 
-_BOUNDED_BOUND_MESSAGE = {
-    False: ("; but over the {k} steps the neighbours were followed, a positive exponent below "
-            "{bound:.3g} per time unit would look as flat, so the interval reaches that far up "
-            "(a longer record lowers the bound)"),
-    True: ("; but the curve does rise by a factor e or more on its way (not along a straight "
-           "line), as fast as {bound:.3g} per time unit, so a positive exponent up to that is "
-           "not excluded and the interval reaches that far up"),
-}
-
-
-_SHORT_FLAT_MESSAGE = (
-    "no exponential divergence over the {k} steps the neighbours could be followed, but that is "
-    "shorter than {periods} mean periods ({need} steps): a slow divergence cannot be excluded, so "
-    "neither an exponent nor \"bounded\" can be claimed (NaN); use a longer record")
-
-
 def half_slopes(halves, a, b):
     """Slopes over [a, b] of the two half-record curves. `halves` is None, a pair of curves, or
     a callable (a, b) -> pair of curves (computed only over the fit range, k = a..b)."""
@@ -230,21 +177,19 @@ def half_slopes(halves, a, b):
                  else float("nan") for h in halves)
 
 
-#: A flat ("bounded") curve earns its verdict, and its slope is reported as the exponent (about
-#: 0), only when it was followed for at least this many mean periods: a slow divergence of
-#: lambda ~ 1 / (a few periods) looks flat over a shorter curve.
-BOUNDED_MIN_PERIODS = 20
-
-
-def bounded_min_steps(first) -> int:
-    """Steps a flat curve of the series `first` must span to be called bounded
-    (`BOUNDED_MIN_PERIODS` mean periods; 0 when the mean period is undefined)."""
-    import math
-
-    from .theiler import mean_period
-
-    mp = mean_period(first)
-    return int(math.ceil(BOUNDED_MIN_PERIODS * mp)) if math.isfinite(mp) else 0
+def _with_length_trend(slope, half, lo, hi, dt, warn):
+    """(lo, hi) widened by the dependence on the record length (the full record's slope against
+    the mean of its two halves' `half`), with a warning appended to `warn` when the halves differ
+    by more than the interval is wide; unchanged without both halves."""
+    if not all(np.isfinite(half)):
+        return lo, hi
+    trend = slope - 0.5 * (half[0] + half[1])
+    lo, hi = (lo, hi + trend) if trend > 0 else (lo + trend, hi)
+    if abs(half[0] - half[1]) > (hi - lo):
+        warn.append(f"the two halves of the record give different exponents ({half[0] / dt:.4g} "
+                    f"and {half[1] / dt:.4g} per time unit, further apart than the interval is "
+                    "wide): the record may be non-stationary")
+    return lo, hi
 
 
 def assemble_result(y, cnt, sat, *, dt, fit_range, n_boot, rng, detector, params, n_references,
@@ -318,15 +263,9 @@ def assemble_result(y, cnt, sat, *, dt, fit_range, n_boot, rng, detector, params
             else:
                 divergence = classify_curve(y, sat, window + 1)
                 warn.append(_NO_REGION_MESSAGES[divergence])
-            if divergence == "bounded" and y.size - 1 < bounded_steps:
-                divergence = "flat-short"
-                warn[-1] = _SHORT_FLAT_MESSAGE.format(k=y.size - 1, need=bounded_steps,
-                                                      periods=BOUNDED_MIN_PERIODS)
-            elif divergence == "bounded":
-                resolution, efold = _bounded_bound(y, window)
-                if np.isfinite(resolution):
-                    warn[-1] += _BOUNDED_BOUND_MESSAGE[efold].format(bound=resolution / dt,
-                                                                     k=y.size - 1)
+            if divergence == "bounded":  # earned over enough steps, and what it bounds
+                divergence, warn[-1], resolution = earn_bounded(
+                    y, message=warn[-1], bounded_steps=bounded_steps, embedding_window=window, dt=dt)
             chosen = "none"
             a, b = (1, y.size - 1) if divergence == "bounded" else (None, None)
             _warnings.warn(warn[-1], NoScalingRegionWarning, stacklevel=4)
@@ -345,18 +284,7 @@ def assemble_result(y, cnt, sat, *, dt, fit_range, n_boot, rng, detector, params
             bslopes = blocks.bootstrap(a, b, n_boot=n_boot, rng=rng)
         lo, hi = combine_interval(slope, bslopes, wslopes)
         half = half_slopes(halves, a, b)
-        if all(np.isfinite(half)):
-            trend = slope - 0.5 * (half[0] + half[1])  # dependence on record length
-            if trend > 0:
-                hi += trend
-            else:
-                lo += trend
-            if abs(half[0] - half[1]) > (hi - lo):
-                warn.append(
-                    f"the two halves of the record give different exponents ({half[0] / dt:.4g} "
-                    f"and {half[1] / dt:.4g} per time unit, further apart than the interval is "
-                    "wide): the record may be non-stationary"
-                )
+        lo, hi = _with_length_trend(slope, half, lo, hi, dt, warn)
         if divergence == "bounded" and np.isfinite(resolution):
             hi = max(hi, resolution)  # bounded_resolution: what the flat curve cannot exclude
         if chosen == "auto" and method == "rosenstein":

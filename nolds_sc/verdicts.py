@@ -1,6 +1,8 @@
 """When a divergence estimate is "not determined": the rules that replace a number by NaN and
 the reason, shared by Rosenstein, Kantz and Wolf.
 
+earn_bounded           a flat curve is "bounded" only over BOUNDED_MIN_PERIODS mean periods
+                       (else "flat-short"), and its interval reaches `bounded_resolution`
 short_record           the record spans too few Lyapunov times of the estimate (MIN_LYAPUNOV_TIMES)
 stalled                the curve stops rising far below saturation after its straight part
 too_short_for_windows  the record is too short for its automatic windows (curve_windows.fit_windows)
@@ -16,11 +18,13 @@ import warnings as _warnings
 
 import numpy as np
 
+from .fit import DETECTOR_DEFAULTS
 from .results import NoScalingRegionWarning
 
 __all__ = ["short_record", "short_record_message", "stalled", "stall_message",
            "too_short_for_windows", "not_determined", "lyapunov_times", "MIN_LYAPUNOV_TIMES",
-           "STALL_FRACTION", "STALL_MIN_GAP"]
+           "STALL_FRACTION", "STALL_MIN_GAP", "earn_bounded", "bounded_min_steps",
+           "bounded_resolution", "BOUNDED_MIN_PERIODS"]
 
 #: An exponent is reported only from a record that spans at least this many e-folding times
 #: of the estimate (exponent x record duration). On the validation corpus every noise-free
@@ -153,3 +157,90 @@ def too_short_for_windows(result, reason: str | None):
         return result
     _warnings.warn(reason, NoScalingRegionWarning, stacklevel=3)
     return not_determined(result, reason, "short-record")
+
+
+#: A flat ("bounded") curve earns its verdict, and its slope is reported as the exponent (about
+#: 0), only when it was followed for at least this many mean periods: a slow divergence of
+#: lambda ~ 1 / (a few periods) looks flat over a shorter curve.
+BOUNDED_MIN_PERIODS = 20
+
+
+def bounded_min_steps(first) -> int:
+    """Steps a flat curve of the series `first` must span to be called bounded
+    (`BOUNDED_MIN_PERIODS` mean periods; 0 when the mean period is undefined)."""
+    import math
+
+    from .theiler import mean_period
+
+    mp = mean_period(first)
+    return int(math.ceil(BOUNDED_MIN_PERIODS * mp)) if math.isfinite(mp) else 0
+
+
+_SHORT_FLAT_MESSAGE = (
+    "no exponential divergence over the {k} steps the neighbours could be followed, but that is "
+    "shorter than {periods} mean periods ({need} steps): a slow divergence cannot be excluded, so "
+    "neither an exponent nor \"bounded\" can be claimed (NaN); use a longer record")
+
+
+_BOUNDED_BOUND_MESSAGE = {
+    False: ("; but over the {k} steps the neighbours were followed, a positive exponent below "
+            "{bound:.3g} per time unit would look as flat, so the interval reaches that far up "
+            "(a longer record lowers the bound)"),
+    True: ("; but the curve does rise by a factor e or more on its way (not along a straight "
+           "line), as fast as {bound:.3g} per time unit, so a positive exponent up to that is "
+           "not excluded and the interval reaches that far up"),
+}
+
+
+def earn_bounded(y, *, message: str, bounded_steps: int, embedding_window: int, dt: float):
+    """(verdict, message, resolution) of a curve `y` that `classify_curve` called bounded, with
+    its warning `message`: "flat-short" and the reason when it spans fewer than `bounded_steps`
+    steps (`bounded_min_steps`), resolution NaN; else "bounded", `message` extended by how far up
+    the interval reaches and why, and `bounded_resolution` (per step) over `embedding_window`;
+    `dt` converts the bound in the message to per time unit."""
+    if y.size - 1 < bounded_steps:
+        return "flat-short", _SHORT_FLAT_MESSAGE.format(k=y.size - 1, need=bounded_steps,
+                                                       periods=BOUNDED_MIN_PERIODS), float("nan")
+    resolution, efold = _bounded_bound(y, embedding_window)
+    if np.isfinite(resolution):
+        message += _BOUNDED_BOUND_MESSAGE[efold].format(bound=resolution / dt, k=y.size - 1)
+    return "bounded", message, resolution
+
+
+def bounded_resolution(y, *, embedding_window):
+    """The largest exponent (per step) that a curve called "bounded" cannot exclude.
+
+    A curve that rises by a factor e (the detector's `min_rise`, 1 nat) or more above its value
+    at k = 1 by some step k past the embedding window (`embedding_window` = w steps, after which
+    the delay vectors of a pair share no sample), without a straight part, is consistent with
+    any rate up to the steepest such average rise, max over those k of (y_k - y_1) / (k - 1).
+    One that never rises that much over its K steps bounds the rate by min_rise / (K - w): an
+    exponential divergence after the window at a faster rate would have risen by a factor e and
+    given the detector its straight part. The rise is
+    measured from k = 1, not 0: a nearest neighbour is picked partly for noise that happens to
+    bring it close, and that part of the distance decorrelates in one step, so a noisy
+    record's curve jumps at k = 1 without any divergence. A "bounded" result's interval reaches at least this far
+    up, so that a slowly diverging chaotic record (IsothermalChemical, 10^4 samples, on the
+    validation corpus: a curve that rises 1.5 nats and falls back) is not reported as
+    confidently non-chaotic, and following the neighbours longer (a longer record) lowers the
+    bound of a truly flat one. `y` is the ln-divergence curve (k = 0..K); NaN when it has no
+    steps after the window.
+    """
+    return _bounded_bound(y, embedding_window)[0]
+
+
+def _bounded_bound(y, embedding_window):
+    """(bounded_resolution, whether it is the steepest e-fold rise rather than the flat bound)."""
+    k = np.arange(y.size)
+    w = max(int(embedding_window), 1)
+    after = (k > w) & np.isfinite(y)
+    if not after.any() or not np.isfinite(y[1]):
+        return float("nan"), False
+    # from k = 1: a noisy record's jump at the first step is not a divergence
+    rise = y[after] - y[1]
+    steps = k[after] - 1
+    min_rise = DETECTOR_DEFAULTS["min_rise"]
+    efold = rise >= min_rise
+    slowest = min_rise / float(y.size - 1 - embedding_window)
+    steepest = float(np.max(rise[efold] / steps[efold])) if efold.any() else 0.0
+    return (steepest, True) if steepest > slowest else (slowest, False)

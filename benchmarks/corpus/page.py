@@ -182,13 +182,10 @@ noise-free record, noise estimate 0): {systematic}; on a 4x10^4-sample record wi
 
 MOVED_TEXT = """Before: `benchmarks/corpus/results_before.csv`, the stored run before the latest change
 to the estimators (now: a "bounded" curve's interval reaches the rate the flat curve cannot
-exclude, `divergence.bounded_resolution`, 2026-12-24; `bench_corpus.py rerun --divergence
-bounded` re-ran the 53 records with a bounded row); after: `results.csv`. Both as the package
-reports them now, with the systematic terms now shipped and the consensus and the default's
-cross-check decided again from the members with today's rules, on the (record, method) rows
-both hold; so what moved here moved through the rows (the change touched only the upper end
-of bounded intervals: no estimate, no lower end, no verdict) and through the term the change
-moved. What the cross-check's new "bounded" rule moved is in the section on this change below.
+exclude, 2026-12-24; `bench_corpus.py rerun --divergence bounded` re-ran the 53 records with a
+bounded row); after: `results.csv`. Both with today's terms and rules, on the (record, method)
+rows both hold: what moved here moved through the rows (only the upper ends of bounded
+intervals did) and the term; the new cross-check rule's effect is in that change's section.
 """
 
 PER_SYSTEM_TEXT = """Each cell: estimate [95 % interval] and its error against the reference;

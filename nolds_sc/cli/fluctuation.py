@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 import warnings
 
 from .args import _add_input, _add_output, _fit_range
@@ -18,9 +19,7 @@ def _scales(text: str):
 
 
 def _bias_note(res) -> str:
-    """What the fGn bias term did to an R/S estimate, for the headline ('' if nothing)."""
-    import math
-
+    """What the fGn bias term did to an R/S estimate `res`, for the headline ('' if nothing)."""
     b = res.params.get("fgn_bias_value", float("nan"))
     if not math.isfinite(b):
         return ""
