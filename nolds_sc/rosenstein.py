@@ -40,7 +40,7 @@ from .results import LyapunovResult
 from .theiler import decorrelation_time
 
 __all__ = ["lyap_rosenstein", "rosenstein_min_length", "refit_rosenstein", "smooth_trajectory",
-           "MIN_REFERENCES", "SMOOTH_MIN"]
+           "reference_stride", "MIN_REFERENCES", "SMOOTH_MIN", "PAIR_STEP_BUDGET"]
 
 #: aggregate="auto" takes the median from this many reference points per Theiler window on.
 MEDIAN_MIN_INDEPENDENT = 500
@@ -57,6 +57,13 @@ def rosenstein_min_length(*, dim: int, tau: int, theiler: int, max_steps: int) -
 #: Bins of the ln d histograms behind the median curve, and their memory budget.
 MEDIAN_BINS = 400
 _HIST_BYTES = 256 * 2**20
+#: Most pair-steps (reference points x steps k) one curve follows. A longer curve on a longer
+#: record follows every s-th reference point only, s = ceil(n_ref * max_steps / budget), spread
+#: evenly through the record (as Kantz's n_references are), so that the automatic max_steps
+#: search on a curve that never saturates costs at most this per doubling instead of growing with
+#: N x 20,000 steps. No record of the validation corpus (at most 10^5 samples, 20,000 steps:
+#: at most 1.6x10^9 pair-steps) reaches it.
+PAIR_STEP_BUDGET = 2_000_000_000
 
 
 def _log_range(points, nn_dist, metric):
@@ -83,16 +90,33 @@ def smooth_trajectory(points, *, max_rows=20_001) -> float:
     return float(np.median(num[ok] / den[ok])) if ok.any() else 0.0
 
 
+def reference_stride(n_references: int, *, max_steps: int) -> int:
+    """Every how many of `n_references` candidate reference points a curve of `max_steps`
+    steps follows (1: all of them; see PAIR_STEP_BUDGET)."""
+    return max(1, -(-n_references * max_steps // PAIR_STEP_BUDGET))
+
+
 def _divergence(points, theiler, max_steps, metric, aggregate, subsample, xs, tau, row0=0,
-                n_blocks_max=64, k_first=0):
+                n_blocks_max=64, k_first=0, stride=None):
     """Neighbour search and per-block statistics (MeanBlocks or MedianBlocks) for max_steps.
 
     xs: the scalar series with points[r, c] = xs[row0 + r + c * tau], or empty. Only the steps
-    k >= k_first of the curve are computed (the earlier ones come out NaN)."""
+    k >= k_first of the curve are computed (the earlier ones come out NaN). Every `stride`-th
+    reference point is followed (None: `reference_stride`). Returns (references followed,
+    blocks, nearest neighbours of all candidates, stride)."""
     m = points.shape[0]
     n_ref = m - max_steps
     ref = points[:n_ref]
     nn, dist = nearest_theiler(ref, theiler, metric)
+    stride = reference_stride(n_ref, max_steps=max_steps) if stride is None else stride
+    followed = n_ref
+    if stride > 1:
+        keep = np.zeros(n_ref, bool)
+        keep[::stride] = True
+        nn, nn_all = np.where(keep, nn, -1), nn
+        followed = int(keep.sum())
+    else:
+        nn_all = nn
     if subsample:
         base, frac, dist = _kernels.closest_approach(points, nn, theiler, max_steps, metric)
     else:
@@ -113,7 +137,7 @@ def _divergence(points, theiler, max_steps, metric, aggregate, subsample, xs, ta
                                               row0 + k_first)
         if k_first:
             hist = _pad_steps(hist, k_first)
-        return n_ref, MedianBlocks(hist, lo, width), nn
+        return followed, MedianBlocks(hist, lo, width), nn_all, stride
     # the kernel runs over 16 sub-blocks per block (load balance across threads); the bootstrap
     # resamples whole blocks (contiguous in time, longer than the Theiler window)
     sub = 16 if n_ref >= 16 * n_blocks else 1
@@ -124,7 +148,7 @@ def _divergence(points, theiler, max_steps, metric, aggregate, subsample, xs, ta
         sums, counts = _pad_steps(sums, k_first), _pad_steps(counts, k_first)
     sums = sums.reshape(n_blocks, sub, -1).sum(axis=1)
     counts = counts.reshape(n_blocks, sub, -1).sum(axis=1)
-    return n_ref, MeanBlocks(sums, counts), nn
+    return followed, MeanBlocks(sums, counts), nn_all, stride
 
 
 def _pad_steps(a, k_first):
@@ -161,7 +185,10 @@ def lyap_rosenstein(x, *, dim: int, tau: int = 1, dt: float = 1.0, theiler: int 
         5 mean periods) until the curve saturates or stays flat (at most 20,000 steps or what the
         data allow). A record too short for that start (fewer than about 8 Theiler windows) is
         not an error: the curve is followed as far as the record allows and the result is "not
-        determined" (``divergence="short-record"``) with the length that would do.
+        determined" (``divergence="short-record"``) with the length that would do. A curve of
+        more than `PAIR_STEP_BUDGET` = 2x10^9 pair-steps (reference points x steps; a long
+        record followed for thousands of steps) follows every s-th reference point only, spread
+        evenly through the record; `params["reference_stride"]` records s (1: all of them).
     fit_range : (int, int) or None
         Inclusive range of k to fit. None lets the scaling-region detector choose.
     metric : {"euclidean", "chebyshev"}
@@ -319,13 +346,12 @@ def _curve_and_fit(*, aggregate, points, raw, first, xs, dim, tau, theiler, step
     half-record curves, and the assembled result (before the stall and short-record rules)."""
     cap = auto_steps_cap(points.shape[0], theiler)
     def compute(k):
-        n_ref_k, blocks_k, nn_k = _divergence(points, theiler, k, code, aggregate, subsample,
-                                              xs, tau_span(tau))
-        return (n_ref_k, blocks_k, nn_k) + blocks_k.curve()
+        out = _divergence(points, theiler, k, code, aggregate, subsample, xs, tau_span(tau))
+        return out + out[1].curve()
 
-    (n_ref, blocks, nn, y, cnt), steps = follow_until_saturated(
+    (n_ref, blocks, nn, stride, y, cnt), steps = follow_until_saturated(
         compute, steps, cap=cap, automatic="max_steps" in auto,
-        rising=lambda out: still_rising(out[3], sat, min_steps))
+        rising=lambda out: still_rising(out[4], sat, min_steps))
     notes = []
     near = _near_window_fraction(nn, theiler)
     if near > 0.2 and theiler < decorrelation_time(first):
@@ -340,13 +366,13 @@ def _curve_and_fit(*, aggregate, points, raw, first, xs, dim, tau, theiler, step
     halves = None
     if check_halves:
         if _half_curves(points, theiler, steps, code, aggregate, subsample, xs, tau_span(tau),
-                        dry_run=True) is None:
+                        stride, dry_run=True) is None:
             notes.append("the record is too short to repeat the estimate on each half; the "
                          "interval does not include the dependence on the record length")
         else:
             def halves(first_step, last_step):
                 return _half_curves(points, theiler, last_step, code, aggregate, subsample,
-                                    xs, tau_span(tau), k_first=first_step)
+                                    xs, tau_span(tau), stride, k_first=first_step)
     if still_rising(y, sat):
         notes.append(
             f"the divergence curve has not saturated by max_steps={steps}: the scaling region may "
@@ -358,6 +384,7 @@ def _curve_and_fit(*, aggregate, points, raw, first, xs, dim, tau, theiler, step
         y, cnt, sat, dt=dt, fit_range=fit_range, n_boot=n_boot, rng=rng, detector=detector,
         params=dict(dim=dim, tau=tau_param(tau), theiler=theiler, dt=dt, max_steps=steps, metric=metric,
                     aggregate=aggregate, subsample=subsample, n_blocks=int(blocks.n_blocks),
+                    reference_stride=stride,
                     noise_fraction=noise, auto=auto), noise=noise,
         n_references=n_ref, n_samples=n, notes=notes, blocks=blocks, halves=halves,
         bounded_steps=bounded_min_steps(first),
@@ -372,10 +399,11 @@ def _near_window_fraction(nn, theiler):
     return float(np.mean(np.abs(nn[i] - i) <= 2 * (theiler + 1)))
 
 
-def _half_curves(points, theiler, steps, code, aggregate, subsample, xs, tau, dry_run=False,
-                 k_first=0):
+def _half_curves(points, theiler, steps, code, aggregate, subsample, xs, tau, stride,
+                 dry_run=False, k_first=0):
     """Divergence curves (k = k_first..steps; NaN before) of the first and the second half of
-    the delay vectors, or None when a half is too short. `dry_run` only checks the length."""
+    the delay vectors (every `stride`-th reference point, as the whole record's curve), or None
+    when a half is too short. `dry_run` only checks the length."""
     m = points.shape[0]
     h = m // 2
     if h - steps < 2 * (theiler + 1) + MIN_REFERENCES:
@@ -386,8 +414,9 @@ def _half_curves(points, theiler, steps, code, aggregate, subsample, xs, tau, dr
     for row0, part in ((0, points[:h]), (h, points[h:])):
         # only the curve is needed (no bootstrap), and it does not depend on the block split:
         # the fewest blocks keep the per-block histograms small
-        _, blocks, _ = _divergence(np.ascontiguousarray(part), theiler, steps, code, aggregate,
-                                   subsample, xs, tau, row0, n_blocks_max=4, k_first=k_first)
+        _, blocks, _, _ = _divergence(np.ascontiguousarray(part), theiler, steps, code,
+                                      aggregate, subsample, xs, tau, row0, n_blocks_max=4,
+                                      k_first=k_first, stride=stride)
         out.append(blocks.curve()[0])
         blocks = None
     return out

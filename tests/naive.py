@@ -22,10 +22,11 @@ def nearest_neighbors(points, theiler, metric="euclidean"):
 
 
 def rosenstein_curve(x, dim, tau, theiler, max_steps, metric="euclidean", aggregate="mean",
-                     subsample=False):
+                     subsample=False, stride=1):
     """ln-divergence curve as Rosenstein et al. (1993) / nolds define it (mean), or its median.
 
-    subsample=True follows each neighbour from its closest approach (closest_approach below).
+    subsample=True follows each neighbour from its closest approach (closest_approach below);
+    stride follows reference points 0, stride, 2 stride, ... only.
     """
     x = np.asarray(x, float)
     m = len(x) - (dim - 1) * tau
@@ -34,7 +35,7 @@ def rosenstein_curve(x, dim, tau, theiler, max_steps, metric="euclidean", aggreg
     nn, _ = nearest_neighbors(pts[:n_ref], theiler, metric)
     y = np.empty(max_steps + 1)
     counts = np.empty(max_steps + 1, int)
-    ok = nn >= 0
+    ok = (nn >= 0) & (np.arange(n_ref) % stride == 0)
     i = np.arange(n_ref)[ok]
     j = nn[ok]
     shift = np.zeros(i.size)

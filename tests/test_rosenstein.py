@@ -38,6 +38,44 @@ def test_mean_curve_equals_naive_twin(metric):
     np.testing.assert_array_equal(res.curve.counts, counts)
 
 
+@pytest.mark.parametrize("subsample", [False, True])
+def test_a_curve_beyond_the_pair_step_budget_follows_every_sth_reference(monkeypatch, subsample):
+    """A curve of more pair-steps than PAIR_STEP_BUDGET follows reference points 0, s, 2s, ...
+    (the naive twin with that stride), says so in params, and its halves do the same."""
+    from nolds_sc import rosenstein
+
+    x = datasets.lorenz(3000, dt=0.02, random_state=3)[:, 0]
+    n_ref = 3000 - 2 * 4 - 40
+    monkeypatch.setattr(rosenstein, "PAIR_STEP_BUDGET", n_ref * 40 // 3)
+    res = lyap_rosenstein(x, dim=3, tau=4, theiler=10, max_steps=40, aggregate="mean",
+                          subsample=subsample, dt=0.02)
+    assert res.params["reference_stride"] == 3
+    assert res.n_references == -(-n_ref // 3)
+    y, counts = naive.rosenstein_curve(x, 3, 4, 10, 40, subsample=subsample, stride=3)
+    tol = 1e-6 if subsample else 1e-10  # as test_subsample_curve_equals_naive_twin
+    np.testing.assert_allclose(res.curve.log_divergence, y, rtol=0, atol=tol)
+    np.testing.assert_array_equal(res.curve.counts, counts)
+    from nolds_sc.embed import embed_record
+
+    _, pts, _, xs = embed_record(x, dim=3, tau=4)
+    h = pts.shape[0] // 2
+    halves = rosenstein._half_curves(pts, 10, 40, 0, "mean", subsample, xs, 4, 3)
+    for part, y_half in zip((x[:h + 8], x[h:]), halves):
+        np.testing.assert_allclose(
+            y_half, naive.rosenstein_curve(part, 3, 4, 10, 40, subsample=subsample, stride=3)[0],
+            rtol=0, atol=tol)
+
+
+def test_no_record_of_the_validation_corpus_is_thinned():
+    """The corpus's longest records (10^5 samples) followed for the automatic search's cap of
+    MAX_AUTO_STEPS steps stay within the budget: every reference point is followed."""
+    from nolds_sc.curve_windows import MAX_AUTO_STEPS
+    from nolds_sc.rosenstein import reference_stride
+
+    assert all(reference_stride(100_000 - k, max_steps=k) == 1 for k in range(1, MAX_AUTO_STEPS + 1, 97))
+    assert reference_stride(3_000_000, max_steps=20_000) == 30
+
+
 @pytest.mark.parametrize("metric", ["euclidean", "chebyshev"])
 def test_median_curve_equals_naive_twin_within_a_bin(metric):
     from nolds_sc.rosenstein import MEDIAN_BINS
@@ -155,8 +193,8 @@ def test_half_curves_over_the_fit_range_only_are_the_same_numbers(aggregate, sub
     _, pts, _, xs = embed_record(x, dim=4, tau=10)
     a, b = 37, 160
     for channels in (xs, np.empty(0)):
-        whole = _half_curves(pts, 40, b, 0, aggregate, subsample, channels, 10)
-        part = _half_curves(pts, 40, b, 0, aggregate, subsample, channels, 10, k_first=a)
+        whole = _half_curves(pts, 40, b, 0, aggregate, subsample, channels, 10, 1)
+        part = _half_curves(pts, 40, b, 0, aggregate, subsample, channels, 10, 1, k_first=a)
         for w, p in zip(whole, part):
             np.testing.assert_array_equal(p[a : b + 1], w[a : b + 1])
             assert np.all(np.isnan(p[:a])) and np.all(np.isfinite(w))
