@@ -215,6 +215,20 @@ def test_lorenz_correlation_dimension():
 
 
 @pytest.mark.slow
+def test_henon_correlation_dimension_over_records():
+    """The mean over five records of 1e5 samples (the default settings) lies within GP's
+    1.21 +- 0.01, and every interval holds 1.21. Measured 2026-12-24: seeds 1-5 gave 1.2035,
+    1.2135, 1.2079, 1.2042, 1.1960 (mean 1.205; at 2e4 samples the mean is 1.224, as the
+    fitted window moves along the oscillating local slope with N: docs/performance.md)."""
+    est = []
+    for seed in (1, 2, 3, 4, 5):
+        res = correlation_dimension(datasets.henon(100000, random_state=seed)[:, 0])
+        assert res.ci95[0] <= 1.21 <= res.ci95[1]
+        est.append(res.dimension)
+    assert abs(np.mean(est) - 1.21) <= 0.01
+
+
+@pytest.mark.slow
 def test_lorenz_correlation_dimension_over_records():
     """The mean over four records of 1e5 samples lies within GP's 2.05 +- 0.02."""
     est = []
