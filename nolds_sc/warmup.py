@@ -5,7 +5,7 @@ first_run_notice   the one-line message the CLI prints on stderr before a comman
                compile (None when the cache is warm)
 warmup         compile every kernel the commands use, by running each analysis once on a small
                record; returns (step, seconds) pairs
-COMMAND_KERNELS    which kernel modules each CLI command needs beyond `_kernels`
+COMMAND_KERNELS    which cached kernels each CLI command may compile (command_kernels)
 
 Why. Every kernel is compiled by numba on its first call and cached on disk (`cache=True`, in
 the package's `__pycache__` or NUMBA_CACHE_DIR). On a fresh install the first `nolds-sc lyap`
@@ -24,24 +24,46 @@ from __future__ import annotations
 import importlib
 import time
 
-__all__ = ["cold_kernels", "first_run_notice", "warmup", "COMMAND_KERNELS"]
+__all__ = ["cold_kernels", "first_run_notice", "warmup", "command_kernels", "COMMAND_KERNELS"]
 
-#: Kernel modules a command needs beyond `nolds_sc._kernels` (which every analysis uses).
+_KDTREE = ("_kernels.kdtree_build", "_kernels.kdtree_nearest_theiler",
+           "_kernels.kdtree_knn_theiler", "_kernels.knn_query")
+_MI = ("_kernels.mutual_information_lags",)  # the automatic delay
+#: The cached kernels each CLI command may call ("module.*": all of that module's), so that the
+#: notice counts only what the command will compile. Measured by running each command and
+#: listing the kernels loaded (`tests/test_warmup.py::test_each_command_loads_only_the_kernels_it_lists`);
+#: a command missing here compiles nothing with numba (spectrum, poincare, plot).
 COMMAND_KERNELS = {
-    "corrdim": ("_kernels.corrdim",),
-    "chaos01": ("_kernels.zero_one",),
-    "entropy": ("_kernels.entropy",),
-    "hurst": ("_kernels.fluctuation",),
-    "dfa": ("_kernels.fluctuation",),
-    "rqa": ("_kernels.recurrence",),
-    "denoise": ("_kernels.noise_reduction",),
-    "report": ("_kernels.corrdim", "_kernels.zero_one", "_kernels.recurrence"),
+    "lyap": ("_kernels.*",),  # every method and the cross-check
+    "lyapspec": _KDTREE + _MI + ("_kernels.local_jacobians", "_kernels.qr_chain"),
+    "delay": _MI,
+    "dim": _KDTREE + _MI,
+    "corrdim": ("_kernels.corrdim.*", "_kernels.window_scan") + _KDTREE + _MI,
+    "chaos01": ("_kernels.zero_one.*",) + _MI,
+    "entropy": ("_kernels.entropy.*",) + _KDTREE,
+    "hurst": ("_kernels.fluctuation.rs_windows",),
+    "dfa": ("_kernels.fluctuation.dfa_windows",),
+    "rqa": ("_kernels.recurrence.*",) + _KDTREE + _MI,
+    "denoise": ("_kernels.noise_reduction.*",) + _KDTREE,
+    "report": ("_kernels.*", "_kernels.corrdim.*", "_kernels.zero_one.*", "_kernels.recurrence.*"),
 }
-#: Commands that compute nothing with numba (no notice).
-NO_KERNELS = ("plot", "warmup")
-#: The cold-cache time of the first `nolds-sc lyap data/lorenz.csv --column x`, measured on the
-#: idle 2-core machine (50 s; 4.3 s warm) and on a loaded one (94 s, issue #18).
-FIRST_RUN_SECONDS = "50-100"
+#: Compile time per kernel on the idle 2-core machine: `nolds-sc warmup` compiled 34 in 101 s,
+#: the first `nolds-sc lyap` its 14 in about 50 s (docs/performance.md); a loaded machine takes
+#: about twice as long (94 s for that `lyap`, issue #18).
+KERNEL_SECONDS = 3.5
+
+
+def command_kernels(command: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """(modules, patterns) of the kernels `command` may compile (see COMMAND_KERNELS)."""
+    patterns = COMMAND_KERNELS.get(command, ())
+    modules = tuple(dict.fromkeys(p[:-2] if p.endswith(".*") else p.rsplit(".", 1)[0]
+                                  for p in patterns))
+    return modules, patterns
+
+
+def _selected(name: str, patterns) -> bool:
+    return any(name == p or (p.endswith(".*") and name.rsplit(".", 1)[0] == p[:-2])
+               for p in patterns)
 
 
 def _dispatchers(module):
@@ -74,19 +96,21 @@ def cold_kernels(modules=("_kernels",)) -> list[str]:
 
 
 def first_run_notice(command: str) -> str | None:
-    """The stderr line for a command about to compile its kernels, or None."""
-    if command in NO_KERNELS:
+    """The stderr line for a command about to compile its kernels, or None (a warm cache, or a
+    command that compiles nothing)."""
+    modules, patterns = command_kernels(command)
+    if not patterns:
         return None
-    modules = ("_kernels",) + COMMAND_KERNELS.get(command, ())
     try:
-        cold = cold_kernels(modules)
+        cold = [k for k in cold_kernels(modules) if _selected(k, patterns)]
     except Exception:  # never let the check itself stop a command
         return None
     if not cold:
         return None
-    return (f"nolds-sc: compiling {len(cold)} numerical kernels (first run after installing, "
-            f"about {FIRST_RUN_SECONDS} s; later runs load them from the cache; `nolds-sc "
-            "warmup` compiles all of them at once)")
+    secs = max(5, 5 * round(KERNEL_SECONDS * len(cold) / 5))
+    return (f"nolds-sc: compiling {len(cold)} numerical kernel{'s' if len(cold) > 1 else ''} "
+            f"(first run after installing, about {secs} s on an idle 2-core machine; later runs "
+            "load them from the cache; `nolds-sc warmup` compiles all of them at once)")
 
 
 def warmup(progress=None) -> list[tuple[str, float]]:

@@ -45,11 +45,55 @@ def test_an_empty_cache_is_cold_and_a_compiled_kernel_is_warm_afterwards(tmp_pat
 
 
 def test_the_cli_prints_one_line_before_compiling(capsys, monkeypatch):
-    monkeypatch.setattr(warmup, "cold_kernels", lambda modules=("_kernels",): ["_kernels.a", "_kernels.b"])
+    # two of the entropy command's kernels cold, and one it never calls (Wolf's)
+    cold = ["_kernels.kdtree_build", "_kernels.entropy.template_points", "_kernels.wolf_fet"]
+    monkeypatch.setattr(warmup, "cold_kernels", lambda modules=("_kernels",): cold)
     assert main(["entropy", HENON, "--column", "0", "--json"]) == 0
     err = capsys.readouterr().err
     assert err.count("nolds-sc: compiling 2 numerical kernels (first run") == 1
-    assert warmup.first_run_notice("plot") is None  # draws, compiles nothing
+    assert "about 5 s" in err  # 2 x KERNEL_SECONDS, rounded to 5 s
+    assert "compiling 2 numerical kernels" in warmup.first_run_notice("lyap")  # kd-tree, Wolf
+    for command in ("plot", "spectrum", "poincare"):  # draw or use numpy only: nothing to compile
+        assert warmup.first_run_notice(command) is None
+
+
+_LOADED = """
+import contextlib, io, sys
+from nolds_sc import warmup
+from nolds_sc.cli import main
+with contextlib.redirect_stdout(io.StringIO()):
+    main(sys.argv[1:])
+names = []
+# the names cold_kernels gives: the package's own (re-exported) kernels, and those of the
+# modules a command imports on its own
+for mod in ("_kernels", "_kernels.corrdim", "_kernels.zero_one", "_kernels.entropy",
+            "_kernels.fluctuation", "_kernels.recurrence", "_kernels.noise_reduction"):
+    if "nolds_sc." + mod in sys.modules:
+        for name, disp in warmup._dispatchers(sys.modules["nolds_sc." + mod]):
+            if disp.signatures:
+                names.append(mod + "." + name)
+print(" ".join(sorted(set(names))))
+"""
+
+
+@pytest.mark.slow  # one process per command (about 40 s)
+@pytest.mark.parametrize("argv", [
+    ["lyap"], ["lyap", "--method", "wolf"], ["lyapspec"], ["spectrum"], ["poincare", "--period", "1"],
+    ["delay"], ["dim"], ["dim", "--method", "cao"], ["entropy"], ["entropy", "--kind", "permutation"],
+    ["hurst"], ["dfa"], ["chaos01"], ["corrdim"], ["rqa"], ["denoise", "-o", "CLEAN"]])
+def test_each_command_loads_only_the_kernels_it_lists(argv, tmp_path):
+    """The notice counts a command's kernels from COMMAND_KERNELS: every kernel the command
+    loads (warm cache) is listed there."""
+    cmd = [a.replace("CLEAN", str(tmp_path / "clean.csv")) for a in argv]
+    cmd[1:1] = [str(ROOT / "data" / "lorenz.csv"), "--column", "x"]
+    out = subprocess.run([sys.executable, "-c", _LOADED] + cmd, cwd=ROOT, capture_output=True,
+                         text=True, timeout=300)
+    assert out.returncode == 0, out.stderr[-500:]
+    _, patterns = warmup.command_kernels(argv[0])
+    loaded = out.stdout.split()
+    assert [k for k in loaded if not warmup._selected(k, patterns)] == []
+    if argv[0] in ("spectrum", "poincare"):
+        assert loaded == [] and patterns == ()
 
 
 def test_no_notice_on_a_warm_cache(capsys, monkeypatch):
