@@ -63,16 +63,17 @@ from nolds_sc import warmup
 from nolds_sc.cli import main
 with contextlib.redirect_stdout(io.StringIO()):
     main(sys.argv[1:])
-names = []
+names = {}
 # the names cold_kernels gives: the package's own (re-exported) kernels, and those of the
-# modules a command imports on its own
+# modules a command imports on its own; a kernel another module imports (knn_query,
+# radius_query) has a name in each, joined by "|"
 for mod in ("_kernels", "_kernels.corrdim", "_kernels.zero_one", "_kernels.entropy",
             "_kernels.fluctuation", "_kernels.recurrence", "_kernels.noise_reduction"):
     if "nolds_sc." + mod in sys.modules:
         for name, disp in warmup._dispatchers(sys.modules["nolds_sc." + mod]):
             if disp.signatures:
-                names.append(mod + "." + name)
-print(" ".join(sorted(set(names))))
+                names.setdefault(id(disp), []).append(mod + "." + name)
+print(" ".join(sorted("|".join(sorted(v)) for v in names.values())))
 """
 
 
@@ -83,7 +84,8 @@ print(" ".join(sorted(set(names))))
     ["hurst"], ["dfa"], ["chaos01"], ["corrdim"], ["rqa"], ["denoise", "-o", "CLEAN"]])
 def test_each_command_loads_only_the_kernels_it_lists(argv, tmp_path):
     """The notice counts a command's kernels from COMMAND_KERNELS: every kernel the command
-    loads (warm cache) is listed there."""
+    loads is listed there under one of its names (on a cold cache a kernel that another calls
+    compiles too, and gets its signature)."""
     cmd = [a.replace("CLEAN", str(tmp_path / "clean.csv")) for a in argv]
     cmd[1:1] = [str(ROOT / "data" / "lorenz.csv"), "--column", "x"]
     out = subprocess.run([sys.executable, "-c", _LOADED] + cmd, cwd=ROOT, capture_output=True,
@@ -91,7 +93,7 @@ def test_each_command_loads_only_the_kernels_it_lists(argv, tmp_path):
     assert out.returncode == 0, out.stderr[-500:]
     _, patterns = warmup.command_kernels(argv[0])
     loaded = out.stdout.split()
-    assert [k for k in loaded if not warmup._selected(k, patterns)] == []
+    assert [k for k in loaded if not any(warmup._selected(n, patterns) for n in k.split("|"))] == []
     if argv[0] in ("spectrum", "poincare"):
         assert loaded == [] and patterns == ()
 
