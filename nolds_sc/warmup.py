@@ -24,8 +24,13 @@ from __future__ import annotations
 import importlib
 import time
 
-__all__ = ["cold_kernels", "first_run_notice", "warmup", "command_kernels", "COMMAND_KERNELS"]
+__all__ = ["cold_kernels", "first_run_notice", "warmup", "command_kernels", "COMMAND_KERNELS",
+           "KERNEL_MODULES"]
 
+#: The modules whose cached kernels `cold_kernels` and `nolds-sc warmup` look at: the package's
+#: own (its re-exported kernels, which every exponent needs) and those a command imports alone.
+KERNEL_MODULES = ("_kernels", "_kernels.corrdim", "_kernels.zero_one", "_kernels.entropy",
+                  "_kernels.fluctuation", "_kernels.recurrence", "_kernels.noise_reduction")
 _KDTREE = ("_kernels.kdtree_build", "_kernels.kdtree_nearest_theiler",
            "_kernels.kdtree_knn_theiler", "_kernels.knn_query")
 _MI = ("_kernels.mutual_information_lags",)  # the automatic delay

@@ -67,8 +67,7 @@ names = {}
 # the names cold_kernels gives: the package's own (re-exported) kernels, and those of the
 # modules a command imports on its own; a kernel another module imports (knn_query,
 # radius_query) has a name in each, joined by "|"
-for mod in ("_kernels", "_kernels.corrdim", "_kernels.zero_one", "_kernels.entropy",
-            "_kernels.fluctuation", "_kernels.recurrence", "_kernels.noise_reduction"):
+for mod in warmup.KERNEL_MODULES:
     if "nolds_sc." + mod in sys.modules:
         for name, disp in warmup._dispatchers(sys.modules["nolds_sc." + mod]):
             if disp.signatures:

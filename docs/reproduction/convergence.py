@@ -89,23 +89,26 @@ def simulate_record(n_rev: int, cache: str | None = None):
 
 
 def _observables(p, smp):
-    """x_C5, y_C5, theta1 and the bending at link 5 (as `sim.simulate`'s columns) of sampled
-    states."""
-    from sim.model import link_cm
+    """x_C5, y_C5, theta1 and the bending at link 5 of sampled states (section_length's
+    observables, the columns of `sim.simulate`)."""
+    from section_length import observables  # beside this script
 
-    N = p.n_segments + 1
-    q = smp[:, :N]
-    x5, y5 = link_cm(p, q, 5)
-    return np.column_stack([x5, y5, q[:, 0], 0.5 * (q[:, 5] - q[:, 3])])
+    obs = observables(smp, p)
+    return np.column_stack([obs["x_c5_m"], obs["y_c5_m"], smp[:, 0], obs["bend_c5_rad"]])
 
 
-def _deflection(x, theta):
+def _harmonic_residual(x, theta):
+    """x minus its least-squares fit on 1, cos(k theta), sin(k theta), k = 1..HARMONICS: the
+    rod's bending, what is left of link 5's position after the rigid-body kinematics."""
     cols = [np.ones_like(theta)]
     for k in range(1, HARMONICS + 1):
         cols += [np.cos(k * theta), np.sin(k * theta)]
     a = np.column_stack(cols)
-    coef, *_ = np.linalg.lstsq(a, x, rcond=None)
-    return float(np.std(x - a @ coef))
+    return x - a @ np.linalg.lstsq(a, x, rcond=None)[0]
+
+
+def _deflection(x, theta):
+    return float(np.std(_harmonic_residual(x, theta)))
 
 
 def _lyap(x, dt):
@@ -185,11 +188,7 @@ def _other_observables(t, s):
 
     dt = float(t[1] - t[0])
     x, y, th = s[:, 0], s[:, 1], s[:, 2]
-    cols = [np.ones_like(th)]
-    for k in range(1, HARMONICS + 1):
-        cols += [np.cos(k * th), np.sin(k * th)]
-    a = np.column_stack(cols)
-    defl = x - a @ np.linalg.lstsq(a, x, rcond=None)[0]
+    defl = _harmonic_residual(x, th)
     sec = stroboscopic_section(t, np.column_stack([x, y]), phase=th, phase0=0.3)
     period = float(np.mean(np.diff(sec.times)))
     jobs = [("x_C5 and y_C5, 125 Hz", {"x_c5_m": x, "y_c5_m": y}, dt),

@@ -61,13 +61,14 @@ def simulate_section(n_rev: int, cache: str | None = None):
     return np.concatenate(states), T
 
 
-def observables(states):
+def observables(states, p=None):
     """The section's observables from the states: x_C5, y_C5, the bending at link 5 (as
-    `sim.simulate`'s bend_c5_rad) and the crank rate omega_1."""
+    `sim.simulate`'s bend_c5_rad) and the crank rate omega_1; `p` the SimParams (default
+    aluminium at 25 rad/s; also used by convergence.py)."""
     import sim
     from sim.model import link_cm
 
-    p = sim.preset("aluminum", 25.0)
+    p = sim.preset("aluminum", 25.0) if p is None else p
     N = p.n_segments + 1
     q = states[:, :N]
     x5, y5 = link_cm(p, q, 5)

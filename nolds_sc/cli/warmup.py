@@ -16,10 +16,9 @@ def register(sub) -> None:
 
 
 def _cmd_warmup(args) -> int:
+    from ..warmup import KERNEL_MODULES as modules
     from ..warmup import cold_kernels, warmup
 
-    modules = ("_kernels", "_kernels.corrdim", "_kernels.zero_one", "_kernels.entropy",
-               "_kernels.fluctuation", "_kernels.recurrence", "_kernels.noise_reduction")
     before = len(cold_kernels(modules))
     t0 = time.perf_counter()
 
