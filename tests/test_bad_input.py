@@ -451,8 +451,10 @@ def _alive(pid):
 def test_signal_ends_a_parallel_batch_and_its_workers(tmp_path, sig, code):
     from nolds_sc import datasets
 
+    # eight records (about 1-2 s each on an idle machine), so that the batch is still running
+    # when both workers have started computing, however fast the machine is
     files = []
-    for k in range(3):
+    for k in range(8):
         p = tmp_path / f"l{k}.npy"
         np.save(p, datasets.lorenz(100_000, random_state=k)[:, 0])
         files.append(str(p))
@@ -466,7 +468,7 @@ def test_signal_ends_a_parallel_batch_and_its_workers(tmp_path, sig, code):
         while time.monotonic() < deadline:
             kids = [c for c in _children(proc.pid)
                     if b"spawn_main" in open(f"/proc/{c}/cmdline", "rb").read()]
-            if len(kids) == 2 and all(_cpu_seconds(c) > 3.0 for c in kids):
+            if len(kids) == 2 and all(_cpu_seconds(c) > 1.0 for c in kids):
                 workers = kids
                 break
             assert proc.poll() is None, proc.communicate()
