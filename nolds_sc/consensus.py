@@ -7,6 +7,10 @@ CONSENSUS_RTOL    how far apart (relative) the estimates may be and still count 
 contradiction     the reason a member's number is contradicted by another's (intervals that
                   exclude each other), or None: what turns the default `nolds-sc lyap`
                   number into "not determined"
+unsupported       the reason a Kantz or Wolf number rests on divergence the record's curves do
+                  not show, or None
+declined          contradiction or unsupported: what `nolds-sc lyap --method kantz|wolf` checks
+checked           a result with `declined` applied (not determined, or unchanged)
 
 Why. Each estimator has biases of its own that its interval does not hold: Rosenstein's curve
 bends where pairs saturate, Kantz's depends on the neighbourhood radius, the local linear maps
@@ -42,7 +46,8 @@ import numpy as np
 from ._validation import check_int, check_positive, check_tau, n_channels, tau_param
 from .results import LN2, ConsensusResult, EstimateWarning
 
-__all__ = ["lyap_consensus", "CONSENSUS_RTOL", "MEMBERS", "contradiction", "CONTRADICTING"]
+__all__ = ["lyap_consensus", "CONSENSUS_RTOL", "MEMBERS", "contradiction", "CONTRADICTING",
+           "CROSS_CHECKERS", "NO_DIVERGENCE", "unsupported", "declined", "checked"]
 
 #: Estimates agree when the largest is at most (1 + CONSENSUS_RTOL) times the smallest, and the
 #: estimate one dimension higher is within CONSENSUS_RTOL of the estimate at the dimension.
@@ -140,8 +145,16 @@ def _decide(rows, rtol):
 
 #: The members whose numbers can contradict the default (Rosenstein) estimate.
 CONTRADICTING = ("kantz", "spectrum")
+#: ... and those of each method `nolds-sc lyap --method` reports (`declined`): the other methods
+#: of the cross-check.
+CROSS_CHECKERS = {"rosenstein": CONTRADICTING, "kantz": ("rosenstein", "spectrum"),
+                  "wolf": ("rosenstein", "kantz", "spectrum")}
+#: The verdicts of a divergence curve that says the record shows no exponential divergence at
+#: its embedding: no straight part, saturation at once, or a stall far below saturation.
+NO_DIVERGENCE = ("non-exponential", "immediate", "stalled")
 
-_LABEL = {"rosenstein": "Rosenstein", "kantz": "Kantz", "spectrum": "the spectrum's lambda_1"}
+_LABEL = {"rosenstein": "Rosenstein", "kantz": "Kantz", "spectrum": "the spectrum's lambda_1",
+          "wolf": "Wolf"}
 
 
 def contradiction(members, name: str = "rosenstein", others=CONTRADICTING) -> str | None:
@@ -188,6 +201,73 @@ def contradiction(members, name: str = "rosenstein", others=CONTRADICTING) -> st
             "channels recorded together (the library's multichannel embedding: an (n, c) array) "
             "or a record with less noise may; "
             "`--method consensus` shows every method's estimate")
+
+
+def unsupported(members, *, name: str) -> str | None:
+    """Why the number of member `name` (Kantz or Wolf) rests on divergence the record does not
+    show, or None (always for Rosenstein, whose own curve is the test).
+
+    `members` as for `contradiction`. Kantz's number needs Rosenstein's curve at the same
+    embedding (every reference point's nearest neighbour followed, the default's test) not to
+    have one of the NO_DIVERGENCE verdicts: Kantz's neighbourhood average can find a short
+    straight stretch in a curve that, neighbour by neighbour, has none. Wolf's stretching rate
+    over one evolution time is a number on any record (noise, a quasi-periodic flow), and its
+    memory test is weak, so it needs more: Rosenstein's or Kantz's curve with an exponential
+    straight part, and Rosenstein's not one of NO_DIVERGENCE. On the validation corpus
+    (docs/validation.md, "Kantz and Wolf as `--method` reports them") this, with
+    `contradiction`, raises the share of the chaotic systems' Wolf intervals that hold the
+    reference to 95-100 % per record length and noise level (90-98 % before), at the cost of 112
+    of 420 numbers (89 of them right), and cuts the non-chaotic systems' positive Wolf numbers
+    from 39 to 7 (Kantz: 93 -> 97 % over all, 29 of 338 declined, 12 -> 5); on the shipped
+    link-5 records it declines all 15 Kantz and Wolf numbers, 14 of which missed the model's
+    exponent (`benchmarks/bench_checked.py`)."""
+    if name not in ("kantz", "wolf"):
+        return None
+    rows = {m["name"]: m for m in members}
+    if not _finite(rows.get(name)):
+        return None
+    ros, kan = rows.get("rosenstein"), rows.get("kantz")
+    if ros is not None and ros.get("status") in NO_DIVERGENCE:
+        why = f"Rosenstein's curve at this embedding shows no exponential divergence ({ros['status']})"
+    elif name == "wolf" and not any(_finite(r) and r.get("status") == "exponential"
+                                    for r in (ros, kan)):
+        seen = ", ".join(f"{_LABEL[k]} {r['status']}" for k, r in (("rosenstein", ros), ("kantz", kan))
+                         if r is not None) or "no divergence curve ran"
+        why = f"neither Rosenstein's nor Kantz's curve at this embedding has a straight part ({seen})"
+    else:
+        return None
+    me = rows[name]
+    return (f"not determined: {_LABEL[name]}'s {me['exponent']:.4g} [{me['ci95'][0]:.4g}, "
+            f"{me['ci95'][1]:.4g}] measures a divergence the record does not show: {why}, so the "
+            f"record does not determine the exponent at this embedding (dim={me['dim']}). A "
+            "longer record or more channels recorded together may; `--method consensus` shows "
+            "every method's estimate, `--no-cross-check` the number without this check")
+
+
+def declined(members, *, name: str) -> tuple[str, str] | None:
+    """(verdict, reason) when `nolds-sc lyap --method name` reports "not determined" instead of
+    member `name`'s number, or None: "contradicted" (`contradiction` by the other methods of
+    CROSS_CHECKERS[name]) or "unsupported" (`unsupported`). `members` as for `contradiction`,
+    `name`'s own row among them."""
+    why = contradiction(members, name, CROSS_CHECKERS[name])
+    if why:
+        return "contradicted", why
+    why = unsupported(members, name=name)
+    return ("unsupported", why) if why else None
+
+
+def checked(result, *, name: str, members):
+    """(`result`, None), or (`result` not determined, the verdict) when `declined` declines it:
+    `result` is the LyapunovResult or WolfResult of method `name`, `members` the other methods'
+    rows on the same embedding (`ConsensusResult.members`; a row of `name` is replaced by
+    `result`'s own). What `nolds-sc lyap --method` and `nolds-sc report` report."""
+    from .verdicts import not_determined
+
+    me = dict(name=name, dim=int(result.params["dim"]), exponent=float(result.exponent),
+              ci95=tuple(float(v) for v in result.ci95),
+              status=getattr(result, "divergence", "exponential"))
+    out = declined([m for m in members if m["name"] != name] + [me], name=name)
+    return (result, None) if out is None else (not_determined(result, out[1], out[0]), out[0])
 
 
 def _listing(rows):

@@ -68,6 +68,28 @@ def _exponent_entry(r) -> dict:
             "ci95": [_num(v) for v in r.ci95], "warnings": list(r.warnings)}
 
 
+def _cross_check_entries(entries, ros, kan, wol, spec) -> None:
+    """The Kantz and Wolf entries of summary.json as `nolds-sc lyap --method kantz|wolf`
+    reports them: null with the reason first among the warnings when the other estimates
+    (Rosenstein, Kantz, the spectrum's lambda_1, all on the whole record) decline the number
+    (`consensus.checked`); the figures keep the unchecked curves."""
+    from .consensus import checked
+
+    rows = [dict(name="rosenstein", dim=ros.params["dim"], exponent=ros.exponent,
+                 ci95=ros.ci95, status=ros.divergence)]
+    if not isinstance(kan, str):
+        rows.append(dict(name="kantz", dim=kan.params["dim"], exponent=kan.exponent,
+                         ci95=kan.ci95, status=kan.divergence))
+    if not isinstance(spec, str):
+        ok = not bool(spec.spurious[0])
+        rows.append(dict(name="spectrum", dim=spec.params["dim"],
+                         exponent=float(spec.exponents[0]) if ok else float("nan"),
+                         ci95=tuple(spec.ci95[0]), status="spectrum" if ok else "spurious"))
+    for name, res in (("kantz", kan), ("wolf", wol)):
+        if not isinstance(res, str):
+            entries[name] = _exponent_entry(checked(res, name=name, members=rows)[0])
+
+
 def _spectrum_entry(spec) -> dict:
     """summary.json's entry of the Lyapunov spectrum, or of one the record cannot give (`spec`
     the message: no exponents, the message as `error` and as its warning)."""
@@ -176,14 +198,15 @@ def build_report(ts, *, phase=None, period=None, surrogates: int = 19, progress=
         kan = _try(lambda: lyap_kantz(x, **kw))
         progress("wolf")
         wol = _try(lambda: lyap_wolf(x, **kw))
+        progress("lyapunov spectrum")
+        spec = _try(lambda: lyap_spectrum(x, **kw))
+        summary["spectrum"] = _spectrum_entry(spec)
         summary["exponents"] = {
             name: _exponent_entry(r) for name, r in (("rosenstein", ros), ("kantz", kan),
                                                     ("wolf", wol))}
         summary["exponents"]["rosenstein"]["divergence"] = ros.divergence
         summary["exponents"]["rosenstein"]["fit_range"] = ros.fit.fit_range
-        progress("lyapunov spectrum")
-        spec = _try(lambda: lyap_spectrum(x, **kw))
-        summary["spectrum"] = _spectrum_entry(spec)
+        _cross_check_entries(summary["exponents"], ros, kan, wol, spec)
         if surrogates:
             progress("surrogates")
             sur = _try(lambda: surrogate_test(x[:SURROGATE_MAX_SAMPLES], dim=emb.dim, tau=emb.tau,

@@ -305,7 +305,7 @@ def test_default_lyap_declines_a_contradicted_number(capsys, monkeypatch):
     default call reports no exponent (JSON null), says why, and keeps the curve and the fit."""
     from nolds_sc import consensus
 
-    monkeypatch.setattr(consensus, "contradiction", lambda members: "not determined: test reason")
+    monkeypatch.setattr(consensus, "contradiction", lambda *a, **k: "not determined: test reason")
     code, out, err = run(["lyap", HENON, "--column", "0", "--json"], capsys)
     assert code == 0, err
     env = json.loads(out)
@@ -314,6 +314,32 @@ def test_default_lyap_declines_a_contradicted_number(capsys, monkeypatch):
     assert env["checks"]["cross_check"]["members"][0]["exponent"] > 0  # Rosenstein's number is still shown there
     code, out, _ = run(["lyap", HENON, "--column", "0"], capsys)
     assert "not determined: the other methods' intervals exclude" in out
+
+
+def test_method_wolf_and_kantz_are_cross_checked(capsys):
+    """`--method wolf` and `--method kantz` run the default's cross-check (consensus.declined).
+    On the Lorenz sample it confirms them and both intervals hold the published 0.9056
+    (Sprott 2003); on the shipped aluminium 30 link-5 record, whose divergence curves have no
+    straight part, Wolf's stretching rate is "not determined (unsupported)", JSON null, with the
+    reason; --no-cross-check gives the number as before."""
+    for method in ("wolf", "kantz"):
+        code, out, err = run(["lyap", LORENZ, "--column", "x", "--method", method, "--json"], capsys)
+        assert code == 0, err
+        env = json.loads(out)
+        lo, hi = env["result"]["ci95"]
+        assert lo <= 0.9056 <= hi and env["checks"]["cross_check"]["agree"] is True
+    sim = os.path.join(DATA, "sim_aluminum_w30.csv")
+    code, out, err = run(["lyap", sim, "--column", "x_c5_m", "--method", "wolf", "--json"], capsys)
+    assert code == 0, err
+    env = json.loads(out)
+    assert env["result"]["exponent"] is None and env["checks"]["cross_check"]["agree"] is False
+    assert "measures a divergence the record does not show" in env["warnings"][0]
+    code, out, _ = run(["lyap", sim, "--column", "x_c5_m", "--method", "wolf"], capsys)
+    assert "not determined (unsupported)" in out and "check      rosenstein none" in out
+    code, out, _ = run(["lyap", sim, "--column", "x_c5_m", "--method", "wolf", "--json",
+                        "--no-cross-check"], capsys)
+    env = json.loads(out)
+    assert env["result"]["exponent"] > 0 and "cross_check" not in env["checks"]
 
 
 def test_lyap_method_consensus(capsys):

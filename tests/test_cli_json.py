@@ -82,7 +82,10 @@ def test_lyap_kantz(henon_csv, capsys):
     path, x = henon_csv
     env = _envelope(["lyap", path, "--method", "kantz", "--dim", "2", "--tau", "1"], capsys, "lyap")
     assert env["result"] == _plain(_quiet(ns.lyap_kantz, x, **_emb(env)))
-    assert env["selection"]["embedding"]["auto"] == ["theiler"] and env["checks"] == {}
+    assert env["selection"]["embedding"]["auto"] == ["theiler"]
+    # the default's cross-check, Kantz's number beside Rosenstein's and the spectrum's
+    chk = env["checks"]["cross_check"]
+    assert [m["name"] for m in chk["members"]] == ["rosenstein", "spectrum"] and chk["agree"] is True
 
 
 def test_lyap_wolf_with_surrogates(henon_csv, capsys):

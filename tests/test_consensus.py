@@ -12,7 +12,8 @@ import numpy as np
 import pytest
 
 from nolds_sc import datasets
-from nolds_sc.consensus import CONSENSUS_RTOL, _decide, contradiction, lyap_consensus
+from nolds_sc.consensus import (CONSENSUS_RTOL, _decide, contradiction, declined, lyap_consensus,
+                               unsupported)
 from nolds_sc.results import ConsensusResult, EstimateWarning
 
 
@@ -27,6 +28,39 @@ def _rows(r, k, s, r1, k1):
         out[name] = _row(name, v, v * 0.95, v * 1.05, dim) if v is not None else _row(
             name, math.nan, math.nan, math.nan, dim, "bounded")
     return out
+
+
+def test_kantz_and_wolf_need_the_divergence_the_curves_show():
+    """`nolds-sc lyap --method kantz|wolf` (consensus.declined): a number whose record shows no
+    exponential divergence in Rosenstein's curve is "unsupported"; Wolf, who has no curve of its
+    own, also needs Rosenstein's or Kantz's curve to have a straight part; a contradiction is
+    reported first; Rosenstein's own number is never "unsupported" (its curve is the test)."""
+    nan = math.nan
+    wolf = _row("wolf", 0.7, 0.35, 1.1)
+    kan = _row("kantz", 0.8, 0.6, 1.0)
+    flat = _row("rosenstein", nan, nan, nan, status="non-exponential")
+    assert declined([flat, kan, wolf], name="wolf")[0] == "unsupported"
+    assert "Rosenstein's curve at this embedding shows no exponential divergence" in unsupported(
+        [flat, kan, wolf], name="wolf")
+    assert declined([flat, kan], name="kantz")[0] == "unsupported"
+    for status in ("immediate", "stalled"):
+        assert unsupported([dict(flat, status=status), kan], name="kantz") is not None
+    # Rosenstein bounded (a flat curve, not "no straight part"): Kantz's straight part suffices
+    bounded = _row("rosenstein", 0.02, -0.01, 0.9, status="bounded")
+    assert declined([bounded, kan, wolf], name="wolf") is None
+    assert declined([bounded, kan], name="kantz") is None
+    # ... but not with Kantz stalled too: no curve shows the divergence Wolf measures
+    stalled = _row("kantz", nan, nan, nan, status="stalled")
+    verdict, why = declined([bounded, stalled, wolf], name="wolf")
+    assert verdict == "unsupported" and "neither Rosenstein's nor Kantz's" in why
+    # both curves exponential and overlapping: Wolf is reported
+    assert declined([_row("rosenstein", 0.75, 0.6, 0.9), kan, wolf], name="wolf") is None
+    # intervals that exclude each other: contradicted, whatever the curves say
+    far = _row("spectrum", 3.0, 2.0, 4.0)
+    assert declined([_row("rosenstein", 0.75, 0.6, 0.9), kan, far, wolf], name="wolf")[0] == "contradicted"
+    assert declined([_row("rosenstein", 0.75, 0.6, 0.9), far, kan], name="kantz")[0] == "contradicted"
+    assert unsupported([flat, kan], name="rosenstein") is None
+    assert unsupported([flat, _row("wolf", nan, nan, nan)], name="wolf") is None  # no number
 
 
 def test_contradiction_needs_intervals_that_do_not_overlap():

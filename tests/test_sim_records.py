@@ -1,6 +1,6 @@
 """The shipped slider-crank records (data/sim_*.csv) analysed as data, against the model's own
-exponent (issue #15): the default `nolds-sc lyap` reports no number whose 95 % interval
-excludes the model's exponent. Either it gives a number that holds the truth or it says "not
+exponent (issue #15): `nolds-sc lyap` (the default, and --method kantz and wolf) reports no
+number whose 95 % interval excludes the model's exponent. Either it gives a number that holds the truth or it says "not
 determined" / "none" with the reason.
 
 The model's exponents are the long ground-truth runs of docs/reproduction/ground_truth_8000.csv
@@ -32,12 +32,16 @@ def _truths():
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize("method", ["rosenstein", "kantz", "wolf"])
 @pytest.mark.parametrize("column", ["x_c5_m", "y_c5_m"])
-def test_default_lyap_reports_no_number_that_excludes_the_models_exponent(column, capsys):
+def test_lyap_reports_no_number_that_excludes_the_models_exponent(column, method, capsys):
+    """The default call (Rosenstein) and --method kantz and wolf, each with its cross-check
+    (`consensus.declined`; without it Kantz gave 3 numbers here and Wolf 12, and all but one
+    of them missed the model's exponent)."""
     truths = _truths()
     files = sorted(str(p) for p in (ROOT / "data").glob("sim_*.csv"))
     assert len(files) == 6
-    main(["lyap", *files, "--column", column, "--json", "--workers", "1"])
+    main(["lyap", *files, "--column", column, "--method", method, "--json", "--workers", "1"])
     out = json.loads(capsys.readouterr().out)
     results = out["files"]
     assert len(results) == 6

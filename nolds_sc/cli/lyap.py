@@ -43,6 +43,9 @@ def _lyap_text(res, ts, emb, extra=(), surr_line=None) -> str:
     elif res.divergence == "contradicted":
         lines.append("  exponent   not determined: the other methods' intervals exclude this estimate's; "
                      "see the warnings")
+    elif res.divergence == "unsupported":
+        lines.append("  exponent   not determined: Rosenstein's curve shows no exponential divergence "
+                     "at this embedding; see the warnings")
     else:
         lines.append("  exponent   none: the divergence curve has no scaling region "
                      f"({res.divergence} divergence); see the warnings")
@@ -80,6 +83,7 @@ def _lyap_text(res, ts, emb, extra=(), surr_line=None) -> str:
 
 
 def _cmd_lyap(args) -> int:
+    from ..consensus import checked
     from ..kantz import lyap_kantz
     from ..results import EstimateWarning
     from ..rosenstein import lyap_rosenstein
@@ -102,9 +106,8 @@ def _cmd_lyap(args) -> int:
         return _cmd_wolf(args, ts)
     if args.method == "consensus":
         return _cmd_consensus(args, ts)
-    cross = (args.method == "rosenstein" and not args.no_cross_check and not options
-             and args.fit is None and args.max_steps is None and args.metric == "euclidean")
-    check = res = None
+    cross = _cross_checked(args) and not options
+    check = res = skipped = declined_as = None
     stage = _progress("lyap", len(ts))
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", EstimateWarning)
@@ -113,24 +116,26 @@ def _cmd_lyap(args) -> int:
         _check_fit(args, len(ts), emb)
         estimator = lyap_kantz if args.method == "kantz" else lyap_rosenstein
         stage(f"dim={emb.dim}, tau={_tau_text(emb.tau)}; " + (
-            "Rosenstein, then the cross-check (Kantz, the spectrum, one dimension higher)"
+            f"{args.method.capitalize()}, then the cross-check (" + ", ".join(
+                m for m in CROSS_CHECK_OF[args.method] if m != args.method).replace(
+                    "_dim+1", " one dimension higher") + ")"
             if cross else f"{args.method.capitalize()}"))
-        if cross:  # the same Rosenstein estimate, with Kantz and the spectrum beside it
-            from ..consensus import contradiction, lyap_consensus
-            from ..verdicts import not_determined
+        if cross and args.method == "rosenstein":  # the same estimate, the others beside it
+            from ..consensus import lyap_consensus
 
             check = lyap_consensus(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt,
                                    theiler=emb.theiler, members=CROSS_CHECK_MEMBERS,
                                    others_max_samples=CROSS_CHECK_MAX_SAMPLES)
             res = check.rosenstein
-            why = contradiction(check.members) if res is not None else None
-            if why:  # a number the other methods' intervals exclude is not reported
-                res = not_determined(res, why, "contradicted")
-        if res is None:  # no cross-check, or Rosenstein itself failed: its error speaks
+        if res is None:  # Kantz, no cross-check, or Rosenstein failed in it: its error speaks
             check = None
             res = estimator(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler,
                             max_steps=args.max_steps, fit_range=args.fit, metric=args.metric,
                             **options)
+            if cross and args.method != "rosenstein":
+                check, skipped = _run_cross_check(ts, emb, args.method)
+        if check is not None:  # a number the others contradict, or unsupported, is not reported
+            res, declined_as = checked(res, name=args.method, members=check.members)
     surr = None
     if args.surrogates:
         stage(f"{args.surrogates} surrogates")
@@ -143,15 +148,17 @@ def _cmd_lyap(args) -> int:
         outputs[args.curve] = _curve_csv(res)
     if args.plot:
         outputs[args.plot] = _render(res)
-    checks, extra, surr_line = {}, [], None
+    checks, extra, surr_line = {}, [skipped] if skipped else [], None
     if check is not None:
-        verdict, note = _cross_check(res, check)
+        check_line, note = (_cross_check(res, check) if args.method == "rosenstein"
+                            else _other_check(res, check, args.method))
         # the consensus without its Rosenstein member, which is `result` itself
         checks["cross_check"] = {**{k: v for k, v in check.to_dict().items() if k != "rosenstein"},
-                                 "agree": note is None}
+                                 "agree": (note is None if args.method == "rosenstein"
+                                           else declined_as is None)}
         if note:
             extra.append(note)
-        surr_line = verdict
+        surr_line = check_line
     if surr is not None:
         checks["surrogates"], line, notes = _surrogate_report(surr)
         surr_line = line if check is None else surr_line + "\n" + line
@@ -258,6 +265,45 @@ def _progress(command: str, n: int):
     return stage
 
 
+#: The members of each method's cross-check (the default, Rosenstein, reuses its own member as
+#: the estimate; Kantz and Wolf are estimated on the whole record and checked against these).
+CROSS_CHECK_OF = {"rosenstein": CROSS_CHECK_MEMBERS, "kantz": ("rosenstein", "spectrum"),
+                  "wolf": ("rosenstein", "kantz", "spectrum")}
+
+
+def _cross_checked(args) -> bool:
+    """Whether `lyap` runs the cross-check: not with --no-cross-check, nor with the user's own
+    --fit, --max-steps or --metric (a choice the other methods could not follow)."""
+    return (not args.no_cross_check and getattr(args, "fit", None) is None
+            and getattr(args, "max_steps", None) is None and args.metric == "euclidean")
+
+
+def _run_cross_check(ts, emb, method):
+    """(the ConsensusResult of CROSS_CHECK_OF[method], None), or (None, why it could not run)."""
+    from ..consensus import lyap_consensus
+
+    try:
+        return lyap_consensus(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler,
+                              members=CROSS_CHECK_OF[method],
+                              others_max_samples=CROSS_CHECK_MAX_SAMPLES), None
+    except ValueError as exc:
+        return None, (f"cross-check not run ({exc}): the number rests on {method.capitalize()} "
+                      "alone")
+
+
+def _other_check(res, check, method):
+    """(the text line, None) of the cross-check of --method kantz or wolf."""
+    def show(m):
+        return (f"{_fmt(m['exponent'])} [{_fmt(m['ci95'][0])}, {_fmt(m['ci95'][1])}]"
+                if math.isfinite(m["exponent"]) else f"none ({m['status']})")
+
+    others = ", ".join(f"{m['name'].replace('_dim+1', ' at dim+1')} {show(m)}" for m in check.members
+                       if m["name"] != method)
+    if math.isfinite(res.exponent):
+        return f"  check      {others}: none contradicts {method.capitalize()}", None
+    return f"  check      {others}", None
+
+
 def _cross_check(res, check):
     """(the text line, a warning or None) of the default call's cross-check."""
     def show(m):
@@ -285,6 +331,7 @@ def _cross_check(res, check):
 
 
 def _cmd_wolf(args, ts) -> int:
+    from ..consensus import checked
     from ..results import EstimateWarning
     from ..selection import choose_embedding
     from ..wolf import lyap_wolf
@@ -298,14 +345,24 @@ def _cmd_wolf(args, ts) -> int:
         emb = choose_embedding(ts.data, tau=args.tau, dim=args.dim, theiler=args.theiler)
         res = lyap_wolf(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler,
                         metric=args.metric)
+        check = skipped = verdict = None
+        if _cross_checked(args):
+            check, skipped = _run_cross_check(ts, emb, "wolf")
+        if check is not None:
+            res, verdict = checked(res, name="wolf", members=check.members)
     surr = None
     if args.surrogates:
         surr = _surrogates(ts.data, args.surrogates, lyap_wolf, dim=emb.dim, tau=emb.tau,
                            dt=ts.dt, theiler=emb.theiler, evolve=res.params["evolve"],
                            metric=args.metric)
-    checks, notes, surr_line = {}, _notes(ts, emb, res), None
+    checks, notes, surr_line = {}, _notes(ts, emb, res, [skipped] if skipped else []), None
+    if check is not None:
+        checks["cross_check"] = {**{k: v for k, v in check.to_dict().items() if k != "rosenstein"},
+                                 "agree": verdict is None}
+        surr_line, _ = _other_check(res, check, "wolf")
     if surr is not None:
-        checks["surrogates"], surr_line, more = _surrogate_report(surr)
+        checks["surrogates"], line, more = _surrogate_report(surr)
+        surr_line = line if surr_line is None else surr_line + "\n" + line
         notes.extend(more)
     payload = envelope(args, ts, res, embedding=emb, checks=checks, warnings=notes)
     p = res.params
@@ -314,6 +371,8 @@ def _cmd_wolf(args, ts) -> int:
         lines.append(f"  exponent   {_fmt(res.exponent)} nats per time unit   95 % interval "
                      f"[{_fmt(res.ci95[0])}, {_fmt(res.ci95[1])}]")
         lines.append(f"             {_fmt(res.exponent_bits)} bits per time unit")
+    elif verdict is not None:
+        lines.append(f"  exponent   not determined ({verdict}): see the warnings")
     else:
         lines.append("  exponent   none: no exponential divergence or too short a record (see the "
                      "warnings)")

@@ -96,8 +96,10 @@ def _add_lyap(sub) -> None:
                    help="also test against N IAAFT surrogates (linear-noise null; 19 for 5 %%; "
                         "rosenstein, kantz and wolf)")
     p.add_argument("--no-cross-check", action="store_true",
-                   help="Rosenstein: skip the cross-check against Kantz and the spectrum's "
-                        "lambda_1 that the default call runs (about half of its time)")
+                   help="skip the cross-check that the default call (Rosenstein, against Kantz "
+                        "and the spectrum's lambda_1; about half of its time) and --method kantz "
+                        "and wolf (against the other methods and Rosenstein's curve) run, and "
+                        "report the method's number unchecked")
     p.add_argument("--curve", metavar="OUT.csv", default=None,
                    help="write the divergence curve (k, t, log divergence, pairs, in_fit)")
     _add_output(p, "write a figure of the curve and fit")
