@@ -173,7 +173,8 @@ and with 1 % and 5 % Gaussian white measurement noise (of the record's standard 
 cross-check's Kantz or spectrum interval excludes Rosenstein's, `consensus.contradiction`;
 replayed from the members' rows); and the consensus's members, each as it runs alone: `rosenstein` (the `nolds-sc lyap` default), `kantz`,
 `spectrum` (lambda_1 of `nolds-sc lyapspec`, NaN when flagged spurious), `rosenstein_d1` and
-`kantz_d1` (the same one embedding dimension higher); `wolf` (`--method wolf`). "n.d." means
+`kantz_d1` (the same one embedding dimension higher); `wolf`. `kantz` and `wolf` are as
+`--method kantz|wolf --no-cross-check` reports them; with the cross-check, item 10. "n.d." means
 the estimator reported NaN (not determined) and says why. The systematic terms of
 `nolds_sc/calibration.py` in force (relative 1-sigma at 10^4 / 4x10^4 / 10^5 samples of a
 noise-free record, noise estimate 0): {systematic}; on a 4x10^4-sample record with 1 % / 5 % noise
