@@ -8,6 +8,8 @@ stalled                the curve stops rising far below saturation after its str
 too_short_for_windows  the record is too short for its automatic windows (curve_windows.fit_windows)
 not_determined         a result with its exponent NaN and the reason first among its warnings
                        (the three rules above, the CLI's contradicted cross-check)
+neighbour_gain         how much closer the nearest neighbours come per decade of record length:
+                       what a longer record would give a curve that found no straight part
 
 Each rule keeps the curve, the fit and the parameters for the diagnosis, warns once (with the
 estimator's caller as the warning's location) and records the reason in the result.
@@ -24,7 +26,8 @@ from .results import NoScalingRegionWarning
 __all__ = ["short_record", "short_record_message", "stalled", "stall_message",
            "too_short_for_windows", "not_determined", "lyapunov_times", "MIN_LYAPUNOV_TIMES",
            "STALL_FRACTION", "STALL_MIN_GAP", "earn_bounded", "bounded_min_steps",
-           "bounded_resolution", "BOUNDED_MIN_PERIODS"]
+           "bounded_resolution", "BOUNDED_MIN_PERIODS", "neighbour_gain", "GAIN_FRACTIONS",
+           "NOISE_LIKE_SHARE"]
 
 #: An exponent is reported only from a record that spans at least this many e-folding times
 #: of the estimate (exponent x record duration). On the validation corpus every noise-free
@@ -244,3 +247,92 @@ def _bounded_bound(y, embedding_window):
     slowest = min_rise / float(y.size - 1 - embedding_window)
     steepest = float(np.max(rise[efold] / steps[efold])) if efold.any() else 0.0
     return (steepest, True) if steepest > slowest else (slowest, False)
+
+
+#: The leading fractions of a record on which `neighbour_gain` measures nearest-neighbour
+#: distances.
+GAIN_FRACTIONS = (0.25, 0.5, 1.0)
+#: White noise embedded in m coordinates has nearest-neighbour dimension m (2.0, 2.9 and 5.2
+#: measured for m = 2, 3, 5 from 4x10^4 samples), the Henon map 1.25 at m = 2 and 3, the Lorenz
+#: flow 2.0 at m = 3 and 4 (tests/test_verdicts.py): a dimension above this share of the
+#: coordinates is called noise-like.
+NOISE_LIKE_SHARE = 0.8
+
+
+def neighbour_gain(x, *, dim: int, tau=1, theiler: int = 0, metric: str = "euclidean",
+                   n_queries: int = 2000, random_state=0) -> dict:
+    """How many nats closer the nearest neighbours of a record's delay vectors come per decade
+    of record length, measured on the record itself: what a longer record would give a
+    divergence curve (its first point is the neighbours' mean ln distance, and it can rise only
+    as far as saturation).
+
+    Parameters
+    ----------
+    x : array_like
+        The record: one series, or an (n, channels) array embedded with `dim` delays per channel
+        (as the estimators take it).
+    dim, tau : int
+        The embedding (`tau` an int, or one delay per channel), in samples.
+    theiler : int
+        Neighbours closer in time than this many samples are excluded.
+    metric : {"euclidean", "chebyshev"}
+        Distance between delay vectors.
+    n_queries : int
+        How many reference points (drawn once from the first quarter of the record, so the same
+        points are measured at every length) are used.
+    random_state : int or numpy Generator
+        Picks the reference points.
+
+    Returns
+    -------
+    dict
+        ``per_decade`` (nats: the fall of the mean ln nearest-neighbour distance per factor 10
+        of record length, a least-squares slope over the GAIN_FRACTIONS of the record),
+        ``dimension`` (ln 10 / per_decade, the nearest-neighbour scaling dimension; inf when
+        the neighbours come no closer), ``lengths`` (delay vectors in each leading part) and
+        ``mean_ln_distance`` (the mean ln distance in each), ``coordinates`` (of a delay
+        vector) and ``noise_like`` (the dimension is at least NOISE_LIKE_SHARE of the
+        coordinates: the vectors fill the embedding as noise does, and a longer record gains
+        least).
+
+    Notes
+    -----
+    On an attractor of dimension D the distance to the nearest of N points scales as N^(-1/D)
+    (Badii & Politi 1985, J. Stat. Phys. 40, 725), so a record ten times longer brings the
+    neighbours ln(10)/D nats closer and gives the divergence curve that much more room below
+    saturation; a record that fills its embedding like noise has D near the embedding's number
+    of coordinates, and gains least. Only the distances of pairs more than `theiler` apart
+    count; zero distances (repeated values) are left out. Memory O(N); three kd-trees are built.
+    """
+    import math
+
+    from ._validation import as_rng, check_int
+    from .embed import embed_record
+    from .neighbors import build_tree, knn_theiler, metric_code
+
+    points = embed_record(x, dim=dim, tau=tau).points
+    theiler = check_int(theiler, "theiler", minimum=0)
+    n_queries = check_int(n_queries, "n_queries", minimum=10)
+    code = metric_code(metric)
+    m = points.shape[0]
+    lengths = [int(f * m) for f in GAIN_FRACTIONS]
+    if lengths[0] < 2 * theiler + 12:
+        raise ValueError(f"the record gives {m:,} delay vectors; measuring how neighbours come "
+                         f"closer needs a first quarter of more than 2*theiler+12 = "
+                         f"{2 * theiler + 12:,}; use a longer record or a smaller theiler")
+    rng = as_rng(random_state)
+    queries = np.sort(rng.choice(lengths[0], size=min(n_queries, lengths[0]), replace=False))
+    queries = np.ascontiguousarray(queries, dtype=np.int64)
+    means = []
+    for n in lengths:
+        part = np.ascontiguousarray(points[:n])
+        _, dist = knn_theiler(part, queries, 1, theiler, code, tree=build_tree(part))
+        d = dist[:, 0]
+        d = d[np.isfinite(d) & (d > 0)]
+        means.append(float(np.mean(np.log(d))) if d.size else math.nan)
+    slope = -float(np.polyfit(np.log10(lengths), means, 1)[0]) if all(map(math.isfinite, means)) \
+        else math.nan
+    dimension = math.log(10) / slope if slope > 0 else (math.inf if math.isfinite(slope) else math.nan)
+    return dict(per_decade=slope, dimension=dimension, lengths=lengths, mean_ln_distance=means,
+                coordinates=int(points.shape[1]),
+                noise_like=bool(dimension >= NOISE_LIKE_SHARE * points.shape[1]))

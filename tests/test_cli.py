@@ -63,6 +63,27 @@ def test_no_exponent_for_noise_in_text_and_json(tmp_path, capsys):
     assert any("no scaling region" in w for w in env["warnings"])
     code, out, _ = run(["lyap", str(p), "--dim", "4"], capsys)
     assert "exponent   none" in out
+    # what a longer record would give (verdicts.neighbour_gain): white noise in 4 coordinates
+    # is 4-dimensional, so its neighbours come only ln(10)/4 nats closer per decade
+    gain = env["checks"]["longer_record"]
+    assert gain["coordinates"] == 4 and gain["noise_like"] and 3.4 <= gain["dimension"] <= 4.6
+    assert "as noise fills them: a longer record helps least" in out
+
+
+def test_no_number_says_what_a_longer_record_gives(capsys):
+    """The shipped aluminium 30 link-5 record gives no number; the answer says how much closer a
+    ten times longer record brings the neighbours, measured on the record's own quarter, half
+    and whole (not noise-like: the link-5 motion is of lower dimension than its embedding).
+    A record that gives a number (Lorenz) gets no such line."""
+    sim = os.path.join(DATA, "sim_aluminum_w30.csv")
+    code, out, err = run(["lyap", sim, "--column", "x_c5_m", "--json"], capsys)
+    assert code == 0, err
+    env = json.loads(out)
+    gain = env["checks"]["longer_record"]
+    assert env["result"]["exponent"] is None and gain["per_decade"] > 0 and not gain["noise_like"]
+    assert gain["lengths"][2] == env["result"]["n_samples"] - 4 * env["result"]["params"]["tau"]
+    code, out, _ = run(["lyap", LORENZ, "--column", "x", "--json"], capsys)
+    assert "longer_record" not in json.loads(out)["checks"]
 
 
 def test_curve_and_plot_outputs(tmp_path, capsys):

@@ -163,10 +163,38 @@ def _cmd_lyap(args) -> int:
         checks["surrogates"], line, notes = _surrogate_report(surr)
         surr_line = line if check is None else surr_line + "\n" + line
         extra.extend(notes)
+    surr_line = _longer_record(ts, emb, res, args.metric, checks, surr_line)
     payload = envelope(args, ts, res, embedding=emb, checks=checks,
                        warnings=_notes(ts, emb, res, extra))
     text = _lyap_text(res, ts, emb, extra, surr_line)
     return _emit(args, payload, text, outputs)
+
+
+def _longer_record(ts, emb, res, metric, checks, lines):
+    """When `res` has no number: `verdicts.neighbour_gain` of the record as checks
+    ["longer_record"], and its text line appended to `lines` (the text's extra lines, or None),
+    which are returned. What a longer record of the same observable would give."""
+    from ..verdicts import neighbour_gain
+
+    if math.isfinite(res.exponent):
+        return lines
+    try:
+        g = neighbour_gain(ts.data, dim=emb.dim, tau=emb.tau, theiler=emb.theiler, metric=metric)
+    except ValueError:
+        return lines
+    checks["longer_record"] = g
+    per = g["per_decade"]
+    if not per > 0:
+        line = ("  longer     the nearest neighbours come no closer in longer parts of the record: "
+                "a longer record of this observable will not help")
+    else:
+        line = (f"  longer     a record 10x longer brings the nearest neighbours {per:.2f} nats "
+                f"({math.exp(per):.2g}x) closer: nearest-neighbour dimension {g['dimension']:.2g} "
+                f"of the embedding's {g['coordinates']} coordinates")
+        if g["noise_like"]:
+            line += (", as noise fills them: a longer record helps least; a cleaner one or "
+                     "another observable may")
+    return line if lines is None else lines + "\n" + line
 
 
 def _notes(ts, emb, res, extra=()) -> list:
@@ -364,6 +392,7 @@ def _cmd_wolf(args, ts) -> int:
         checks["surrogates"], line, more = _surrogate_report(surr)
         surr_line = line if surr_line is None else surr_line + "\n" + line
         notes.extend(more)
+    surr_line = _longer_record(ts, emb, res, args.metric, checks, surr_line)
     payload = envelope(args, ts, res, embedding=emb, checks=checks, warnings=notes)
     p = res.params
     lines = [f"Largest Lyapunov exponent (Wolf et al. 1985) of {_columns_label(ts)} in {ts.path}"]
