@@ -1,11 +1,13 @@
-"""How the answer on a link-5 record changes with its length: aluminium at 25 and 30 rad/s (the
-paper points with the lowest attractor dimension), 10^3 to 10^5 revolutions at 125 Hz (issue
-#15, docs/reproduction.md, "What record determines the exponent").
+"""How the answer on a link-5 record changes with its length, at the paper's points (aluminium
+and steel, omega0 = 25, 30, 35 rad/s): 10^3 to 10^5 revolutions at 125 Hz (issue #15,
+docs/reproduction.md, "What record determines the exponent").
 
     python docs/reproduction/convergence.py [CACHE.npz] [--point aluminum:30] [--lengths-only]
-        # the simulation: 44-47 min on one core for 10^5 revolutions (resumable from CACHE);
+                                            [--revolutions 50000]
+        # the simulation: 34-51 min on one core for 10^5 revolutions (resumable from CACHE);
         # then 7 lengths (about 6 min) and 4 other observables of the whole record (about 12
-        # min) through the default `nolds-sc lyap --json`
+        # min) through the default `nolds-sc lyap --json`; --revolutions stops at a shorter
+        # record (the lengths of REVOLUTIONS up to it)
         # -> convergence*.json, table_convergence*.md, fig9_convergence_*.png,
         #    long_record*.json, table_long_record*.md
 
@@ -38,7 +40,11 @@ sys.path.insert(0, HERE)
 #: The points analysed: the model's exponent (nats/s, ground_truth_8000.csv), the flow attractor's
 #: dimension D_KY + 1 (table_spectrum.md) and the suffix of the output files.
 POINTS = {("aluminum", 25.0): dict(truth=1.124, d_flow=3.2, suffix=""),
-          ("aluminum", 30.0): dict(truth=1.339, d_flow=3.6, suffix="_aluminum30")}
+          ("aluminum", 30.0): dict(truth=1.339, d_flow=3.6, suffix="_aluminum30"),
+          ("aluminum", 35.0): dict(truth=2.620, d_flow=5.0, suffix="_aluminum35"),
+          ("steel", 25.0): dict(truth=1.574, d_flow=4.5, suffix="_steel25"),
+          ("steel", 30.0): dict(truth=2.500, d_flow=5.8, suffix="_steel30"),
+          ("steel", 35.0): dict(truth=3.654, d_flow=7.3, suffix="_steel35")}
 POINT = dict(material="aluminum", omega0=25.0, **POINTS[("aluminum", 25.0)])  # set by main
 REVOLUTIONS = (1000, 2000, 5000, 10_000, 20_000, 50_000, 100_000)
 CHUNK = 2000  # revolutions per simulated chunk (the cache is written after each)
@@ -120,14 +126,15 @@ def _lyap(x, dt):
     return env, secs
 
 
-def main(cache=None, point=("aluminum", 25.0), others=True):
+def main(cache=None, point=("aluminum", 25.0), others=True, longest=REVOLUTIONS[-1]):
     POINT.update(material=point[0], omega0=point[1], **POINTS[point])
-    t, s = simulate_record(REVOLUTIONS[-1], cache)
+    lengths = [r for r in REVOLUTIONS if r <= longest]
+    t, s = simulate_record(lengths[-1], cache)
     x, th = s[:, 0], s[:, 2]
     dt = float(t[1] - t[0])
     per_rev = (th[-1] - th[0]) / (2 * np.pi) / (t[-1] - t[0])  # revolutions per second
     rows = []
-    for revs in REVOLUTIONS:
+    for revs in lengths:
         n = min(x.size, int(round(revs / per_rev / dt)))
         env, secs = _lyap(x[:n], dt)
         r = env["result"]
@@ -208,12 +215,12 @@ def _other_observables(t, s):
         print(json.dumps(rows[-1])[:300], flush=True)
     with open(os.path.join(HERE, f"long_record{POINT['suffix']}.json"), "w", encoding="utf-8") as fh:
         json.dump(dict(truth=POINT["truth"], revolution_period=period, rows=rows), fh, indent=1)
-    _long_table(rows)
+    _long_table(rows, round(sec.points.shape[0], -3))
 
 
-def _long_table(rows):
+def _long_table(rows, revolutions):
     """table_long_record*.md from the rows of long_record*.json."""
-    lines = ["| observable (10^5 revolutions) | samples | default `nolds-sc lyap` (nats/s) | "
+    lines = [f"| observable ({revolutions:,.0f} revolutions) | samples | default `nolds-sc lyap` (nats/s) | "
              "dim, tau | seconds |", "|---|---|---|---|---|"]
     for r in rows:
         lines.append(f"| {r['record']} | {r['samples']:,} | {_answer(r)} | {r['dim']}, {r['tau']} | "
@@ -285,8 +292,10 @@ if __name__ == "__main__":
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("cache", nargs="?", help=".npz cache of the simulated record (resumable)")
     ap.add_argument("--point", default="aluminum:25", choices=[f"{m}:{w:g}" for m, w in POINTS])
+    ap.add_argument("--revolutions", type=int, default=REVOLUTIONS[-1],
+                    help="the longest record (default 10^5 revolutions)")
     ap.add_argument("--lengths-only", action="store_true",
                     help="skip the other observables of the whole record (table_long_record*.md)")
     a = ap.parse_args()
     m, w = a.point.split(":")
-    main(a.cache, (m, float(w)), others=not a.lengths_only)
+    main(a.cache, (m, float(w)), others=not a.lengths_only, longest=a.revolutions)
