@@ -188,12 +188,12 @@ def _longer_record(ts, emb, res, metric, checks, lines):
         line = ("  longer     the nearest neighbours come no closer in longer parts of the record: "
                 "a longer record of this observable will not help")
     else:
-        line = (f"  longer     a record 10x longer brings the nearest neighbours {per:.2f} nats "
-                f"({math.exp(per):.2g}x) closer: nearest-neighbour dimension {g['dimension']:.2g} "
-                f"of the embedding's {g['coordinates']} coordinates")
-        if g["noise_like"]:
-            line += (", as noise fills them: a longer record helps least; a cleaner one or "
-                     "another observable may")
+        line = (f"  longer     at this embedding a record 10x longer brings the nearest neighbours "
+                f"{per:.2f} nats ({math.exp(per):.2g}x) closer: nearest-neighbour dimension "
+                f"{g['dimension']:.2g} of its {g['coordinates']} coordinates")
+        line += (", as noise fills them: a longer record helps least; a cleaner one or another "
+                 "observable may" if g["noise_like"] else " (the finer scales of a longer record "
+                 "may show more dimensions and gain less)")
     return line if lines is None else lines + "\n" + line
 
 
