@@ -153,7 +153,7 @@ def main(cache=None, point=("aluminum", 25.0), others=True, longest=REVOLUTIONS[
     _table(rows)
     _figure(rows)
     if others:
-        _other_observables(t, s)
+        _other_observables(t, s, lengths[-1])
 
 
 def _answer(r):
@@ -184,12 +184,12 @@ def _table(rows):
         fh.write("\n".join(lines) + "\n")
 
 
-def _other_observables(t, s):
+def _other_observables(t, s, revolutions):
     """The whole record through the default `nolds-sc lyap` as other observables a rig could
     record: x_C5 and y_C5 together; the deflection (x_C5 minus its 12 theta1 harmonics, what an
     encoder beside the position record gives); and once per crank revolution (theta1 crossing
     0.3 rad mod 2 pi, cubic interpolation), x_C5 and x_C5 with y_C5, as maps with dt the mean
-    revolution period -> table_long_record.md."""
+    revolution period -> table_long_record.md, labelled with the record's `revolutions`."""
     from nolds_sc.poincare import stroboscopic_section
     from strain import default_lyap
 
@@ -215,7 +215,7 @@ def _other_observables(t, s):
         print(json.dumps(rows[-1])[:300], flush=True)
     with open(os.path.join(HERE, f"long_record{POINT['suffix']}.json"), "w", encoding="utf-8") as fh:
         json.dump(dict(truth=POINT["truth"], revolution_period=period, rows=rows), fh, indent=1)
-    _long_table(rows, round(sec.points.shape[0], -3))
+    _long_table(rows, revolutions)
 
 
 def _long_table(rows, revolutions):
