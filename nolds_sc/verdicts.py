@@ -288,7 +288,7 @@ def neighbour_gain(x, *, dim: int, tau=1, theiler: int = 0, metric: str = "eucli
     dict
         ``per_decade`` (nats: the fall of the mean ln nearest-neighbour distance per factor 10
         of record length, a least-squares slope over the GAIN_FRACTIONS of the record),
-        ``dimension`` (ln 10 / per_decade, the nearest-neighbour scaling dimension; inf when
+        ``dimension`` (ln 10 / per_decade, the nearest-neighbour scaling dimension; NaN when
         the neighbours come no closer), ``lengths`` (delay vectors in each leading part) and
         ``mean_ln_distance`` (the mean ln distance in each), ``coordinates`` (of a delay
         vector) and ``noise_like`` (the dimension is at least NOISE_LIKE_SHARE of the
@@ -332,7 +332,7 @@ def neighbour_gain(x, *, dim: int, tau=1, theiler: int = 0, metric: str = "eucli
         means.append(float(np.mean(np.log(d))) if d.size else math.nan)
     slope = -float(np.polyfit(np.log10(lengths), means, 1)[0]) if all(map(math.isfinite, means)) \
         else math.nan
-    dimension = math.log(10) / slope if slope > 0 else (math.inf if math.isfinite(slope) else math.nan)
+    dimension = math.log(10) / slope if slope > 0 else math.nan
     return dict(per_decade=slope, dimension=dimension, lengths=lengths, mean_ln_distance=means,
                 coordinates=int(points.shape[1]),
                 noise_like=bool(dimension >= NOISE_LIKE_SHARE * points.shape[1]))

@@ -86,6 +86,25 @@ def test_no_number_says_what_a_longer_record_gives(capsys):
     assert "longer_record" not in json.loads(out)["checks"]
 
 
+def test_longer_record_when_neighbours_come_no_closer(capsys, monkeypatch):
+    """A record whose neighbours come no closer in its longer parts (gain NaN or <= 0, dimension
+    NaN) is told that a longer record will not help, and its JSON stays valid (NaN -> null)."""
+    from nolds_sc import verdicts
+
+    sim = os.path.join(DATA, "sim_aluminum_w30.csv")
+    for per in (float("nan"), -0.1):
+        monkeypatch.setattr(verdicts, "neighbour_gain", lambda *a, per=per, **k: dict(
+            per_decade=per, dimension=float("nan"), lengths=[1, 2, 4],
+            mean_ln_distance=[0.0, 0.0, per], coordinates=5, noise_like=False))
+        code, out, err = run(["lyap", sim, "--column", "x_c5_m", "--json", "--no-cross-check"],
+                             capsys)
+        assert code == 0, err
+        gain = json.loads(out)["checks"]["longer_record"]
+        assert gain["dimension"] is None and (gain["per_decade"] is None) == (per != per)
+        code, out, _ = run(["lyap", sim, "--column", "x_c5_m", "--no-cross-check"], capsys)
+        assert "come no closer in longer parts of the record" in out
+
+
 def test_curve_and_plot_outputs(tmp_path, capsys):
     curve = tmp_path / "curve.csv"
     png = tmp_path / "fig.png"

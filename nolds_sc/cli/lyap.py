@@ -174,6 +174,7 @@ def _longer_record(ts, emb, res, metric, checks, lines):
     """When `res` has no number: `verdicts.neighbour_gain` of the record as checks
     ["longer_record"], and its text line appended to `lines` (the text's extra lines, or None),
     which are returned. What a longer record of the same observable would give."""
+    from .._results_base import _plain
     from ..verdicts import neighbour_gain
 
     if math.isfinite(res.exponent):
@@ -182,7 +183,7 @@ def _longer_record(ts, emb, res, metric, checks, lines):
         g = neighbour_gain(ts.data, dim=emb.dim, tau=emb.tau, theiler=emb.theiler, metric=metric)
     except ValueError:
         return lines
-    checks["longer_record"] = g
+    checks["longer_record"] = _plain(g)  # NaN -> null
     per = g["per_decade"]
     if not per > 0:
         line = ("  longer     the nearest neighbours come no closer in longer parts of the record: "
