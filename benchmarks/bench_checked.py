@@ -1,11 +1,12 @@
-"""Kantz and Wolf as `nolds-sc lyap --method kantz|wolf` reports them (the cross-check,
-`nolds_sc.consensus.declined`), replayed on the stored validation corpus, by hand:
+"""Kantz and Wolf as `nolds-sc lyap --method kantz|wolf` reports them, and the spectrum's lambda_1
+as `nolds-sc lyapspec` does (the cross-check, `nolds_sc.consensus.declined`), replayed on the
+stored validation corpus, by hand:
 
     python benchmarks/bench_checked.py            # ~10 s: a markdown table on stdout
 
 No estimator runs again: the rows of benchmarks/corpus/results.csv are taken as the package
 reports them (`page.recalibrate`: the calibrated systematic terms, the record-span rule), and
-for each record the Kantz and the Wolf number is passed, with the same record's Rosenstein,
+for each record the Kantz, the Wolf and the spectrum's number is passed, with the same record's Rosenstein,
 Kantz and spectrum rows, to the function the CLI calls. The corpus ran every method on the
 whole record of at most 10^5 samples on one automatic embedding, as the CLI's cross-check does
 for records up to CROSS_CHECK_MAX_SAMPLES, so the replay is what the CLI gives.
@@ -45,7 +46,7 @@ def replay():
         members = [dict(name=_MEMBER[k], dim=v["dim"], exponent=v["exponent"],
                         ci95=(v["lo"], v["hi"]), status=v["divergence"] or "exponential")
                    for k, v in rows.items() if k in _MEMBER]
-        for method in ("kantz", "wolf"):
+        for method in ("kantz", "wolf", "spectrum"):
             r = rows.get(method)
             if r is None or not math.isfinite(r["exponent"]):
                 continue

@@ -7,9 +7,10 @@ CONSENSUS_RTOL    how far apart (relative) the estimates may be and still count 
 contradiction     the reason a member's number is contradicted by another's (intervals that
                   exclude each other), or None: what turns the default `nolds-sc lyap`
                   number into "not determined"
-unsupported       the reason a Kantz or Wolf number rests on divergence the record's curves do
-                  not show, or None
-declined          contradiction or unsupported: what `nolds-sc lyap --method kantz|wolf` checks
+unsupported       the reason a Kantz or Wolf number, or the spectrum's lambda_1, rests on
+                  divergence the record's curves do not show, or None
+declined          contradiction or unsupported: what `nolds-sc lyap --method kantz|wolf` and
+                  `nolds-sc lyapspec` check
 checked           a result with `declined` applied (not determined, or unchanged)
 
 Why. Each estimator has biases of its own that its interval does not hold: Rosenstein's curve
@@ -148,7 +149,8 @@ CONTRADICTING = ("kantz", "spectrum")
 #: ... and those of each method `nolds-sc lyap --method` reports (`declined`): the other methods
 #: of the cross-check.
 CROSS_CHECKERS = {"rosenstein": CONTRADICTING, "kantz": ("rosenstein", "spectrum"),
-                  "wolf": ("rosenstein", "kantz", "spectrum")}
+                  "wolf": ("rosenstein", "kantz", "spectrum"),
+                  "spectrum": ("rosenstein", "kantz")}
 #: The verdicts of a divergence curve that says the record shows no exponential divergence at
 #: its embedding: no straight part, saturation at once, or a stall far below saturation.
 NO_DIVERGENCE = ("non-exponential", "immediate", "stalled")
@@ -204,8 +206,9 @@ def contradiction(members, name: str = "rosenstein", others=CONTRADICTING) -> st
 
 
 def unsupported(members, *, name: str) -> str | None:
-    """Why the number of member `name` (Kantz or Wolf) rests on divergence the record does not
-    show, or None (always for Rosenstein, whose own curve is the test).
+    """Why the number of member `name` (Kantz, Wolf or the spectrum's lambda_1) rests on
+    divergence the record does not show, or None (always for Rosenstein, whose own curve is the
+    test).
 
     `members` as for `contradiction`. Kantz's number needs Rosenstein's curve at the same
     embedding (every reference point's nearest neighbour followed, the default's test) not to
@@ -220,8 +223,11 @@ def unsupported(members, *, name: str) -> str | None:
     of 420 numbers (89 of them right), and cuts the non-chaotic systems' positive Wolf numbers
     from 39 to 7 (Kantz: 93 -> 97 % over all, 29 of 338 declined, 12 -> 5); on the shipped
     link-5 records it declines all 15 Kantz and Wolf numbers, 14 of which missed the model's
-    exponent (`benchmarks/bench_checked.py`)."""
-    if name not in ("kantz", "wolf"):
+    exponent (`benchmarks/bench_checked.py`). The spectrum's lambda_1 is held to Wolf's rule:
+    on the corpus its intervals that hold the reference go from 94 to 99 % (185 of 512 numbers
+    declined, 156 of them right, mostly at 5 % noise), and its positive numbers on non-chaotic
+    systems from 56 to 9."""
+    if name not in ("kantz", "wolf", "spectrum"):
         return None
     rows = {m["name"]: m for m in members}
     if not _finite(rows.get(name)):
@@ -229,7 +235,7 @@ def unsupported(members, *, name: str) -> str | None:
     ros, kan = rows.get("rosenstein"), rows.get("kantz")
     if ros is not None and ros.get("status") in NO_DIVERGENCE:
         why = f"Rosenstein's curve at this embedding shows no exponential divergence ({ros['status']})"
-    elif name == "wolf" and not any(_finite(r) and r.get("status") == "exponential"
+    elif name in ("wolf", "spectrum") and not any(_finite(r) and r.get("status") == "exponential"
                                     for r in (ros, kan)):
         seen = ", ".join(f"{_LABEL[k]} {r['status']}" for k, r in (("rosenstein", ros), ("kantz", kan))
                          if r is not None) or "no divergence curve ran"
@@ -258,16 +264,28 @@ def declined(members, *, name: str) -> tuple[str, str] | None:
 
 def checked(result, *, name: str, members):
     """(`result`, None), or (`result` not determined, the verdict) when `declined` declines it:
-    `result` is the LyapunovResult or WolfResult of method `name`, `members` the other methods'
-    rows on the same embedding (`ConsensusResult.members`; a row of `name` is replaced by
-    `result`'s own). What `nolds-sc lyap --method` and `nolds-sc report` report."""
-    from .verdicts import not_determined
+    `result` is the LyapunovResult or WolfResult of method `name`, or the SpectrumResult of
+    name "spectrum" (whose lambda_1 is checked; declined, the whole spectrum is not
+    determined), `members` the other methods' rows on the same embedding
+    (`ConsensusResult.members`; a row of `name` is replaced by `result`'s own). What `nolds-sc lyap --method`, `nolds-sc lyapspec` and
+    `nolds-sc report` report."""
+    from .verdicts import not_determined, spectrum_not_determined
 
-    me = dict(name=name, dim=int(result.params["dim"]), exponent=float(result.exponent),
-              ci95=tuple(float(v) for v in result.ci95),
-              status=getattr(result, "divergence", "exponential"))
+    if name == "spectrum":
+        ok = not bool(result.spurious[0])
+        me = dict(name=name, dim=int(result.params["dim"]), status="spectrum",
+                  exponent=float(result.exponents[0]) if ok else math.nan,
+                  ci95=tuple(float(v) for v in result.ci95[0]))
+    else:
+        me = dict(name=name, dim=int(result.params["dim"]), exponent=float(result.exponent),
+                  ci95=tuple(float(v) for v in result.ci95),
+                  status=getattr(result, "divergence", "exponential"))
     out = declined([m for m in members if m["name"] != name] + [me], name=name)
-    return (result, None) if out is None else (not_determined(result, out[1], out[0]), out[0])
+    if out is None:
+        return result, None
+    if name == "spectrum":
+        return spectrum_not_determined(result, reason=out[1]), out[0]
+    return not_determined(result, out[1], out[0]), out[0]
 
 
 def _listing(rows):

@@ -68,11 +68,12 @@ def _exponent_entry(r) -> dict:
             "ci95": [_num(v) for v in r.ci95], "warnings": list(r.warnings)}
 
 
-def _cross_check_entries(entries, ros, kan, wol, spec) -> None:
-    """The Kantz and Wolf entries of summary.json as `nolds-sc lyap --method kantz|wolf`
-    reports them: null with the reason first among the warnings when the other estimates
-    (Rosenstein, Kantz, the spectrum's lambda_1, all on the whole record) decline the number
-    (`consensus.checked`); the figures keep the unchecked curves."""
+def _cross_check_entries(summary, ros, kan, wol, spec) -> None:
+    """The Kantz, Wolf and spectrum entries of summary.json as `nolds-sc lyap --method
+    kantz|wolf` and `nolds-sc lyapspec` report them: null with the reason first among the
+    warnings when the other estimates (Rosenstein, Kantz, the spectrum's lambda_1, all on the
+    whole record) decline the number (`consensus.checked`); the figures keep the unchecked
+    curves."""
     from .consensus import checked
 
     rows = [dict(name="rosenstein", dim=ros.params["dim"], exponent=ros.exponent,
@@ -87,7 +88,9 @@ def _cross_check_entries(entries, ros, kan, wol, spec) -> None:
                          ci95=tuple(spec.ci95[0]), status="spectrum" if ok else "spurious"))
     for name, res in (("kantz", kan), ("wolf", wol)):
         if not isinstance(res, str):
-            entries[name] = _exponent_entry(checked(res, name=name, members=rows)[0])
+            summary["exponents"][name] = _exponent_entry(checked(res, name=name, members=rows)[0])
+    if not isinstance(spec, str):
+        summary["spectrum"] = _spectrum_entry(checked(spec, name="spectrum", members=rows)[0])
 
 
 def _spectrum_entry(spec) -> dict:
@@ -96,7 +99,8 @@ def _spectrum_entry(spec) -> dict:
     if isinstance(spec, str):
         return {"error": spec, "exponents": [], "ci95": [], "spurious": [], "zero": None,
                 "kaplan_yorke": None, "kaplan_yorke_kind": "value", "warnings": [spec]}
-    return {"exponents": spec.exponents.tolist(), "ci95": spec.ci95.tolist(),
+    return {"exponents": [_num(v) for v in spec.exponents.tolist()],
+            "ci95": [[_num(v) for v in c] for c in spec.ci95.tolist()],
             "spurious": spec.spurious.tolist(), "zero": spec.zero,
             "kaplan_yorke": _num(spec.kaplan_yorke), "kaplan_yorke_kind": spec.kaplan_yorke_kind,
             "warnings": list(spec.warnings)}
@@ -148,7 +152,8 @@ def verdict(exponents, spectrum) -> str:
     kan = exponents.get("kantz")
     if kan and kan["exponent"] is not None and None not in kan["ci95"]:
         members.append(dict(name="kantz", dim=0, exponent=kan["exponent"], ci95=tuple(kan["ci95"])))
-    if spectrum and spectrum["spurious"] and not spectrum["spurious"][0]:
+    if (spectrum and spectrum["spurious"] and not spectrum["spurious"][0]
+            and spectrum["exponents"][0] is not None):
         members.append(dict(name="spectrum", dim=0, exponent=spectrum["exponents"][0],
                             ci95=tuple(spectrum["ci95"][0])))
     why = contradiction(members)
@@ -206,7 +211,9 @@ def build_report(ts, *, phase=None, period=None, surrogates: int = 19, progress=
                                                     ("wolf", wol))}
         summary["exponents"]["rosenstein"]["divergence"] = ros.divergence
         summary["exponents"]["rosenstein"]["fit_range"] = ros.fit.fit_range
-        _cross_check_entries(summary["exponents"], ros, kan, wol, spec)
+        # the verdict decides as `nolds-sc lyap` does, from the unchecked Kantz and spectrum
+        unchecked = (dict(summary["exponents"]), summary["spectrum"])
+        _cross_check_entries(summary, ros, kan, wol, spec)
         if surrogates:
             progress("surrogates")
             sur = _try(lambda: surrogate_test(x[:SURROGATE_MAX_SAMPLES], dim=emb.dim, tau=emb.tau,
@@ -261,7 +268,7 @@ def build_report(ts, *, phase=None, period=None, surrogates: int = 19, progress=
     files = {k: v for k, v in files.items() if v is not None}
     summary["figures"] = ([f for f in FIGURE_CAPTIONS if f in files]
                           + sorted(f for f in files if f not in FIGURE_CAPTIONS))
-    summary["verdict"] = verdict(summary["exponents"], summary["spectrum"])
+    summary["verdict"] = verdict(*unchecked)
     files["summary.json"] = json.dumps(summary, indent=2, allow_nan=False).encode()
     files["index.html"] = _html(summary, [f for f in summary["figures"]]).encode()
     return files, summary

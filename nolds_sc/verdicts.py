@@ -8,6 +8,8 @@ stalled                the curve stops rising far below saturation after its str
 too_short_for_windows  the record is too short for its automatic windows (curve_windows.fit_windows)
 not_determined         a result with its exponent NaN and the reason first among its warnings
                        (the three rules above, the CLI's contradicted cross-check)
+spectrum_not_determined  a Lyapunov spectrum with every exponent (and its Kaplan-Yorke
+                       dimension) NaN and the reason first among its warnings
 neighbour_gain         how much closer the nearest neighbours come per decade of record length:
                        what a longer record would give a curve that found no straight part
 
@@ -24,7 +26,7 @@ from .fit import DETECTOR_DEFAULTS
 from .results import NoScalingRegionWarning
 
 __all__ = ["short_record", "short_record_message", "stalled", "stall_message",
-           "too_short_for_windows", "not_determined", "lyapunov_times", "MIN_LYAPUNOV_TIMES",
+           "too_short_for_windows", "not_determined", "spectrum_not_determined", "lyapunov_times", "MIN_LYAPUNOV_TIMES",
            "STALL_FRACTION", "STALL_MIN_GAP", "earn_bounded", "bounded_min_steps",
            "bounded_resolution", "BOUNDED_MIN_PERIODS", "neighbour_gain", "GAIN_FRACTIONS",
            "NOISE_LIKE_SHARE"]
@@ -151,6 +153,22 @@ def not_determined(result, reason: str, divergence: str):
     if hasattr(result, "divergence"):
         changes["divergence"] = divergence
     return dataclasses.replace(result, **changes)
+
+
+def spectrum_not_determined(result, *, reason: str):
+    """`result` (a SpectrumResult) with every exponent, interval and value in bits NaN, the
+    Kaplan-Yorke dimension "not determined", and `reason` first among its warnings: a spectrum
+    whose lambda_1 the record does not support (`consensus.checked`) has no exponent to trust,
+    a positive lambda_2 included. The spurious flags and the time-reversed spectrum are kept
+    for the diagnosis."""
+    import dataclasses
+
+    nan = float("nan")
+    ex, ci, bits = (np.full(np.shape(a), nan) for a in (result.exponents, result.ci95,
+                                                       result.exponents_bits))
+    return dataclasses.replace(result, exponents=ex, ci95=ci, exponents_bits=bits, zero=None,
+                               kaplan_yorke=nan, kaplan_yorke_kind="not determined",
+                               warnings=(reason,) + tuple(result.warnings))
 
 
 def too_short_for_windows(result, reason: str | None):

@@ -382,6 +382,33 @@ def test_method_wolf_and_kantz_are_cross_checked(capsys):
     assert env["result"]["exponent"] > 0 and "cross_check" not in env["checks"]
 
 
+def test_lyapspec_is_cross_checked(capsys):
+    """`nolds-sc lyapspec` checks lambda_1 against Rosenstein's and Kantz's curves at the same
+    embedding (consensus.checked). Lorenz: confirmed, lambda_1's interval holds the published
+    0.9056 (Sprott 2003). The shipped aluminium 30 y_C5 record, whose curves have no straight
+    part: the whole spectrum is not determined (JSON nulls, the reason first among the
+    warnings), where unchecked lambda_1 read 6.6 [2.6, 10.7] for a model exponent of 1.34 and
+    lambda_2 a positive 1.6; --no-cross-check gives the unchecked spectrum."""
+    code, out, err = run(["lyapspec", LORENZ, "--column", "x", "--json"], capsys)
+    assert code == 0, err
+    env = json.loads(out)
+    lo, hi = env["result"]["ci95"][0]
+    assert lo <= 0.9056 <= hi and env["checks"]["cross_check"]["agree"] is True
+    sim = os.path.join(DATA, "sim_aluminum_w30.csv")
+    code, out, err = run(["lyapspec", sim, "--column", "y_c5_m", "--json"], capsys)
+    assert code == 0, err
+    env = json.loads(out)
+    assert all(v is None for v in env["result"]["exponents"])
+    assert env["result"]["kaplan_yorke_kind"] == "not determined"
+    assert env["checks"]["cross_check"]["agree"] is False
+    assert "measures a divergence the record does not show" in env["warnings"][0]
+    code, out, _ = run(["lyapspec", sim, "--column", "y_c5_m"], capsys)
+    assert "exponents  not determined (unsupported" in out and "  lambda_1  " not in out
+    code, out, _ = run(["lyapspec", sim, "--column", "y_c5_m", "--json", "--no-cross-check"], capsys)
+    env = json.loads(out)
+    assert env["result"]["exponents"][0] > 0 and "cross_check" not in env["checks"]
+
+
 def test_lyap_method_consensus(capsys):
     code, out, err = run(["lyap", HENON, "--column", "0", "--method", "consensus", "--json"],
                          capsys)

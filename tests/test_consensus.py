@@ -60,6 +60,11 @@ def test_kantz_and_wolf_need_the_divergence_the_curves_show():
     assert declined([_row("rosenstein", 0.75, 0.6, 0.9), kan, far, wolf], name="wolf")[0] == "contradicted"
     assert declined([_row("rosenstein", 0.75, 0.6, 0.9), far, kan], name="kantz")[0] == "contradicted"
     assert unsupported([flat, kan], name="rosenstein") is None
+    # the spectrum's lambda_1 (nolds-sc lyapspec) is held to Wolf's rule
+    spec = _row("spectrum", 0.9, 0.4, 1.4)
+    assert declined([flat, stalled, spec], name="spectrum")[0] == "unsupported"
+    assert declined([bounded, kan, spec], name="spectrum") is None
+    assert declined([_row("rosenstein", 3.0, 2.8, 3.2), kan, spec], name="spectrum")[0] == "contradicted"
     assert unsupported([flat, _row("wolf", nan, nan, nan)], name="wolf") is None  # no number
 
 

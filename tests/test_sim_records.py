@@ -58,3 +58,26 @@ def test_lyap_reports_no_number_that_excludes_the_models_exponent(column, method
         if hi < truth * (1 - 2 * spread) or lo > truth * (1 + 2 * spread):
             wrong.append((name, lam, lo, hi, truth))
     assert not wrong, f"numbers whose interval excludes the model's exponent: {wrong}"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("column", ["x_c5_m", "y_c5_m"])
+def test_lyapspec_reports_no_lambda1_that_excludes_the_models_exponent(column, capsys):
+    """`nolds-sc lyapspec` with its cross-check (lambda_1 against Rosenstein's and Kantz's
+    curves at the spectrum's embedding, `consensus.checked`): without it lambda_1 from y_C5
+    excluded the model's exponent on 3 of the 6 records (up to 15x it), unflagged."""
+    truths = _truths()
+    files = sorted(str(p) for p in (ROOT / "data").glob("sim_*.csv"))
+    wrong = []
+    for f in files:
+        assert main(["lyapspec", f, "--column", column, "--json"]) == 0
+        env = json.loads(capsys.readouterr().out)
+        _, material, w = Path(f).stem.split("_")
+        _, truth, spread = truths[(material, int(w[1:]))]
+        lam, (lo, hi) = env["result"]["exponents"][0], env["result"]["ci95"][0]
+        if lam is None or env["result"]["spurious"][0]:
+            assert env["warnings"], f"{f}: no lambda_1 and no reason"
+            continue
+        if hi < truth * (1 - 2 * spread) or lo > truth * (1 + 2 * spread):
+            wrong.append((Path(f).stem, lam, lo, hi, truth))
+    assert not wrong, f"lambda_1 whose interval excludes the model's exponent: {wrong}"

@@ -297,7 +297,7 @@ def _progress(command: str, n: int):
 #: The members of each method's cross-check (the default, Rosenstein, reuses its own member as
 #: the estimate; Kantz and Wolf are estimated on the whole record and checked against these).
 CROSS_CHECK_OF = {"rosenstein": CROSS_CHECK_MEMBERS, "kantz": ("rosenstein", "spectrum"),
-                  "wolf": ("rosenstein", "kantz", "spectrum")}
+                  "wolf": ("rosenstein", "kantz", "spectrum"), "spectrum": ("rosenstein", "kantz")}
 
 
 def _cross_checked(args) -> bool:
@@ -487,11 +487,22 @@ def _cmd_lyapspec(args) -> int:
         emb = choose_embedding(ts.data, tau=args.tau, dim=args.dim, theiler=args.theiler)
         res = lyap_spectrum(ts.data, dim=emb.dim, tau=emb.tau, dt=ts.dt, theiler=emb.theiler,
                             n_neighbors=args.neighbors, evolve=args.evolve)
-    payload = envelope(args, ts, res, embedding=emb,
-                       warnings=_notes(ts, emb, res))
+        checks, skipped, verdict = {}, None, None
+        if not args.no_cross_check:  # lambda_1 against the divergence curves
+            from ..consensus import checked
+
+            check, skipped = _run_cross_check(ts, emb, "spectrum")
+            if check is not None:
+                res, verdict = checked(res, name="spectrum", members=check.members)
+                checks["cross_check"] = {**check.to_dict(), "agree": verdict is None}
+    payload = envelope(args, ts, res, embedding=emb, checks=checks,
+                       warnings=_notes(ts, emb, res, [skipped] if skipped else []))
     lines = [f"Lyapunov spectrum of {_columns_label(ts)} in {ts.path} "
              f"(dim={emb.dim}, tau={_tau_text(emb.tau)}, evolve={res.params['evolve']})"]
-    for a, (lam, (lo, hi)) in enumerate(zip(res.exponents, res.ci95)):
+    if verdict is not None:
+        lines.append(f"  exponents  not determined ({verdict}: lambda_1 against the divergence "
+                     "curves): see the warnings")
+    for a, (lam, (lo, hi)) in enumerate(zip(res.exponents, res.ci95) if verdict is None else ()):
         tags = []
         if res.spurious[a]:
             tags.append("SPURIOUS / not determined")

@@ -120,6 +120,10 @@ def _add_lyapspec(sub) -> None:
                    help="neighbours per local fit")
     p.add_argument("--evolve", type=_int_at_least(1), default=None,
                    help="samples per local map (default tau)")
+    p.add_argument("--no-cross-check", action="store_true",
+                   help="skip the check of lambda_1 against Rosenstein's and Kantz's curves at "
+                        "the same embedding (lambda_1 not determined when neither shows "
+                        "exponential divergence or their intervals exclude it)")
     _add_output(p, "write a figure of the spectrum with its intervals")
     p.set_defaults(func=lyap._cmd_lyapspec)
 
