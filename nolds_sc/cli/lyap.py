@@ -478,7 +478,7 @@ def _cmd_consensus(args, ts) -> int:
 def _cmd_lyapspec(args) -> int:
     from ..results import EstimateWarning
     from ..selection import choose_embedding
-    from ..spectrum_lyap import lyap_spectrum
+    from ..spectrum_lyap import kaplan_yorke_text, lyap_spectrum
 
     _check_outputs(args, [args.file])
     ts = _read(args, several=True)
@@ -510,8 +510,6 @@ def _cmd_lyapspec(args) -> int:
             tags.append("zero exponent (flow direction)")
         lines.append(f"  lambda_{a + 1}  {lam:+.4g} per time unit  [{lo:+.4g}, {hi:+.4g}]"
                      + (f"  {'; '.join(tags)}" if tags else ""))
-    from ..spectrum_lyap import kaplan_yorke_text
-
     lines.append(f"  Kaplan-Yorke dimension {kaplan_yorke_text(res.kaplan_yorke, res.kaplan_yorke_kind)}")
     notes = payload["warnings"]
     lines.append("  warnings" + ("" if notes else "   none"))
