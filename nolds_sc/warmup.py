@@ -40,7 +40,10 @@ _MI = ("_kernels.mutual_information_lags",)  # the automatic delay
 #: a command missing here compiles nothing with numba (spectrum, poincare, plot).
 COMMAND_KERNELS = {
     "lyap": ("_kernels.*",),  # every method and the cross-check
-    "lyapspec": _KDTREE + _MI + ("_kernels.local_jacobians", "_kernels.qr_chain"),
+    # ... and its cross-check (Rosenstein's and Kantz's curves)
+    "lyapspec": _KDTREE + _MI + ("_kernels.local_jacobians", "_kernels.qr_chain",
+                                 "_kernels.closest_approach", "_kernels.divergence_blocks",
+                                 "_kernels.kantz_blocks", "_kernels.window_scan"),
     "delay": _MI,
     "dim": _KDTREE + _MI,
     "corrdim": ("_kernels.corrdim.*", "_kernels.window_scan") + _KDTREE + _MI,
