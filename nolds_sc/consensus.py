@@ -48,7 +48,7 @@ from ._validation import check_int, check_positive, check_tau, n_channels, tau_p
 from .results import LN2, ConsensusResult, EstimateWarning
 
 __all__ = ["lyap_consensus", "CONSENSUS_RTOL", "MEMBERS", "contradiction", "CONTRADICTING",
-           "CROSS_CHECKERS", "NO_DIVERGENCE", "unsupported", "declined", "checked"]
+           "CROSS_CHECKERS", "NO_DIVERGENCE", "unsupported", "declined", "checked", "member_row"]
 
 #: Estimates agree when the largest is at most (1 + CONSENSUS_RTOL) times the smallest, and the
 #: estimate one dimension higher is within CONSENSUS_RTOL of the estimate at the dimension.
@@ -60,6 +60,24 @@ MEMBERS = ("rosenstein", "kantz", "spectrum", "rosenstein_dim+1", "kantz_dim+1")
 def _member_row(name, dim, exponent, ci95, status, result):
     return dict(name=name, dim=int(dim), exponent=float(exponent),
                 ci95=(float(ci95[0]), float(ci95[1])), status=status, result=result)
+
+
+def member_row(result, *, name: str) -> dict:
+    """`result` as a row of `ConsensusResult.members` (what `contradiction`, `unsupported`,
+    `declined` and `checked` read): name, dim, exponent, ci95, status and the result itself.
+
+    `result` is a LyapunovResult (status: its divergence verdict), a WolfResult (which has
+    none: "exponential"), or, for a `name` beginning "spectrum", a SpectrumResult, whose
+    lambda_1 is the row's exponent (NaN, status "spurious", when lambda_1 is flagged spurious;
+    otherwise status "spectrum"). `name` is the member's name, e.g. "kantz" or
+    "rosenstein_dim+1"."""
+    if name.startswith("spectrum"):
+        ok = not bool(result.spurious[0])
+        return _member_row(name, result.params["dim"],
+                           float(result.exponents[0]) if ok else math.nan, result.ci95[0],
+                           "spectrum" if ok else "spurious", result)
+    return _member_row(name, result.params["dim"], result.exponent, result.ci95,
+                       getattr(result, "divergence", "exponential"), result)
 
 
 def _run_members(x, *, dim, tau, dt, theiler, random_state, members, others_max_samples=None):
@@ -79,15 +97,11 @@ def _run_members(x, *, dim, tau, dt, theiler, random_state, members, others_max_
             try:
                 if base == "rosenstein":
                     r = lyap_rosenstein(xm, random_state=random_state, check_halves=not plus, **kw)
-                    out[name] = _member_row(name, m, r.exponent, r.ci95, r.divergence, r)
                 elif base == "kantz":
                     r = lyap_kantz(xm, random_state=random_state, **kw)
-                    out[name] = _member_row(name, m, r.exponent, r.ci95, r.divergence, r)
                 elif base == "spectrum":
                     r = lyap_spectrum(xm, **kw)
-                    lam = float(r.exponents[0]) if not bool(r.spurious[0]) else math.nan
-                    out[name] = _member_row(name, m, lam, tuple(r.ci95[0]),
-                                            "spurious" if bool(r.spurious[0]) else "spectrum", r)
+                out[name] = member_row(r, name=name)
             except ValueError as exc:
                 if name == members[0]:
                     raise  # the series does not suit the requested embedding: say so
@@ -271,16 +285,8 @@ def checked(result, *, name: str, members):
     `nolds-sc report` report."""
     from .verdicts import not_determined, spectrum_not_determined
 
-    if name == "spectrum":
-        ok = not bool(result.spurious[0])
-        me = dict(name=name, dim=int(result.params["dim"]), status="spectrum",
-                  exponent=float(result.exponents[0]) if ok else math.nan,
-                  ci95=tuple(float(v) for v in result.ci95[0]))
-    else:
-        me = dict(name=name, dim=int(result.params["dim"]), exponent=float(result.exponent),
-                  ci95=tuple(float(v) for v in result.ci95),
-                  status=getattr(result, "divergence", "exponential"))
-    out = declined([m for m in members if m["name"] != name] + [me], name=name)
+    out = declined([m for m in members if m["name"] != name] + [member_row(result, name=name)],
+                   name=name)
     if out is None:
         return result, None
     if name == "spectrum":

@@ -69,28 +69,23 @@ def _exponent_entry(r) -> dict:
 
 
 def _cross_check_entries(summary, ros, kan, wol, spec) -> None:
-    """The Kantz, Wolf and spectrum entries of summary.json as `nolds-sc lyap --method
-    kantz|wolf` and `nolds-sc lyapspec` report them: null with the reason first among the
-    warnings when the other estimates (Rosenstein, Kantz, the spectrum's lambda_1, all on the
-    whole record) decline the number (`consensus.checked`); the figures keep the unchecked
-    curves."""
-    from .consensus import checked
+    """The largest-exponent and spectrum entries of summary.json as `nolds-sc lyap` (default
+    and `--method kantz|wolf`) and `nolds-sc lyapspec` report them: null with the reason first
+    among the warnings when the other estimates (Rosenstein, Kantz, the spectrum's lambda_1,
+    all on the whole record) decline the number (`consensus.checked`; Rosenstein's is declined
+    only when contradicted, as the default's is); the figures keep the unchecked curves."""
+    from .consensus import checked, member_row
 
-    rows = [dict(name="rosenstein", dim=ros.params["dim"], exponent=ros.exponent,
-                 ci95=ros.ci95, status=ros.divergence)]
-    if not isinstance(kan, str):
-        rows.append(dict(name="kantz", dim=kan.params["dim"], exponent=kan.exponent,
-                         ci95=kan.ci95, status=kan.divergence))
-    if not isinstance(spec, str):
-        ok = not bool(spec.spurious[0])
-        rows.append(dict(name="spectrum", dim=spec.params["dim"],
-                         exponent=float(spec.exponents[0]) if ok else float("nan"),
-                         ci95=tuple(spec.ci95[0]), status="spectrum" if ok else "spurious"))
-    for name, res in (("kantz", kan), ("wolf", wol)):
-        if not isinstance(res, str):
-            summary["exponents"][name] = _exponent_entry(checked(res, name=name, members=rows)[0])
-    if not isinstance(spec, str):
-        summary["spectrum"] = _spectrum_entry(checked(spec, name="spectrum", members=rows)[0])
+    given = {name: r for name, r in (("rosenstein", ros), ("kantz", kan), ("wolf", wol),
+                                     ("spectrum", spec)) if not isinstance(r, str)}
+    rows = [member_row(r, name=name) for name, r in given.items() if name != "wolf"]
+    done = {name: checked(r, name=name, members=rows)[0] for name, r in given.items()}
+    for name, res in done.items():
+        if name == "spectrum":
+            summary["spectrum"] = _spectrum_entry(res)
+        else:  # Rosenstein's entry keeps its fit_range
+            summary["exponents"][name] = {**summary["exponents"][name], **_exponent_entry(res)}
+    summary["exponents"]["rosenstein"]["divergence"] = done["rosenstein"].divergence
 
 
 def _spectrum_entry(spec) -> dict:

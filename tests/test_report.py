@@ -172,3 +172,47 @@ def test_a_record_too_short_for_some_estimators_still_gets_its_report(tmp_path):
     files = set(os.listdir(out))
     assert "rosenstein.png" in files and not {"wolf.png", "lyapunov_spectrum.png"} & files
     assert "not computed" in (out / "index.html").read_text()
+
+
+def test_summary_reports_each_exponent_as_the_cli_does():
+    """summary.json's exponents are those `nolds-sc lyap` (default and --method) and
+    `nolds-sc lyapspec` would report from the same estimates (`consensus.checked`): on the
+    Hénon map every method's number stands; with Kantz's interval moved where it excludes
+    Rosenstein's, both numbers are null with the contradiction first among their warnings,
+    Rosenstein's divergence reads "contradicted", and the verdict (which reads the unchecked
+    entries) says "not determined" too."""
+    import dataclasses
+
+    from nolds_sc import lyap_spectrum, lyap_wolf
+    from nolds_sc.datasets import henon
+    from nolds_sc.report import _cross_check_entries, _exponent_entry, _spectrum_entry, verdict
+
+    x = henon(3000, random_state=0)[:, 0]
+    kw = dict(dim=2, tau=1, dt=1.0)
+    ros, kan, wol = lyap_rosenstein(x, **kw), lyap_kantz(x, **kw), lyap_wolf(x, **kw)
+    spec = lyap_spectrum(x, **kw)
+
+    def summary_of(kan):
+        s = {"exponents": {n: _exponent_entry(r) for n, r in
+                           (("rosenstein", ros), ("kantz", kan), ("wolf", wol))},
+             "spectrum": _spectrum_entry(spec)}
+        s["exponents"]["rosenstein"].update(divergence=ros.divergence, fit_range=ros.fit.fit_range)
+        unchecked = (dict(s["exponents"]), s["spectrum"])
+        _cross_check_entries(s, ros, kan, wol, spec)
+        return s, verdict(*unchecked)
+
+    s, said = summary_of(kan)
+    assert s["exponents"]["rosenstein"]["exponent"] == ros.exponent
+    assert s["exponents"]["rosenstein"]["fit_range"] == ros.fit.fit_range
+    assert s["exponents"]["kantz"]["exponent"] == kan.exponent
+    assert s["exponents"]["rosenstein"]["divergence"] == ros.divergence == "exponential"
+    assert said.startswith("Largest Lyapunov exponent 0.")
+    far = 3 * ros.ci95[1] + 1.0
+    moved = dataclasses.replace(kan, exponent=far, ci95=(far - 0.01, far + 0.01))
+    s, said = summary_of(moved)
+    for name in ("rosenstein", "kantz"):
+        e = s["exponents"][name]
+        assert e["exponent"] is None and e["ci95"] == [None, None], name
+        assert e["warnings"][0].startswith("not determined: the 95 % intervals"), name
+    assert s["exponents"]["rosenstein"]["divergence"] == "contradicted"
+    assert said.startswith("Largest Lyapunov exponent: not determined")
