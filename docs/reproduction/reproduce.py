@@ -1,11 +1,12 @@
 """Regenerate every number and figure of docs/reproduction.md.
 
     python docs/reproduction/reproduce.py estimates  # exponents from the six link-5 records
+    python docs/reproduction/reproduce.py checked    # what nolds-sc reports on them (checked)
     python docs/reproduction/reproduce.py switches   # ground truth + estimates, open choices
     python docs/reproduction/reproduce.py figures    # Figs. 4-8 equivalents (PNG)
     python docs/reproduction/reproduce.py tables     # the Markdown tables the page includes
     python docs/reproduction/reproduce.py spectrum   # the model's Lyapunov spectra (slow, ~25 min)
-    python docs/reproduction/reproduce.py all        # the first four, in this order
+    python docs/reproduction/reproduce.py all        # the first five, in this order
 
 The ground truth against omega0 comes from one `sc-sim sweep` command (see the page); this script
 reads its table, docs/reproduction/ground_truth_sweep.csv. Outputs go next to this file.
@@ -98,6 +99,37 @@ def estimates() -> None:
                       f"spec {np.round(spec.exponents, 2)} zero {spec.zero}; surrogates "
                       f"p={sur.p_value:.2f}; {row['wall_s']:.0f} s", flush=True)
     _write_json("estimates.json", out)
+
+
+def checked() -> None:
+    """What `nolds-sc` itself reports on the six records (x and y of link 5), every cross-check
+    on: the default `lyap`, `lyap --method wolf` (the paper's method) and `lyapspec`, each
+    `--json` (about 4 min) -> checked.json, which the claims table reads."""
+    import subprocess
+
+    out = []
+    for material in MATERIALS:
+        for omega in OMEGAS:
+            for col in COLUMNS:
+                row = {"material": material, "omega0_rad_s": omega, "column": col}
+                for key, args in (("default", ["lyap"]), ("wolf", ["lyap", "--method", "wolf"]),
+                                  ("spectrum", ["lyapspec"])):
+                    proc = subprocess.run([sys.executable, "-m", "nolds_sc", *args,
+                                           _record(material, omega), "--column", col, "--json"],
+                                          capture_output=True, text=True, check=True)
+                    env = json.loads(proc.stdout)
+                    r = env["result"]
+                    lam, ci = ((r["exponents"][0], r["ci95"][0]) if key == "spectrum"
+                               else (r["exponent"], r["ci95"]))
+                    row[key] = {"exponent_nats_s": lam, "ci95": ci,
+                                "divergence": r.get("divergence"),
+                                "zero": r.get("zero") if key == "spectrum" else None,
+                                "first_warning": (env["warnings"] or [None])[0]}
+                out.append(row)
+                print(f"{material:8s} {omega:4.0f} {col}: "
+                      + ", ".join(f"{k} {row[k]['exponent_nats_s']}"
+                                  for k in ("default", "wolf", "spectrum")), flush=True)
+    _write_json("checked.json", out)
 
 
 # --------------------------------------------------------------------------- switches sweep --
@@ -351,10 +383,12 @@ def tables() -> None:
 def _claims(rows, est) -> list[str]:
     gt = {(r["material"], r["omega0_rad_s"]): r for r in rows if r["status"] == "ok"}
     have = all((m, o) in gt for m in MATERIALS for o in OMEGAS)
-    lines = ["| claim of the paper | in this model (ground truth) | from the records (data) |",
-             "|---|---|---|"]
+    lines = ["| claim of the paper | in this model (ground truth) | from the records (data), "
+             "the estimators' raw numbers | from the records, as `nolds-sc` reports them "
+             "(every check on) |", "|---|---|---|---|"]
     if not have:
-        return lines + ["| (ground-truth sweep missing) | | |"]
+        return lines + ["| (ground-truth sweep missing) | | | |"]
+    told = _told()
 
     def lam(m, o):
         return gt[(m, o)]["gt_exponent_nats_s"], 2 * gt[(m, o)]["gt_stderr_nats_s"]
@@ -387,7 +421,8 @@ def _claims(rows, est) -> list[str]:
                     "choices)" if crank_zero else "") + " | Wolf and the "
                  f"spectrum's λ1 are positive on {n_wolf} of 6 x_C5 records; the surrogate test "
                  f"rejects linear noise on {n_rej} of {len(est)}; Rosenstein and Kantz find no "
-                 f"exponential divergence in {n_none} of {2 * len(est)} analyses |")
+                 f"exponential divergence in {n_none} of {2 * len(est)} analyses | "
+                 f"{told('positive')} |")
     fine = {}
     for m in MATERIALS:
         rs = sorted((r for r in rows if r["material"] == m and r["status"] == "ok"),
@@ -404,7 +439,8 @@ def _claims(rows, est) -> list[str]:
     lines.append(f"| exponent grows with omega0 | 25 < 30 < 35 rad/s: {g_truth}; over the sweep "
                  + ", ".join(f"{m}: {fine[m][0]} points, {fine[m][1]} significant decrease(s) "
                              "(beyond 2 s.e.) from one point to the next" for m in MATERIALS)
-                 + f" | Wolf (x_C5): {g_wolf}; spectrum λ1 (x_C5): {g_spec} |")
+                 + f" | Wolf (x_C5): {g_wolf}; spectrum λ1 (x_C5): {g_spec} | "
+                 f"{told('grows')} |")
     al_gt = [o for o in OMEGAS if lam("aluminum", o)[0] > lam("steel", o)[0]]
     al_w = [o for o in OMEGAS if (data("wolf", "aluminum", o) or 0) > (data("wolf", "steel", o)
                                                                         or 0)]
@@ -414,15 +450,81 @@ def _claims(rows, est) -> list[str]:
                  "(beyond 2 s.e.) under every open choice except: "
                  + (", ".join(f"{lab} ({_al_vs_steel(sw, lab)})" for lab in level) or "none")
                  + " (table of choices) | Wolf "
-                 f"(x_C5): aluminium higher at {len(al_w)} of 3; spectrum λ1: {len(al_s)} of 3 |")
+                 f"(x_C5): aluminium higher at {len(al_w)} of 3; spectrum λ1: {len(al_s)} of 3 | "
+                 f"{told('aluminium')} |")
     zeros = [r for r in est if r["spectrum"]["zero"] is not None]
     zx = sum(1 for r in zeros if r["column"] == "x_c5_m")
     lines.append("| one zero exponent | expected for any flow with a time-like direction, so not "
                  "evidence of ODE dynamics (model-spec §6); the simulator computes only the "
                  "largest exponent | the spectrum from data identifies one zero exponent on "
                  f"{len(zeros)} of {len(est)} records ({zx} of 6 x_C5, {len(zeros) - zx} of 6 "
-                 "y_C5) |")
+                 f"y_C5) | {told('zero')} |")
     return lines
+
+
+_TOLD = {"default": "the default `lyap`", "wolf": "`lyap --method wolf`",
+         "spectrum": "`lyapspec`'s λ1"}
+
+
+def _told():
+    """told(claim): the claims table's last cell, from checked.json (what `nolds-sc` reports on
+    the six records, `checked`) and from the record-design runs (convergence*.json and
+    long_record*.json, `convergence.py`): how many numbers the tool gives and what they say."""
+    import glob
+
+    path = os.path.join(HERE, "checked.json")
+    if not os.path.exists(path):
+        return lambda claim: "(run `reproduce.py checked`)"
+    chk = _read_json("checked.json")
+    long = [r for f in sorted(glob.glob(os.path.join(HERE, "convergence*.json")))
+            for r in _read_json(os.path.basename(f))]
+    long += [r for f in sorted(glob.glob(os.path.join(HERE, "long_record*.json")))
+             for r in _read_json(os.path.basename(f))["rows"]]
+
+    def lam(key, m, o, col="x_c5_m"):
+        return next(r[key]["exponent_nats_s"] for r in chk if r["material"] == m
+                    and r["omega0_rad_s"] == o and r["column"] == col)
+
+    def speeds(key, m):
+        v = [lam(key, m, o) for o in OMEGAS]
+        if None in v:
+            return f"{m} untested (a number at {3 - v.count(None)} of 3 speeds)"
+        return f"{m} {'yes' if v[0] < v[1] < v[2] else 'no'}"
+
+    none = all(r[k]["exponent_nats_s"] is None for r in chk for k in _TOLD)
+    untested = ("untested: neither the default nor Wolf nor `lyapspec` gives a number at any "
+                "speed, for either material "
+                "(x_C5 and y_C5)")
+
+    def cell(claim):
+        if claim == "positive":
+            n = {k: sum(1 for r in chk if r[k]["exponent_nats_s"] is not None) for k in _TOLD}
+            n_long = sum(1 for r in long if r.get("exponent") is not None)
+            text = ("numbers: " + ", ".join(f"{_TOLD[k]} {n[k]} of {len(chk)}" for k in _TOLD)
+                    + f" records; {n_long} in the {len(long)} analyses of records of up to 10^5 "
+                    "revolutions (\"What record determines the exponent\")")
+            if none and not n_long:
+                text += ": every one \"not determined\", so these records do not test the claim"
+            return text
+        if claim == "grows":
+            return untested if none else "; ".join(
+                f"{_TOLD[k]} (x_C5): " + ", ".join(speeds(k, m) for m in MATERIALS) for k in _TOLD)
+        if claim == "aluminium":
+            if none:
+                return untested
+            out = []
+            for k in _TOLD:
+                both = [o for o in OMEGAS if lam(k, "aluminum", o) is not None
+                        and lam(k, "steel", o) is not None]
+                higher = sum(1 for o in both if lam(k, "aluminum", o) > lam(k, "steel", o))
+                out.append(f"{_TOLD[k]} (x_C5): both materials have a number at {len(both)} of 3 "
+                           "speeds" + (f", aluminium higher at {higher}" if both else ""))
+            return "; ".join(out)
+        zeros = sum(1 for r in chk if r["spectrum"]["zero"] is not None)
+        return (f"`lyapspec` identifies one zero exponent on {zeros} of {len(chk)} records (a "
+                "spectrum whose λ1 the record does not support is \"not determined\" whole)")
+
+    return cell
 
 
 def _switch_rows() -> list[dict]:
@@ -609,7 +711,8 @@ def _read_json(name):
         return json.load(fh)
 
 
-STAGES = {"estimates": estimates, "switches": switches, "figures": figures, "tables": tables}
+STAGES = {"estimates": estimates, "checked": checked, "switches": switches, "figures": figures,
+          "tables": tables}
 EXTRA = {"spectrum": spectrum}
 
 if __name__ == "__main__":
