@@ -157,13 +157,15 @@ def test_time_limit_holds_with_one_worker(tmp_path, monkeypatch):
     real = sw.run_point
 
     def slow(point, settings):
-        time.sleep(0.3)  # the 0.01 s limit passes while the first point runs
+        time.sleep(1.0)  # the 0.25 s limit passes while the first point runs
         return real(point, settings)
 
     monkeypatch.setattr(sw, "run_point", slow)
     out = str(tmp_path / "one.csv")
     pts = sw.expand_grid({"material": ["aluminum"], "omega0": [26.0, 30.0, 34.0]})
-    rows = sw.sweep(pts, out, FAST, workers=1, time_limit_s=0.01)
+    # a limit of 0.01 s could pass before the first point started on a loaded machine (the
+    # timer runs on its own thread), leaving all three "not run"; 0.25 s leaves room for that
+    rows = sw.sweep(pts, out, FAST, workers=1, time_limit_s=0.25)
     assert [r["status"] for r in rows] == ["ok", "not run", "not run"]
     assert [r["status"] for r in sw.read_table(out)] == ["ok", "not run", "not run"]
 
