@@ -469,7 +469,8 @@ _TOLD = {"default": "the default `lyap`", "wolf": "`lyap --method wolf`",
 def _told():
     """told(claim): the claims table's last cell, from checked.json (what `nolds-sc` reports on
     the six records, `checked`) and from the record-design runs (convergence*.json and
-    long_record*.json, `convergence.py`): how many numbers the tool gives and what they say."""
+    long_record*.json, `convergence.py`; rate.json, `rate.py`): how many numbers the tool gives
+    and what they say."""
     import glob
 
     path = os.path.join(HERE, "checked.json")
@@ -480,6 +481,8 @@ def _told():
             for r in _read_json(os.path.basename(f))]
     long += [r for f in sorted(glob.glob(os.path.join(HERE, "long_record*.json")))
              for r in _read_json(os.path.basename(f))["rows"]]
+    if os.path.exists(os.path.join(HERE, "rate.json")):
+        long += _read_json("rate.json")
 
     def lam(key, m, o, col="x_c5_m"):
         return next(r[key]["exponent_nats_s"] for r in chk if r["material"] == m
@@ -501,8 +504,9 @@ def _told():
             n = {k: sum(1 for r in chk if r[k]["exponent_nats_s"] is not None) for k in _TOLD}
             n_long = sum(1 for r in long if r.get("exponent") is not None)
             text = ("numbers: " + ", ".join(f"{_TOLD[k]} {n[k]} of {len(chk)}" for k in _TOLD)
-                    + f" records; {n_long} in the {len(long)} analyses of records of up to 10^5 "
-                    "revolutions (\"What record determines the exponent\")")
+                    + f" records; {n_long} in the {len(long)} analyses of longer, faster and other "
+                    "records (up to 10^5 revolutions, up to 1 kHz: \"What record determines the "
+                    "exponent\")")
             if none and not n_long:
                 text += ": every one \"not determined\", so these records do not test the claim"
             return text
