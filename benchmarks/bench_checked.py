@@ -6,8 +6,8 @@ stored validation corpus, by hand:
 
 No estimator runs again: the rows of benchmarks/corpus/results.csv are taken as the package
 reports them (`page.recalibrate`: the calibrated systematic terms, the record-span rule), and
-for each record the Kantz, the Wolf and the spectrum's number is passed, with the same record's Rosenstein,
-Kantz and spectrum rows, to the function the CLI calls. The corpus ran every method on the
+for each record the Kantz, the Wolf and the spectrum's number is passed, with the same record's
+Rosenstein, Kantz and spectrum rows, to the function the CLI calls. The corpus ran every method on the
 whole record of at most 10^5 samples on one automatic embedding, as the CLI's cross-check does
 for records up to CROSS_CHECK_MAX_SAMPLES, so the replay is what the CLI gives.
 

@@ -281,8 +281,8 @@ def checked(result, *, name: str, members):
     `result` is the LyapunovResult or WolfResult of method `name`, or the SpectrumResult of
     name "spectrum" (whose lambda_1 is checked; declined, the whole spectrum is not
     determined), `members` the other methods' rows on the same embedding
-    (`ConsensusResult.members`; a row of `name` is replaced by `result`'s own). What `nolds-sc lyap --method`, `nolds-sc lyapspec` and
-    `nolds-sc report` report."""
+    (`ConsensusResult.members`; a row of `name` is replaced by `result`'s own). What `nolds-sc
+    lyap --method`, `nolds-sc lyapspec` and `nolds-sc report` report."""
     from .verdicts import not_determined, spectrum_not_determined
 
     out = declined([m for m in members if m["name"] != name] + [member_row(result, name=name)],

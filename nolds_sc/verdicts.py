@@ -26,7 +26,8 @@ from .fit import DETECTOR_DEFAULTS
 from .results import NoScalingRegionWarning
 
 __all__ = ["short_record", "short_record_message", "stalled", "stall_message",
-           "too_short_for_windows", "not_determined", "spectrum_not_determined", "lyapunov_times", "MIN_LYAPUNOV_TIMES",
+           "too_short_for_windows", "not_determined", "spectrum_not_determined", "lyapunov_times",
+           "MIN_LYAPUNOV_TIMES",
            "STALL_FRACTION", "STALL_MIN_GAP", "earn_bounded", "bounded_min_steps",
            "bounded_resolution", "BOUNDED_MIN_PERIODS", "neighbour_gain", "GAIN_FRACTIONS",
            "NOISE_LIKE_SHARE"]

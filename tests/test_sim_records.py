@@ -65,7 +65,8 @@ def test_lyap_reports_no_number_that_excludes_the_models_exponent(column, method
 def test_lyapspec_reports_no_lambda1_that_excludes_the_models_exponent(column, capsys):
     """`nolds-sc lyapspec` with its cross-check (lambda_1 against Rosenstein's and Kantz's
     curves at the spectrum's embedding, `consensus.checked`): without it lambda_1 from y_C5
-    excluded the model's exponent on 3 of the 6 records (up to 15x it), unflagged."""
+    excluded the model's exponent on 4 of the 6 records (16.5, 6.6, 7.2 and 5.3 nats/s at
+    aluminium 25, 30, 35 and steel 25; up to 15x it), unflagged."""
     truths = _truths()
     files = sorted(str(p) for p in (ROOT / "data").glob("sim_*.csv"))
     wrong = []

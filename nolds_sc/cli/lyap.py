@@ -6,6 +6,7 @@ import sys
 import time
 import warnings
 
+from ..consensus import CROSS_CHECKERS
 from .common import CLIError, _columns_label, _fmt, _read, _tau_text
 from .interrupts import check_interrupt as _check_interrupt
 from .output import _check_outputs, _curve_csv, _emit, _render, envelope
@@ -294,10 +295,10 @@ def _progress(command: str, n: int):
     return stage
 
 
-#: The members of each method's cross-check (the default, Rosenstein, reuses its own member as
-#: the estimate; Kantz and Wolf are estimated on the whole record and checked against these).
-CROSS_CHECK_OF = {"rosenstein": CROSS_CHECK_MEMBERS, "kantz": ("rosenstein", "spectrum"),
-                  "wolf": ("rosenstein", "kantz", "spectrum"), "spectrum": ("rosenstein", "kantz")}
+#: The members of each method's cross-check: the methods that check it (consensus.CROSS_CHECKERS),
+#: and for the default, Rosenstein, the consensus members it reuses its own estimate among (Kantz,
+#: Wolf and the spectrum are estimated on the whole record and checked against these).
+CROSS_CHECK_OF = {**CROSS_CHECKERS, "rosenstein": CROSS_CHECK_MEMBERS}
 
 
 def _cross_checked(args) -> bool:
